@@ -4,7 +4,7 @@
 use super::point::Point;
 use crate::model::Vehicle;
 use crate::model::tyre::Tyre;
-use crate::solve::continuation::{self, Branch, BranchPoint, Cancelled, End, Kind};
+use crate::solve::continuation::{self, Branch, BranchPoint, Cancelled, End, PointRole};
 use crate::solve::problem::DELTA;
 use crate::solve::refine::{self, RefineError};
 use crate::solve::{Problem, Solution};
@@ -78,36 +78,36 @@ pub fn speed_line<T: Tyre>(
         .expect("a grid has at least one value")
         .to_radians();
     let branch = continuation::trace(&problem, delta_last, cancelled)?;
-    let mut work = Work {
+    let mut solver = LineSolver {
         problem: &problem,
         branch: &branch,
         solves: branch.solves as u64,
         failures: 0,
     };
-    let reach = work.reach(delta_last);
+    let reach = solver.reach(delta_last);
 
     let mut grid_points = Vec::with_capacity(request.grid_deg.len());
     for (k, &delta) in request.grid_deg.iter().enumerate() {
         poll(k, cancelled)?;
-        grid_points.push(work.at_delta(delta, reach));
+        grid_points.push(solver.at_delta(delta, reach));
     }
-    let limit = work.limit(reach, &grid_points);
+    let limit = solver.limit(reach, &grid_points);
     let line = assemble(&problem, &branch, u, grid_points, limit);
     let limit_ay = line
         .limit
         .as_ref()
-        .map_or(f64::NEG_INFINITY, |p| work.branch.direction * p.ay);
+        .map_or(f64::NEG_INFINITY, |p| solver.branch.direction * p.ay);
 
     let mut steer = Vec::with_capacity(request.steer_lines_deg.len());
     for (k, &delta) in request.steer_lines_deg.iter().enumerate() {
         poll(k, cancelled)?;
-        steer.push(work.at_delta(delta, reach));
+        steer.push(solver.at_delta(delta, reach));
     }
     let mut ay = Vec::with_capacity(request.ay_levels.len());
     for (k, &level) in request.ay_levels.iter().enumerate() {
         poll(k, cancelled)?;
         ay.push(if level <= limit_ay {
-            work.at_ay(level, reach)
+            solver.at_ay(level, reach)
         } else {
             None
         });
@@ -116,8 +116,8 @@ pub fn speed_line<T: Tyre>(
         line,
         steer,
         ay,
-        solves: work.solves,
-        failures: work.failures,
+        solves: solver.solves,
+        failures: solver.failures,
     })
 }
 
@@ -130,14 +130,14 @@ fn poll(k: usize, cancelled: &dyn Fn() -> bool) -> Result<(), Cancelled> {
 }
 
 /// Solves on one branch, counting solves and failures.
-struct Work<'a, 'v, T> {
+struct LineSolver<'a, 'v, T> {
     problem: &'a Problem<'v, T>,
     branch: &'a Branch,
     solves: u64,
     failures: u64,
 }
 
-impl<T: Tyre> Work<'_, '_, T> {
+impl<T: Tyre> LineSolver<'_, '_, T> {
     /// The largest |δ| (rad, signed) the primary branch covers within the range.
     fn reach(&self, delta_last: f64) -> f64 {
         match (self.branch.end, self.branch.points.last()) {
@@ -182,8 +182,6 @@ impl<T: Tyre> Work<'_, '_, T> {
         self.record(r)
     }
 
-    /// The point of largest ã_y on the primary branch within the range: located
-    /// maxima, and the end of the branch (fold, range end, or last point).
     /// The point of largest ã_y (in the turn's direction) on the primary branch within
     /// the range: straight running, located maxima, and the end of the branch (fold,
     /// range end, or last point). Above an oversteering car's critical speed the branch
@@ -196,7 +194,7 @@ impl<T: Tyre> Work<'_, '_, T> {
             .points
             .iter()
             .filter(inside)
-            .filter(|p| matches!(p.kind, Kind::Start | Kind::AyMaximum))
+            .filter(|p| matches!(p.role, PointRole::Start | PointRole::AyMaximum))
             .map(|p| self.branch_point(p))
             .reduce(|a, b| if d * b.ay > d * a.ay { b } else { a });
         // At a range end the end point is the last grid point, solved at exactly the

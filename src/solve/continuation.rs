@@ -6,9 +6,10 @@ use super::newton::{self, Constraint, Solution, tangent};
 use super::problem::{DELTA, Problem, Y, YAW_RATE};
 use crate::model::tyre::Tyre;
 
-/// What a branch point is.
+/// How a branch point was found: the start, a continuation step, or a located
+/// extremum of ã_y or fold.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Kind {
+pub enum PointRole {
     /// The straight-running solution at δ = 0.
     Start,
     /// An accepted continuation step.
@@ -31,7 +32,7 @@ pub struct BranchPoint {
     /// Largest scaled residual.
     pub residual: f64,
     /// What the point is.
-    pub kind: Kind,
+    pub role: PointRole,
 }
 
 impl BranchPoint {
@@ -126,7 +127,7 @@ pub fn trace<T: Tyre>(
         branch.solves = tracer.solves;
         return Ok(branch);
     };
-    let Some(first) = tracer.point(start, &Y::ith(DELTA, direction), Kind::Start) else {
+    let Some(first) = tracer.point(start, &Y::ith(DELTA, direction), PointRole::Start) else {
         branch.solves = tracer.solves;
         return Ok(branch);
     };
@@ -174,14 +175,14 @@ struct Tracer<'p, 'v, T> {
 
 impl<T: Tyre> Tracer<'_, '_, T> {
     /// A branch point at a solution, with its tangent oriented along `reference`.
-    fn point(&mut self, s: Solution, reference: &Y, kind: Kind) -> Option<BranchPoint> {
+    fn point(&mut self, s: Solution, reference: &Y, role: PointRole) -> Option<BranchPoint> {
         let (_, jac) = self.problem.jacobian(&s.y);
         let tangent = tangent(&jac, reference)?;
         Some(BranchPoint {
             y: s.y,
             tangent,
             residual: s.residual,
-            kind,
+            role,
         })
     }
 
@@ -204,7 +205,7 @@ impl<T: Tyre> Tracer<'_, '_, T> {
     /// One predictor–corrector step of length `h` from `a`.
     fn step(&mut self, a: &BranchPoint, h: f64) -> Option<(BranchPoint, u32)> {
         let s = self.on_plane(a, h, a.y + a.tangent * h, CORRECTOR_ITERATIONS)?;
-        let b = self.point(s, &a.tangent, Kind::Step)?;
+        let b = self.point(s, &a.tangent, PointRole::Step)?;
         (b.tangent.dot(&a.tangent) >= MIN_TANGENT_COS).then_some((b, s.iterations))
     }
 
@@ -214,18 +215,18 @@ impl<T: Tyre> Tracer<'_, '_, T> {
         let mut last = b;
         let mut end = None;
         if self.direction * b.tangent[DELTA] <= 0.0 {
-            last = self.locate(a, &b, DELTA, Kind::Fold);
+            last = self.locate(a, &b, DELTA, PointRole::Fold);
             end = Some(End::Fold);
         }
         let mut points = Vec::with_capacity(2);
         let (ra, rl) = (a.tangent[YAW_RATE], last.tangent[YAW_RATE]);
         if ra * rl < 0.0 {
-            let kind = if self.direction * ra > 0.0 {
-                Kind::AyMaximum
+            let role = if self.direction * ra > 0.0 {
+                PointRole::AyMaximum
             } else {
-                Kind::AyMinimum
+                PointRole::AyMinimum
             };
-            points.push(self.locate(a, &last, YAW_RATE, kind));
+            points.push(self.locate(a, &last, YAW_RATE, role));
         }
         points.push(last);
         (points, end)
@@ -234,7 +235,13 @@ impl<T: Tyre> Tracer<'_, '_, T> {
     /// Locates where tangent component `k` vanishes between `a` and `b` (Illinois
     /// regula falsi on the distance along `a`'s tangent). Falls back to the end of the
     /// bracket with the smaller |component| if a corrector fails.
-    fn locate(&mut self, a: &BranchPoint, b: &BranchPoint, k: usize, kind: Kind) -> BranchPoint {
+    fn locate(
+        &mut self,
+        a: &BranchPoint,
+        b: &BranchPoint,
+        k: usize,
+        role: PointRole,
+    ) -> BranchPoint {
         let (mut lo, mut f_lo) = (0.0, a.tangent[k]);
         let (mut hi, mut f_hi) = (a.tangent.dot(&(b.y - a.y)), b.tangent[k]);
         let mut best = if f_lo.abs() < f_hi.abs() { *a } else { *b };
@@ -247,7 +254,7 @@ impl<T: Tyre> Tracer<'_, '_, T> {
             let predictor = hermite(a, b, sigma / (hi.max(1e-300)));
             let Some(p) = self
                 .on_plane(a, sigma, predictor, 12)
-                .and_then(|s| self.point(s, &a.tangent, kind))
+                .and_then(|s| self.point(s, &a.tangent, role))
             else {
                 break;
             };
@@ -270,7 +277,7 @@ impl<T: Tyre> Tracer<'_, '_, T> {
                 side = 1;
             }
         }
-        BranchPoint { kind, ..best }
+        BranchPoint { role, ..best }
     }
 }
 

@@ -2,7 +2,7 @@
 //! lines) or at a given ã_y (constant-ã_y lines), each a true solution of the
 //! equilibrium with that quantity fixed, predicted from the branch around it.
 
-use super::continuation::{Branch, BranchPoint, Kind, hermite, hermite_crossing};
+use super::continuation::{Branch, BranchPoint, PointRole, hermite, hermite_crossing};
 use super::newton::{self, Constraint, NewtonError, Solution, tangent};
 use super::problem::{DELTA, Problem, Y, YAW_RATE};
 use crate::model::tyre::Tyre;
@@ -104,7 +104,10 @@ fn check_on_branch<T: Tyre>(
     if !near {
         return Err(RefineError::OffBranch);
     }
-    let turning = matches!(b.kind, Kind::Fold | Kind::AyMaximum | Kind::AyMinimum);
+    let turning = matches!(
+        b.role,
+        PointRole::Fold | PointRole::AyMaximum | PointRole::AyMinimum
+    );
     if turning {
         let (_, jac) = problem.jacobian(&s.y);
         let t = tangent(&jac, &a.tangent).ok_or(RefineError::OffBranch)?;
