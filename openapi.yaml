@@ -44,31 +44,54 @@ paths:
               schema:
                 $ref: '#/components/schemas/CompareResponse'
         '400':
-          description: Malformed JSON (`malformed_json`, with line and column)
+          description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '404':
-          description: Unknown preset (`unknown_preset`)
+          description: '`unknown_preset`: no such preset; the message names the known ones'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '413':
-          description: Body over the size limit (`body_too_large`)
+          description: '`body_too_large`: the body is over the size limit (`GET /v1/limits`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '422':
-          description: Invalid input, every failing field by JSON path (`invalid_input`), or too many solves asked (`too_many_solves`)
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest); `too_many_solves`: the grid asks for more solves than allowed (`GET /v1/limits`), counted before computing'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '503':
-          description: Queue full (`queue_full`, with Retry-After) or deadline passed (`deadline_exceeded`)
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
           content:
             application/json:
               schema:
@@ -95,31 +118,54 @@ paths:
               schema:
                 $ref: '#/components/schemas/StreamLine'
         '400':
-          description: Malformed JSON (`malformed_json`, with line and column)
+          description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '404':
-          description: Unknown preset (`unknown_preset`)
+          description: '`unknown_preset`: no such preset; the message names the known ones'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '413':
-          description: Body over the size limit (`body_too_large`)
+          description: '`body_too_large`: the body is over the size limit (`GET /v1/limits`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '422':
-          description: Invalid input, every failing field by JSON path (`invalid_input`), or too many solves asked (`too_many_solves`)
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest); `too_many_solves`: the grid asks for more solves than allowed (`GET /v1/limits`), counted before computing'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '503':
-          description: Queue full (`queue_full`, with Retry-After) or deadline passed (`deadline_exceeded`)
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
           content:
             application/json:
               schema:
@@ -179,25 +225,75 @@ paths:
               schema:
                 $ref: '#/components/schemas/Channels'
         '400':
-          description: Malformed JSON or CSV (`malformed_json`, `malformed_csv`)
+          description: '`malformed_json`: the body is not JSON (line and column in the message); `malformed_csv`: the CSV upload is not UTF-8 or not CSV; `unreadable_body`: the request body could not be read'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '413':
-          description: Upload over 32 MiB (`body_too_large`)
+          description: '`body_too_large`: the body is over the size limit (`GET /v1/limits`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '422':
-          description: Bad samples, naming the column and row (`invalid_input`)
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest); `output_too_large`: the answer would have more values than allowed'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '503':
-          description: Queue full or deadline passed
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+  /v1/limits:
+    get:
+      tags:
+      - service
+      summary: |-
+        The limits of this server (they depend on its options): solves per request, body
+        and upload sizes, entries of a comparison.
+      operationId: limits
+      responses:
+        '200':
+          description: The limits
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Limits'
+        '403':
+          description: '`host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
           content:
             application/json:
               schema:
@@ -225,31 +321,54 @@ paths:
               schema:
                 $ref: '#/components/schemas/MapResponse'
         '400':
-          description: Malformed JSON (`malformed_json`, with line and column)
+          description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '404':
-          description: Unknown preset (`unknown_preset`)
+          description: '`unknown_preset`: no such preset; the message names the known ones'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '413':
-          description: Body over the size limit (`body_too_large`)
+          description: '`body_too_large`: the body is over the size limit (`GET /v1/limits`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '422':
-          description: Invalid input, every failing field by JSON path (`invalid_input`), or too many solves asked (`too_many_solves`)
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest); `too_many_solves`: the grid asks for more solves than allowed (`GET /v1/limits`), counted before computing'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '503':
-          description: Queue full (`queue_full`, with Retry-After) or deadline passed (`deadline_exceeded`)
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
           content:
             application/json:
               schema:
@@ -277,31 +396,54 @@ paths:
               schema:
                 $ref: '#/components/schemas/StreamLine'
         '400':
-          description: Malformed JSON (`malformed_json`, with line and column)
+          description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '404':
-          description: Unknown preset (`unknown_preset`)
+          description: '`unknown_preset`: no such preset; the message names the known ones'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '413':
-          description: Body over the size limit (`body_too_large`)
+          description: '`body_too_large`: the body is over the size limit (`GET /v1/limits`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '422':
-          description: Invalid input, every failing field by JSON path (`invalid_input`), or too many solves asked (`too_many_solves`)
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest); `too_many_solves`: the grid asks for more solves than allowed (`GET /v1/limits`), counted before computing'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '503':
-          description: Queue full (`queue_full`, with Retry-After) or deadline passed (`deadline_exceeded`)
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
           content:
             application/json:
               schema:
@@ -341,8 +483,26 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/PresetDetail'
+        '400':
+          description: '`invalid_path`: a path segment could not be decoded'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '404':
-          description: Unknown preset (`unknown_preset`)
+          description: '`unknown_preset`: no such preset; the message names the known ones'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
           content:
             application/json:
               schema:
@@ -371,19 +531,43 @@ paths:
               schema:
                 $ref: '#/components/schemas/SetUpAnalysis'
         '400':
-          description: Malformed JSON (`malformed_json`)
+          description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '404':
-          description: Unknown preset (`unknown_preset`)
+          description: '`unknown_preset`: no such preset; the message names the known ones'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '413':
+          description: '`body_too_large`: the body is over the size limit (`GET /v1/limits`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '422':
-          description: Invalid input, every failing field (`invalid_input`)
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
           content:
             application/json:
               schema:
@@ -411,31 +595,54 @@ paths:
               schema:
                 $ref: '#/components/schemas/Point'
         '400':
-          description: Malformed JSON (`malformed_json`, with line and column)
+          description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '404':
-          description: Unknown preset (`unknown_preset`)
+          description: '`unknown_preset`: no such preset; the message names the known ones'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '413':
-          description: Body over the size limit (`body_too_large`)
+          description: '`body_too_large`: the body is over the size limit (`GET /v1/limits`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '422':
-          description: Invalid input, every failing field by JSON path (`invalid_input`), or too many solves asked (`too_many_solves`)
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest); `beyond_limit`: `/v1/solve` past the line''s limit (the limit in the message); `no_solution`: `/v1/solve` found no steady state on the primary branch'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '503':
-          description: Queue full (`queue_full`, with Retry-After) or deadline passed (`deadline_exceeded`)
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
           content:
             application/json:
               schema:
@@ -963,6 +1170,21 @@ components:
           type: number
           format: double
           description: Sum of the entries' computation times, ms.
+    CountRange:
+      type: object
+      description: An inclusive range of counts.
+      required:
+      - min
+      - max
+      properties:
+        max:
+          type: integer
+          description: Most (count).
+          minimum: 0
+        min:
+          type: integer
+          description: Fewest (count).
+          minimum: 0
     Difference:
       type: object
       description: Per-speed differences of one entry to the baseline; null where a line has no value.
@@ -1093,13 +1315,58 @@ components:
           description: Its MAP (the body of `/v1/map`).
     ErrorBody:
       type: object
-      description: 'An error: `{"error": {"code", "message", "fields"}}`.'
+      description: 'The JSON body of an error: `{"error": {...}}`.'
       required:
       - error
       properties:
         error:
           $ref: '#/components/schemas/ErrorDetail'
           description: The error.
+    ErrorCode:
+      type: string
+      description: |
+        Stable error code; each has one HTTP status:
+        - `malformed_json` (400): the body is not JSON (line and column in the message)
+        - `malformed_csv` (400): the CSV upload is not UTF-8 or not CSV
+        - `unreadable_body` (400): the request body could not be read
+        - `invalid_path` (400): a path segment could not be decoded
+        - `cross_site_request` (403): a browser request from another site, not allowed by `--cors-origin`
+        - `host_not_allowed` (403): the `Host` header is not allowed (`--allowed-host`)
+        - `unknown_preset` (404): no such preset; the message names the known ones
+        - `not_found` (404): no such route
+        - `method_not_allowed` (405): the route exists, the method does not
+        - `body_too_large` (413): the body is over the size limit (`GET /v1/limits`)
+        - `unsupported_media_type` (415): the `Content-Type` is not one the endpoint accepts
+        - `invalid_input` (422): wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest)
+        - `too_many_solves` (422): the grid asks for more solves than allowed (`GET /v1/limits`), counted before computing
+        - `output_too_large` (422): the answer would have more values than allowed
+        - `beyond_limit` (422): `/v1/solve` past the line's limit (the limit in the message)
+        - `no_solution` (422): `/v1/solve` found no steady state on the primary branch
+        - `internal` (500): a bug of the service
+        - `queue_full` (503): the compute queue is full; retry after `Retry-After` seconds
+        - `deadline_exceeded` (503): the computation passed the deadline and was stopped
+        - `cancelled` (503): the computation was stopped before it finished
+      enum:
+      - malformed_json
+      - malformed_csv
+      - unreadable_body
+      - invalid_path
+      - cross_site_request
+      - host_not_allowed
+      - unknown_preset
+      - not_found
+      - method_not_allowed
+      - body_too_large
+      - unsupported_media_type
+      - invalid_input
+      - too_many_solves
+      - output_too_large
+      - beyond_limit
+      - no_solution
+      - internal
+      - queue_full
+      - deadline_exceeded
+      - cancelled
     ErrorDetail:
       type: object
       description: What went wrong.
@@ -1109,37 +1376,64 @@ components:
       - fields
       properties:
         code:
-          type: string
-          description: |-
-            Stable code: `malformed_json`, `invalid_input`, `unknown_preset`,
-            `body_too_large`, `too_many_solves`, `beyond_limit`, `no_solution`,
-            `queue_full`, `deadline_exceeded`, `cancelled`, `not_found`,
-            `method_not_allowed`, `internal`.
+          $ref: '#/components/schemas/ErrorCode'
+          description: Stable code (its HTTP status is fixed, see [`ErrorCode`]).
         fields:
           type: array
           items:
             $ref: '#/components/schemas/FieldError'
-          description: Every offending field, as a JSON path relative to the request body.
+          description: The offending fields, as JSON paths relative to the request body; at most 20.
         message:
           type: string
           description: In words.
+        more_fields:
+          type: integer
+          description: How many more fields failed than are listed (count); present only when > 0.
+          minimum: 0
     FieldError:
       type: object
-      description: 'One violated rule: where, and what is wrong.'
+      description: |-
+        One violated rule: where, what is wrong and, for a number out of its range, the
+        range and the value received.
       required:
       - path
       - message
       properties:
+        got:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'Range errors: the number received, in `unit` (null when it was not finite).'
+        max:
+          type: number
+          format: double
+          description: 'Range errors: the upper bound, in `unit`; absent when unbounded above.'
+        max_exclusive:
+          type: boolean
+          description: 'Range errors: whether `max` itself is excluded.'
         message:
           type: string
           description: |-
             What the value must be, with the value received, e.g.
             `must be between 50 and 5000 kg (got 20)`.
+        min:
+          type: number
+          format: double
+          description: 'Range errors: the lower bound, in `unit`; absent when unbounded below.'
+        min_exclusive:
+          type: boolean
+          description: 'Range errors: whether `min` itself is excluded.'
         path:
           type: string
           description: |-
             JSON path of the offending value, dot-separated with `[k]` for array elements
-            (`front.tire.friction`, `speeds[3]`); empty for the object itself.
+            (`setup.front.tire.friction`, `speeds[3]`); empty for the body itself.
+        unit:
+          type: string
+          description: |-
+            Range errors: the unit of `min`, `max` and `got` (`kg`, `m/s²`, `deg`,
+            `N m/rad`), `""` when dimensionless.
     Grid:
       type: object
       description: The requested grid of one MAP.
@@ -1374,6 +1668,35 @@ components:
           type: number
           format: double
           description: Body roll angle φ, deg.
+    Limits:
+      type: object
+      description: |-
+        The limits of this server's configuration, for clients that check a request before
+        sending it.
+      required:
+      - max_solves
+      - max_body_bytes
+      - max_upload_bytes
+      - compare_entries
+      properties:
+        compare_entries:
+          $ref: '#/components/schemas/CountRange'
+          description: How many entries a comparison holds (count).
+        max_body_bytes:
+          type: integer
+          description: Largest JSON request body, bytes; above it 413 `body_too_large`.
+          minimum: 0
+        max_solves:
+          type: integer
+          format: int64
+          description: |-
+            Most steady-state solves one MAP or comparison may ask for (count); above it
+            422 `too_many_solves`.
+          minimum: 0
+        max_upload_bytes:
+          type: integer
+          description: Largest `/v1/kinematics` upload, bytes; above it 413 `body_too_large`.
+          minimum: 0
     Lines:
       type: object
       description: The lines of a MAP.

@@ -14,5 +14,6 @@ pub mod api;
 pub mod cli;
 pub mod map;
 pub mod model;
+pub mod request;
 pub mod setup;
 pub mod solve;

@@ -3,19 +3,20 @@
 
 use axum::Json;
 use axum::body::Bytes;
-use axum::extract::{FromRequest, Query, Request, State};
-use axum::http::{HeaderMap, StatusCode, header};
+use axum::extract::{FromRequest, Request, State};
+use axum::http::{HeaderMap, header};
 use axum::response::{IntoResponse, Response};
 use serde::Deserialize;
 
-use super::body::{Fields, JsonBody};
-use super::error::AppError;
-use super::openapi::{AnalyzeBody, ErrorBody, KinematicsBody};
+use super::body::{Fields, JsonBody, Query};
+use super::error::{AnalyzeErrors, KinematicsErrors};
+use super::error::{AppError, ErrorCode};
+use super::openapi::{AnalyzeBody, KinematicsBody};
 use super::{AppState, compute};
 use crate::analysis::{
     self, Channels, KinematicsError, KinematicsOptions, Lateral, Samples, SetUpAnalysis,
 };
-use crate::setup::FieldError;
+use crate::request::{FieldError, Range};
 
 /// Members a set-up analysis request may have.
 pub(crate) const ANALYZE_MEMBERS: &[&str] = &[
@@ -40,8 +41,16 @@ pub(crate) const KINEMATICS_MEMBERS: &[&str] = &[
     "yaw_inertia",
     "r_dot_window_s",
 ];
-/// Most speeds one analysis may list.
+/// Most speeds one analysis may list (in each of `speeds` and `speeds_kmh`).
 const MAX_SPEEDS: usize = 1000;
+/// Speeds of an analysis, m/s.
+const SPEED_MS: Range = Range::between(0.0, 540.0, "m/s");
+/// Speeds of an analysis, km/h.
+const SPEED_KMH: Range = Range::between(0.0, 540.0, "km/h");
+/// Lateral acceleration of an analysis, m/s².
+const LATERAL_ACCELERATION: Range = Range::between(-100.0, 100.0, "m/s²");
+/// Lateral force of an analysis, N.
+const LATERAL_FORCE: Range = Range::between(-1e6, 1e6, "N");
 
 /// Static and aerodynamic axle loads and balance per speed, roll stiffnesses (also
 /// with rigid tyres), the no-roll axis height, the load-transfer coefficients ξ_ij and,
@@ -49,9 +58,7 @@ const MAX_SPEEDS: usize = 1000;
 /// their split into link and spring parts.
 #[utoipa::path(post, path = "/v1/setup/analyze", tag = "analysis", request_body = AnalyzeBody, responses(
     (status = 200, description = "The analysis", body = SetUpAnalysis),
-    (status = 400, description = "Malformed JSON (`malformed_json`)", body = ErrorBody),
-    (status = 404, description = "Unknown preset (`unknown_preset`)", body = ErrorBody),
-    (status = 422, description = "Invalid input, every failing field (`invalid_input`)", body = ErrorBody)))]
+    AnalyzeErrors))]
 pub async fn post_analyze(JsonBody(body): JsonBody) -> Result<Json<SetUpAnalysis>, AppError> {
     analyze_json(body).map(Json)
 }
@@ -73,25 +80,17 @@ pub fn analyze_json(body: serde_json::Value) -> Result<SetUpAnalysis, AppError> 
 /// `speeds` (m/s) and `speeds_kmh` (km/h), merged in increasing order; none by default.
 fn take_speeds(fields: &mut Fields) -> Vec<f64> {
     let mut speeds = Vec::new();
-    for (key, factor) in [("speeds", 1.0), ("speeds_kmh", 1.0 / 3.6)] {
-        let Some(list) = fields.take::<Vec<f64>>(key) else {
+    for (key, factor, range) in [
+        ("speeds", 1.0, SPEED_MS),
+        ("speeds_kmh", 1.0 / 3.6, SPEED_KMH),
+    ] {
+        let Some(list) = fields.take_list::<f64>(key, MAX_SPEEDS) else {
             continue;
         };
-        if list.len() > MAX_SPEEDS {
-            fields.error(
-                key,
-                format!("at most {MAX_SPEEDS} speeds (got {})", list.len()),
-            );
-            continue;
-        }
         for (k, &v) in list.iter().enumerate() {
-            if v.is_finite() && (0.0..=540.0).contains(&v) {
-                speeds.push(v * factor);
-            } else {
-                fields.error(
-                    format!("{key}[{k}]"),
-                    format!("must be between 0 and 540 (got {v})"),
-                );
+            match range.check(&format!("{key}[{k}]"), v) {
+                Ok(v) => speeds.push(v * factor),
+                Err(e) => fields.push(e),
             }
         }
     }
@@ -108,11 +107,11 @@ fn take_lateral(fields: &mut Fields) -> Option<Lateral> {
         );
         return None;
     }
-    if let Some(a) = fields.take_number("lateral_acceleration", -100.0, 100.0, "m/s²") {
+    if let Some(a) = fields.take_number("lateral_acceleration", &LATERAL_ACCELERATION) {
         return Some(Lateral::Acceleration(a));
     }
     fields
-        .take_number("lateral_force", -1e6, 1e6, "N")
+        .take_number("lateral_force", &LATERAL_FORCE)
         .map(Lateral::Force)
 }
 
@@ -177,10 +176,7 @@ fn wants_csv(headers: &HeaderMap) -> bool {
         (String = "text/csv", example = "t,u,beta_hat_deg,r,ax,ay\n0,20,0,0.5,0,10\n0.01,20,0,0.5,0,10\n"))),
     responses(
         (status = 200, description = "The channels, columnar (or CSV when asked)", body = Channels),
-        (status = 400, description = "Malformed JSON or CSV (`malformed_json`, `malformed_csv`)", body = ErrorBody),
-        (status = 413, description = "Upload over 32 MiB (`body_too_large`)", body = ErrorBody),
-        (status = 422, description = "Bad samples, naming the column and row (`invalid_input`)", body = ErrorBody),
-        (status = 503, description = "Queue full or deadline passed", body = ErrorBody)))]
+        KinematicsErrors))]
 pub async fn post_kinematics(
     State(state): State<AppState>,
     Query(query): Query<KinematicsQuery>,
@@ -192,8 +188,7 @@ pub async fn post_kinematics(
         let (samples, options) = if upload.csv {
             let text = std::str::from_utf8(&upload.bytes).map_err(|e| {
                 AppError::new(
-                    StatusCode::BAD_REQUEST,
-                    "malformed_csv",
+                    ErrorCode::MalformedCsv,
                     format!("the CSV is not UTF-8: {e}"),
                 )
             })?;
@@ -291,7 +286,7 @@ fn kinematics_error(e: KinematicsError) -> AppError {
         KinematicsError::InvalidOption { option, .. } => (*option).to_owned(),
         KinematicsError::BadCell { column, row, .. } => format!("{column}[{}]", row - 1),
         KinematicsError::Csv { .. } => {
-            return AppError::new(StatusCode::BAD_REQUEST, "malformed_csv", message);
+            return AppError::new(ErrorCode::MalformedCsv, message);
         }
     };
     AppError::invalid_input(vec![FieldError::new(path, message)])

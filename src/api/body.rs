@@ -4,14 +4,15 @@
 
 use axum::body::Bytes;
 use axum::extract::rejection::{BytesRejection, FailedToBufferBody};
-use axum::extract::{FromRequest, Request};
-use axum::http::StatusCode;
+use axum::extract::{FromRequest, FromRequestParts, Request};
+use axum::http::request::Parts;
 use serde::de::DeserializeOwned;
 use serde_json::{Map, Value};
 
 use super::AppState;
-use super::error::AppError;
-use crate::setup::{FieldError, Grid, SetUp, SetUpError, StepRange, from_value, preset};
+use super::error::{AppError, ErrorCode};
+use crate::request::{FieldError, Range};
+use crate::setup::{Grid, SetUp, SetUpError, StepRange, from_value, preset};
 
 /// A request body parsed as JSON. Rejections are [`AppError`]s: 413 `body_too_large`
 /// over [`super::Config::max_body_bytes`], 400 `malformed_json` with line and column.
@@ -29,11 +30,7 @@ impl FromRequest<AppState> for JsonBody {
                 BytesRejection::FailedToBufferBody(FailedToBufferBody::LengthLimitError(_)) => {
                     AppError::body_too_large(limit)
                 }
-                other => AppError::new(
-                    StatusCode::BAD_REQUEST,
-                    "unreadable_body",
-                    other.body_text(),
-                ),
+                other => AppError::new(ErrorCode::UnreadableBody, other.body_text()),
             })?;
         serde_json::from_slice(&bytes)
             .map(JsonBody)
@@ -108,6 +105,11 @@ impl Fields {
         Ok(Self { members, errors })
     }
 
+    /// Records `error`.
+    pub fn push(&mut self, error: FieldError) {
+        self.errors.push(error);
+    }
+
     /// Records an error at `path`.
     pub fn error(&mut self, path: impl Into<String>, message: impl Into<String>) {
         self.errors.push(FieldError::new(path, message));
@@ -131,18 +133,41 @@ impl Fields {
         }
     }
 
-    /// Member `key`, a finite number within `lo..=hi` (`unit` for the message).
-    pub fn take_number(&mut self, key: &str, lo: f64, hi: f64, unit: &str) -> Option<f64> {
+    /// Member `key`, a finite number within `range` (else a range error).
+    pub fn take_number(&mut self, key: &str, range: &Range) -> Option<f64> {
         let x: f64 = self.take(key)?;
-        if x.is_finite() && (lo..=hi).contains(&x) {
-            Some(x)
-        } else {
-            self.error(
-                key,
-                format!("must be between {lo} and {hi} {unit} (got {x})"),
-            );
-            None
+        match range.check(key, x) {
+            Ok(x) => Some(x),
+            Err(e) => {
+                self.errors.push(e);
+                None
+            }
         }
+    }
+
+    /// Member `key`, a list of at most `max_items` `T`s. A longer list is one error,
+    /// found before any item is looked at, so a huge list costs no more than a short one.
+    pub fn take_list<T: DeserializeOwned>(
+        &mut self,
+        key: &str,
+        max_items: usize,
+    ) -> Option<Vec<T>> {
+        let list: Vec<T> = self.take(key)?;
+        if list.len() > max_items {
+            self.error(key, too_many_items(max_items, list.len()));
+            return None;
+        }
+        Some(list)
+    }
+
+    /// The length of member `key` when it is an array.
+    pub fn array_len(&self, key: &str) -> Option<usize> {
+        self.members.get(key)?.as_array().map(Vec::len)
+    }
+
+    /// Removes member `key` unread (after an error about it was recorded).
+    pub fn discard(&mut self, key: &str) {
+        self.members.remove(key);
     }
 
     /// Member `key`, a `{"from", "to", "step"}` object of numbers.
@@ -235,7 +260,7 @@ impl Fields {
                     Some(range.values())
                 }
             }
-            _ => self.take(key),
+            _ => self.take_list(key, max_values),
         }
     }
 
@@ -271,13 +296,11 @@ impl Fields {
                 let setup = match from_value(value) {
                     Ok(setup) => setup,
                     Err(SetUpError::Structure(e)) => {
-                        self.error(join("setup", &e.path), e.message);
+                        self.push(e.within("setup"));
                         return Ok(None);
                     }
                     Err(SetUpError::Invalid(errors)) => {
-                        for e in errors {
-                            self.error(join("setup", &e.path), e.message);
-                        }
+                        self.absorb("setup", errors);
                         return Ok(None);
                     }
                     Err(other @ SetUpError::Syntax { .. }) => {
@@ -331,11 +354,8 @@ impl Fields {
 
     /// Records `errors` found inside member `prefix` (`""` for the body itself).
     pub fn absorb(&mut self, prefix: &str, errors: Vec<FieldError>) {
-        self.errors.extend(
-            errors
-                .into_iter()
-                .map(|e| FieldError::new(join(prefix, &e.path), e.message)),
-        );
+        self.errors
+            .extend(errors.into_iter().map(|e| e.within(prefix)));
     }
 
     /// All errors recorded so far, as one 422 `invalid_input`, or `Ok`.
@@ -345,6 +365,33 @@ impl Fields {
         } else {
             Err(AppError::invalid_input(self.errors.clone()))
         }
+    }
+}
+
+/// The message of a list over its `maxItems`.
+pub fn too_many_items(max_items: usize, got: usize) -> String {
+    format!("must have at most {max_items} items (got {got})")
+}
+
+/// The query string of a request deserialised as `T`. Rejections are [`AppError`]s
+/// (422 `invalid_input` naming the parameter), never axum's plain-text answers.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Query<T>(pub T);
+
+impl<T: DeserializeOwned, S: Send + Sync> FromRequestParts<S> for Query<T> {
+    type Rejection = AppError;
+
+    async fn from_request_parts(parts: &mut Parts, _state: &S) -> Result<Self, Self::Rejection> {
+        let query = parts.uri.query().unwrap_or_default();
+        let deserializer =
+            serde_urlencoded::Deserializer::new(form_urlencoded::parse(query.as_bytes()));
+        serde_path_to_error::deserialize(deserializer)
+            .map(Query)
+            .map_err(|err| {
+                let message = err.inner().to_string();
+                let path = crate::setup::parse::field_path(&err.path().to_string(), &message);
+                AppError::invalid_input(vec![FieldError::new(path, message)])
+            })
     }
 }
 

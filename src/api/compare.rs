@@ -8,11 +8,12 @@ use serde::Serialize;
 
 use super::body::{Fields, JsonBody};
 use super::error::AppError;
+use super::error::MapErrors;
 use super::map::{
     GridParts, MapResponse, check_solve_count, default_grid, map_body, solve_count,
     take_longitudinal_acceleration,
 };
-use super::openapi::{CompareBody, ComputeErrors, StreamLine};
+use super::openapi::{CompareBody, StreamLine};
 use super::{AppState, JobContext, compute, stream};
 use crate::map::{self, Map, MapRequest, line_count};
 
@@ -29,7 +30,7 @@ pub(crate) const MEMBERS: &[&str] = &[
 pub(crate) const ENTRY_MEMBERS: &[&str] =
     &["label", "setup", "preset", "longitudinal_acceleration"];
 /// Entries a comparison may have: a baseline and up to five others.
-const ENTRIES: std::ops::RangeInclusive<usize> = 2..=6;
+pub const ENTRIES: std::ops::RangeInclusive<usize> = 2..=6;
 /// Longest label, characters.
 const MAX_LABEL: usize = 60;
 
@@ -47,6 +48,14 @@ struct Parsed {
 
 fn parse(body: serde_json::Value, max_solves: u64) -> Result<Parsed, AppError> {
     let mut fields = Fields::new(body, MEMBERS)?;
+    // The count is checked before any entry is looked at (a long list is one error).
+    let given = fields.has("entries");
+    if let Some(n) = fields.array_len("entries")
+        && !ENTRIES.contains(&n)
+    {
+        fields.error("entries", entries_message(n));
+        fields.discard("entries");
+    }
     let mut k = 0;
     let entries = fields.take_each("entries", ENTRY_MEMBERS, |entry| {
         let default_label = char::from(b'A' + (k % 26) as u8).to_string();
@@ -73,14 +82,8 @@ fn parse(body: serde_json::Value, max_solves: u64) -> Result<Parsed, AppError> {
         .and_then(|e| e.first())
         .map(|(_, car, _)| car);
     let grid = grid.resolve(default_grid(first_car), &mut fields);
-    match &entries {
-        None if !fields.has("entries") => {
-            fields.error("entries", "missing: a list of 2 to 6 entries")
-        }
-        Some(_) if !ENTRIES.contains(&k) => {
-            fields.error("entries", format!("must hold 2 to 6 entries (got {k})"))
-        }
-        _ => {}
+    if !given {
+        fields.error("entries", "missing: a list of 2 to 6 entries");
     }
     fields.check()?;
     let (entries, Some(grid)) = (entries.unwrap_or_default(), grid) else {
@@ -103,6 +106,15 @@ fn parse(body: serde_json::Value, max_solves: u64) -> Result<Parsed, AppError> {
         entries,
         wheels: wheels.unwrap_or(false),
     })
+}
+
+/// The error of a list of `n` entries, outside [`ENTRIES`].
+fn entries_message(n: usize) -> String {
+    format!(
+        "must hold {} to {} entries (got {n})",
+        ENTRIES.start(),
+        ENTRIES.end()
+    )
 }
 
 /// The MAPs of every entry, in order, with progress over all their lines.
@@ -252,7 +264,7 @@ fn render(parsed: &Parsed, maps: &[Map]) -> Result<Vec<u8>, AppError> {
 /// limit ã_y and curvature gain to the first entry's.
 #[utoipa::path(post, path = "/v1/compare", tag = "maps", request_body = CompareBody, responses(
         (status = 200, description = "The comparison", body = CompareResponse),
-        ComputeErrors,
+        MapErrors,
 ))]
 pub async fn post_compare(
     State(state): State<AppState>,
@@ -271,7 +283,7 @@ pub async fn post_compare(
 /// (the body of `/v1/compare`) or `{"error": …}`.
 #[utoipa::path(post, path = "/v1/compare/stream", tag = "maps", request_body = CompareBody, responses(
         (status = 200, description = "NDJSON lines", content_type = "application/x-ndjson", body = StreamLine),
-        ComputeErrors,
+        MapErrors,
 ))]
 pub async fn post_compare_stream(
     State(state): State<AppState>,

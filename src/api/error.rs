@@ -1,37 +1,264 @@
 //! The one error type of the service and its JSON body:
-//! `{"error": {"code", "message", "fields": [{"path", "message"}]}}`.
+//! `{"error": {"code", "message", "fields": [{"path", "message", …}], "more_fields"}}`.
+//!
+//! Every code is an [`ErrorCode`] with one HTTP status; the OpenAPI document lists the
+//! codes (with their statuses) from the same enum, so the two cannot drift.
+
+use std::collections::BTreeMap;
 
 use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
+use serde::Serialize;
+use utoipa::openapi::schema::{ObjectBuilder, Schema, Type};
+use utoipa::openapi::{RefOr, ResponseBuilder};
 
 use crate::setup::FieldError;
 
-/// An error answered to a client: an HTTP status, a stable machine-readable `code`,
-/// a human message and, for input errors, every offending field.
+/// Most field errors one answer lists; the number left out is `more_fields`.
+pub const MAX_FIELD_ERRORS: usize = 20;
+
+/// The stable, machine-readable code of an error, each with one HTTP status.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ErrorCode {
+    /// 400: the body is not JSON (line and column in the message).
+    MalformedJson,
+    /// 400: the CSV upload is not UTF-8 or not CSV.
+    MalformedCsv,
+    /// 400: the request body could not be read.
+    UnreadableBody,
+    /// 400: a path segment could not be decoded.
+    InvalidPath,
+    /// 403: a browser request from another site, not allowed by `--cors-origin`.
+    CrossSiteRequest,
+    /// 403: the `Host` header is not in the allowlist (`--allowed-host`).
+    HostNotAllowed,
+    /// 404: no such preset; the message names the known ones.
+    UnknownPreset,
+    /// 404: no such route.
+    NotFound,
+    /// 405: the route exists, the method does not.
+    MethodNotAllowed,
+    /// 413: the body is over the size limit.
+    BodyTooLarge,
+    /// 415: the body's `Content-Type` is not one the endpoint accepts.
+    UnsupportedMediaType,
+    /// 422: wrong types, unknown or missing members, values out of range: every
+    /// failing field is listed by JSON path (at most 20, the rest counted in
+    /// `more_fields`).
+    InvalidInput,
+    /// 422: the grid asks for more solves than `--max-solves` allows (counted before
+    /// computing).
+    TooManySolves,
+    /// 422: the answer would have more values than the service allows.
+    OutputTooLarge,
+    /// 422: `/v1/solve` asked for a point past the line's limit (the limit is in the
+    /// message).
+    BeyondLimit,
+    /// 422: `/v1/solve` found no steady state on the primary branch.
+    NoSolution,
+    /// 500: a bug of the service.
+    Internal,
+    /// 503: the compute queue is full; retry after `Retry-After` seconds.
+    QueueFull,
+    /// 503: the computation passed `--deadline-ms` and was stopped.
+    DeadlineExceeded,
+    /// 503: the computation was stopped before it finished.
+    Cancelled,
+}
+
+impl ErrorCode {
+    /// Every code, in the order of the documentation.
+    pub const ALL: [ErrorCode; 20] = [
+        Self::MalformedJson,
+        Self::MalformedCsv,
+        Self::UnreadableBody,
+        Self::InvalidPath,
+        Self::CrossSiteRequest,
+        Self::HostNotAllowed,
+        Self::UnknownPreset,
+        Self::NotFound,
+        Self::MethodNotAllowed,
+        Self::BodyTooLarge,
+        Self::UnsupportedMediaType,
+        Self::InvalidInput,
+        Self::TooManySolves,
+        Self::OutputTooLarge,
+        Self::BeyondLimit,
+        Self::NoSolution,
+        Self::Internal,
+        Self::QueueFull,
+        Self::DeadlineExceeded,
+        Self::Cancelled,
+    ];
+
+    /// The HTTP status answered with this code.
+    pub const fn status(self) -> StatusCode {
+        match self {
+            Self::MalformedJson | Self::MalformedCsv | Self::UnreadableBody | Self::InvalidPath => {
+                StatusCode::BAD_REQUEST
+            }
+            Self::CrossSiteRequest | Self::HostNotAllowed => StatusCode::FORBIDDEN,
+            Self::UnknownPreset | Self::NotFound => StatusCode::NOT_FOUND,
+            Self::MethodNotAllowed => StatusCode::METHOD_NOT_ALLOWED,
+            Self::BodyTooLarge => StatusCode::PAYLOAD_TOO_LARGE,
+            Self::UnsupportedMediaType => StatusCode::UNSUPPORTED_MEDIA_TYPE,
+            Self::InvalidInput
+            | Self::TooManySolves
+            | Self::OutputTooLarge
+            | Self::BeyondLimit
+            | Self::NoSolution => StatusCode::UNPROCESSABLE_ENTITY,
+            Self::Internal => StatusCode::INTERNAL_SERVER_ERROR,
+            Self::QueueFull | Self::DeadlineExceeded | Self::Cancelled => {
+                StatusCode::SERVICE_UNAVAILABLE
+            }
+        }
+    }
+
+    /// The code as it is serialised (`malformed_json`).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::MalformedJson => "malformed_json",
+            Self::MalformedCsv => "malformed_csv",
+            Self::UnreadableBody => "unreadable_body",
+            Self::InvalidPath => "invalid_path",
+            Self::CrossSiteRequest => "cross_site_request",
+            Self::HostNotAllowed => "host_not_allowed",
+            Self::UnknownPreset => "unknown_preset",
+            Self::NotFound => "not_found",
+            Self::MethodNotAllowed => "method_not_allowed",
+            Self::BodyTooLarge => "body_too_large",
+            Self::UnsupportedMediaType => "unsupported_media_type",
+            Self::InvalidInput => "invalid_input",
+            Self::TooManySolves => "too_many_solves",
+            Self::OutputTooLarge => "output_too_large",
+            Self::BeyondLimit => "beyond_limit",
+            Self::NoSolution => "no_solution",
+            Self::Internal => "internal",
+            Self::QueueFull => "queue_full",
+            Self::DeadlineExceeded => "deadline_exceeded",
+            Self::Cancelled => "cancelled",
+        }
+    }
+
+    /// What the code means, for the OpenAPI document.
+    pub fn description(self) -> &'static str {
+        match self {
+            Self::MalformedJson => "the body is not JSON (line and column in the message)",
+            Self::MalformedCsv => "the CSV upload is not UTF-8 or not CSV",
+            Self::UnreadableBody => "the request body could not be read",
+            Self::InvalidPath => "a path segment could not be decoded",
+            Self::CrossSiteRequest => {
+                "a browser request from another site, not allowed by `--cors-origin`"
+            }
+            Self::HostNotAllowed => "the `Host` header is not allowed (`--allowed-host`)",
+            Self::UnknownPreset => "no such preset; the message names the known ones",
+            Self::NotFound => "no such route",
+            Self::MethodNotAllowed => "the route exists, the method does not",
+            Self::BodyTooLarge => "the body is over the size limit (`GET /v1/limits`)",
+            Self::UnsupportedMediaType => "the `Content-Type` is not one the endpoint accepts",
+            Self::InvalidInput => {
+                "wrong types, unknown or missing members, values out of range: every failing \
+                 field by JSON path (at most 20; `more_fields` counts the rest)"
+            }
+            Self::TooManySolves => {
+                "the grid asks for more solves than allowed (`GET /v1/limits`), counted \
+                 before computing"
+            }
+            Self::OutputTooLarge => "the answer would have more values than allowed",
+            Self::BeyondLimit => "`/v1/solve` past the line's limit (the limit in the message)",
+            Self::NoSolution => "`/v1/solve` found no steady state on the primary branch",
+            Self::Internal => "a bug of the service",
+            Self::QueueFull => "the compute queue is full; retry after `Retry-After` seconds",
+            Self::DeadlineExceeded => "the computation passed the deadline and was stopped",
+            Self::Cancelled => "the computation was stopped before it finished",
+        }
+    }
+}
+
+impl std::fmt::Display for ErrorCode {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl utoipa::PartialSchema for ErrorCode {
+    /// A string enum of every code; the description gives each code's status and
+    /// meaning.
+    fn schema() -> RefOr<Schema> {
+        let mut description = String::from("Stable error code; each has one HTTP status:\n");
+        for code in Self::ALL {
+            description.push_str(&format!(
+                "- `{code}` ({}): {}\n",
+                code.status().as_u16(),
+                code.description()
+            ));
+        }
+        ObjectBuilder::new()
+            .schema_type(Type::String)
+            .enum_values(Some(Self::ALL.map(Self::as_str)))
+            .description(Some(description))
+            .into()
+    }
+}
+
+impl utoipa::ToSchema for ErrorCode {}
+
+/// An error answered to a client: a stable [`ErrorCode`] (which fixes the HTTP
+/// status), a human message and, for input errors, the offending fields.
 #[derive(Clone, Debug, PartialEq)]
 pub struct AppError {
-    /// HTTP status of the response.
-    pub status: StatusCode,
-    /// Stable code (`malformed_json`, `invalid_input`, `unknown_preset`, …).
-    pub code: &'static str,
+    /// Stable code; its [`ErrorCode::status`] is the HTTP status.
+    pub code: ErrorCode,
     /// What went wrong, in words.
     pub message: String,
-    /// Offending fields, as JSON paths relative to the request body.
+    /// Offending fields, as JSON paths relative to the request body (at most
+    /// [`MAX_FIELD_ERRORS`]).
     pub fields: Vec<FieldError>,
+    /// Field errors found beyond the [`MAX_FIELD_ERRORS`] listed (count).
+    pub more_fields: usize,
     /// Seconds after which a retry may succeed (`Retry-After`), for 503s.
     pub retry_after: Option<u32>,
 }
 
+/// The JSON body of an error: `{"error": {...}}`.
+#[derive(Serialize, utoipa::ToSchema)]
+pub struct ErrorBody<'a> {
+    /// The error.
+    #[schema(inline = false)]
+    pub error: ErrorDetail<'a>,
+}
+
+/// What went wrong.
+#[derive(Serialize, utoipa::ToSchema)]
+pub struct ErrorDetail<'a> {
+    /// Stable code (its HTTP status is fixed, see [`ErrorCode`]).
+    pub code: ErrorCode,
+    /// In words.
+    pub message: &'a str,
+    /// The offending fields, as JSON paths relative to the request body; at most 20.
+    pub fields: &'a [FieldError],
+    /// How many more fields failed than are listed (count); present only when > 0.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(nullable = false)]
+    pub more_fields: Option<usize>,
+}
+
 impl AppError {
     /// An error without field details.
-    pub fn new(status: StatusCode, code: &'static str, message: impl Into<String>) -> Self {
+    pub fn new(code: ErrorCode, message: impl Into<String>) -> Self {
         Self {
-            status,
             code,
             message: message.into(),
             fields: Vec::new(),
+            more_fields: 0,
             retry_after: None,
         }
+    }
+
+    /// The HTTP status of the response (the code's).
+    pub fn status(&self) -> StatusCode {
+        self.code.status()
     }
 
     /// The same error with a `Retry-After` of `seconds`.
@@ -44,30 +271,42 @@ impl AppError {
 
     /// The JSON body `{"error": {...}}`, also used as the last line of a stream.
     pub fn body(&self) -> serde_json::Value {
-        serde_json::json!({
-            "error": { "code": self.code, "message": self.message, "fields": self.fields }
+        // Serialising these plain types to a `Value` cannot fail (string keys only).
+        serde_json::to_value(ErrorBody {
+            error: ErrorDetail {
+                code: self.code,
+                message: &self.message,
+                fields: &self.fields,
+                more_fields: (self.more_fields > 0).then_some(self.more_fields),
+            },
         })
+        .unwrap_or_else(
+            |_| serde_json::json!({"error": {"code": self.code, "message": self.message}}),
+        )
     }
 
     /// 400 `malformed_json`: the body is not JSON (line and column are 1-based).
     pub fn malformed_json(line: usize, column: usize, message: &str) -> Self {
         Self::new(
-            StatusCode::BAD_REQUEST,
-            "malformed_json",
+            ErrorCode::MalformedJson,
             format!("malformed JSON at line {line}, column {column}: {message}"),
         )
     }
 
     /// 422 `invalid_input`: wrong types, unknown or missing fields, values out of
-    /// range; every failing field is listed.
-    pub fn invalid_input(fields: Vec<FieldError>) -> Self {
+    /// range; the first [`MAX_FIELD_ERRORS`] failing fields are listed, the rest
+    /// counted in `more_fields`.
+    pub fn invalid_input(mut fields: Vec<FieldError>) -> Self {
         let message = match fields.len() {
             1 => format!("invalid input: {}", fields[0]),
             n => format!("invalid input: {n} fields are wrong"),
         };
+        let more_fields = fields.len().saturating_sub(MAX_FIELD_ERRORS);
+        fields.truncate(MAX_FIELD_ERRORS);
         Self {
             fields,
-            ..Self::new(StatusCode::UNPROCESSABLE_ENTITY, "invalid_input", message)
+            more_fields,
+            ..Self::new(ErrorCode::InvalidInput, message)
         }
     }
 
@@ -75,8 +314,7 @@ impl AppError {
     pub fn unknown_preset(id: &str) -> Self {
         let known: Vec<&str> = crate::setup::presets().iter().map(|p| p.id).collect();
         Self::new(
-            StatusCode::NOT_FOUND,
-            "unknown_preset",
+            ErrorCode::UnknownPreset,
             format!("unknown preset `{id}`; known presets: {}", known.join(", ")),
         )
     }
@@ -84,8 +322,7 @@ impl AppError {
     /// 413 `body_too_large`, naming the limit.
     pub fn body_too_large(limit: usize) -> Self {
         Self::new(
-            StatusCode::PAYLOAD_TOO_LARGE,
-            "body_too_large",
+            ErrorCode::BodyTooLarge,
             format!("request body exceeds the limit of {limit} bytes"),
         )
     }
@@ -93,8 +330,7 @@ impl AppError {
     /// 422 `too_many_solves`: the grid asks for more steady-state solves than allowed.
     pub fn too_many_solves(asked: u64, limit: u64) -> Self {
         Self::new(
-            StatusCode::UNPROCESSABLE_ENTITY,
-            "too_many_solves",
+            ErrorCode::TooManySolves,
             format!(
                 "the grid asks for {asked} solves (speeds × (steer grid values + steer lines \
                  + ay levels)); the limit is {limit}"
@@ -105,30 +341,25 @@ impl AppError {
     /// 404 `not_found`: no such route.
     pub fn not_found(path: &str) -> Self {
         Self::new(
-            StatusCode::NOT_FOUND,
-            "not_found",
+            ErrorCode::NotFound,
             format!("no route {path}; see GET / for the endpoints"),
         )
     }
 
     /// 500 `internal`: a bug of the service (a worker task failed).
     pub fn internal(message: impl Into<String>) -> Self {
-        Self::new(StatusCode::INTERNAL_SERVER_ERROR, "internal", message)
+        Self::new(ErrorCode::Internal, message)
     }
 
     /// 503 `cancelled`: the computation was stopped before it finished.
     pub fn cancelled() -> Self {
-        Self::new(
-            StatusCode::SERVICE_UNAVAILABLE,
-            "cancelled",
-            "the computation was cancelled",
-        )
+        Self::new(ErrorCode::Cancelled, "the computation was cancelled")
     }
 }
 
 impl std::fmt::Display for AppError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{} ({}): {}", self.code, self.status, self.message)
+        write!(f, "{} ({}): {}", self.code, self.status(), self.message)
     }
 }
 
@@ -136,12 +367,149 @@ impl std::error::Error for AppError {}
 
 impl IntoResponse for AppError {
     fn into_response(self) -> Response {
-        let mut response = (self.status, axum::Json(self.body())).into_response();
+        let mut response = (self.status(), axum::Json(self.body())).into_response();
         if let Some(seconds) = self.retry_after {
             response
                 .headers_mut()
                 .insert(header::RETRY_AFTER, HeaderValue::from(seconds));
         }
         response
+    }
+}
+
+/// The error answers an operation can give, as OpenAPI responses: one per status,
+/// its description naming the codes. Implemented by the marker types below, each a
+/// list of [`ErrorCode`]s, so the document says exactly which codes each route sends.
+pub trait ErrorSet {
+    /// The codes of this set.
+    const CODES: &'static [ErrorCode];
+}
+
+/// The responses of an [`ErrorSet`], for `impl utoipa::IntoResponses`.
+fn responses_of(codes: &[ErrorCode]) -> BTreeMap<String, RefOr<utoipa::openapi::Response>> {
+    let mut by_status: BTreeMap<u16, Vec<ErrorCode>> = BTreeMap::new();
+    for &code in codes {
+        by_status
+            .entry(code.status().as_u16())
+            .or_default()
+            .push(code);
+    }
+    by_status
+        .into_iter()
+        .map(|(status, codes)| {
+            let names: Vec<String> = codes
+                .iter()
+                .map(|c| format!("`{c}`: {}", c.description()))
+                .collect();
+            let mut builder = ResponseBuilder::new()
+                .description(names.join("; "))
+                .content(
+                    "application/json",
+                    utoipa::openapi::ContentBuilder::new()
+                        .schema(Some(RefOr::Ref(utoipa::openapi::Ref::from_schema_name(
+                            "ErrorBody",
+                        ))))
+                        .build(),
+                );
+            if codes.contains(&ErrorCode::QueueFull) {
+                builder = builder.header(
+                    "Retry-After",
+                    utoipa::openapi::HeaderBuilder::new()
+                        .schema(Some(ObjectBuilder::new().schema_type(Type::Integer)))
+                        .description(Some("Seconds after which a retry may succeed (queue_full)"))
+                        .build(),
+                );
+            }
+            (status.to_string(), RefOr::T(builder.build()))
+        })
+        .collect()
+}
+
+macro_rules! error_set {
+    ($(#[$doc:meta])* $name:ident = [$($code:ident),* $(,)?]) => {
+        $(#[$doc])*
+        pub struct $name;
+
+        impl ErrorSet for $name {
+            const CODES: &'static [ErrorCode] = &[$(ErrorCode::$code),*];
+        }
+
+        impl utoipa::IntoResponses for $name {
+            fn responses() -> BTreeMap<String, RefOr<utoipa::openapi::Response>> {
+                responses_of(Self::CODES)
+            }
+        }
+    };
+}
+
+error_set!(
+    /// Errors of the MAP endpoints (`/v1/map`, `/v1/compare` and their streams).
+    MapErrors = [
+        MalformedJson, UnreadableBody, CrossSiteRequest, HostNotAllowed, UnknownPreset,
+        BodyTooLarge, UnsupportedMediaType, InvalidInput, TooManySolves, Internal, QueueFull,
+        DeadlineExceeded, Cancelled,
+    ]
+);
+error_set!(
+    /// Errors of `/v1/solve`.
+    SolveErrors = [
+        MalformedJson, UnreadableBody, CrossSiteRequest, HostNotAllowed, UnknownPreset,
+        BodyTooLarge, UnsupportedMediaType, InvalidInput, BeyondLimit, NoSolution, Internal,
+        QueueFull, DeadlineExceeded, Cancelled,
+    ]
+);
+error_set!(
+    /// Errors of `/v1/setup/analyze`.
+    AnalyzeErrors = [
+        MalformedJson, UnreadableBody, CrossSiteRequest, HostNotAllowed, UnknownPreset,
+        BodyTooLarge, UnsupportedMediaType, InvalidInput, Internal,
+    ]
+);
+error_set!(
+    /// Errors of `/v1/kinematics`.
+    KinematicsErrors = [
+        MalformedJson, MalformedCsv, UnreadableBody, CrossSiteRequest, HostNotAllowed,
+        BodyTooLarge, UnsupportedMediaType, InvalidInput, OutputTooLarge, Internal, QueueFull,
+        DeadlineExceeded, Cancelled,
+    ]
+);
+error_set!(
+    /// Errors of `GET /v1/presets/{id}`.
+    PresetErrors = [InvalidPath, HostNotAllowed, UnknownPreset, Internal]
+);
+error_set!(
+    /// Errors every route may answer (`GET` routes without their own list).
+    CommonErrors = [HostNotAllowed, Internal]
+);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn codes_serialise_as_their_names() {
+        for code in ErrorCode::ALL {
+            assert_eq!(
+                serde_json::to_value(code).expect("serialisable"),
+                serde_json::json!(code.as_str())
+            );
+        }
+    }
+
+    #[test]
+    fn field_errors_are_capped_and_counted() {
+        let fields: Vec<FieldError> = (0..25)
+            .map(|k| FieldError::new(format!("speeds[{k}]"), "bad"))
+            .collect();
+        let e = AppError::invalid_input(fields);
+        let body = e.body();
+        assert_eq!(body["error"]["fields"].as_array().map(Vec::len), Some(20));
+        assert_eq!(body["error"]["more_fields"], 5);
+        assert_eq!(
+            body["error"]["message"],
+            "invalid input: 25 fields are wrong"
+        );
+        let one = AppError::invalid_input(vec![FieldError::new("u", "bad")]).body();
+        assert!(one["error"].get("more_fields").is_none(), "{one}");
     }
 }

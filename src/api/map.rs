@@ -7,9 +7,11 @@ use serde::Serialize;
 
 use super::body::{Car, Fields, JsonBody};
 use super::error::AppError;
-use super::openapi::{ComputeErrors, MapBody, StreamLine};
+use super::error::MapErrors;
+use super::openapi::{MapBody, StreamLine};
 use super::{AppState, compute, stream};
 use crate::map::{self, Map, MapRequest, Point, PointColumns};
+use crate::request::Range;
 use crate::setup::{Grid, SetUp, StepRange, validate_grid};
 
 /// Members a map request may have.
@@ -24,11 +26,15 @@ pub(crate) const MEMBERS: &[&str] = &[
     "wheels",
 ];
 
-/// Most values a `{"from", "to", "step"}` speed range may expand to.
-const MAX_RANGE_SPEEDS: usize = 10_000;
+/// Most speeds a request may list, or a `{"from", "to", "step"}` range expand to.
+pub const MAX_SPEEDS: usize = 10_000;
+/// Most constant-steer lines a request may list.
+pub const MAX_STEER_LINES: usize = 1_000;
+/// Most constant-ã_y levels a request may list.
+pub const MAX_AY_LEVELS: usize = 1_000;
 
-/// Largest |a_x^p| accepted, m/s².
-pub const MAX_LONGITUDINAL_ACCELERATION: f64 = 5.0;
+/// The pseudo longitudinal acceleration a_x^p accepted, m/s².
+pub const LONGITUDINAL_ACCELERATION: Range = Range::between(-5.0, 5.0, "m/s²");
 
 /// A parsed, validated map request.
 struct Parsed {
@@ -72,10 +78,10 @@ impl GridParts {
     /// Takes the grid members out of `fields`.
     pub(crate) fn take(fields: &mut Fields) -> Self {
         Self {
-            speeds: fields.take_values("speeds", MAX_RANGE_SPEEDS),
+            speeds: fields.take_values("speeds", MAX_SPEEDS),
             steer_deg: fields.take_range("steer_deg"),
-            steer_lines_deg: fields.take("steer_lines_deg"),
-            ay_levels: fields.take("ay_levels"),
+            steer_lines_deg: fields.take_list("steer_lines_deg", MAX_STEER_LINES),
+            ay_levels: fields.take_list("ay_levels", MAX_AY_LEVELS),
         }
     }
 
@@ -126,12 +132,7 @@ pub(crate) fn default_grid(car: Option<&Car>) -> Grid {
 
 /// The optional `longitudinal_acceleration` member, m/s², within ±5.
 pub(crate) fn take_longitudinal_acceleration(fields: &mut Fields) -> Option<f64> {
-    fields.take_number(
-        "longitudinal_acceleration",
-        -MAX_LONGITUDINAL_ACCELERATION,
-        MAX_LONGITUDINAL_ACCELERATION,
-        "m/s²",
-    )
+    fields.take_number("longitudinal_acceleration", &LONGITUDINAL_ACCELERATION)
 }
 
 /// 422 `too_many_solves` when `asked` exceeds `limit`.
@@ -322,7 +323,7 @@ pub fn compute_json(
 /// surface, the physical-grip read-off, counts and provenance.
 #[utoipa::path(post, path = "/v1/map", tag = "maps", request_body = MapBody, responses(
         (status = 200, description = "The MAP", body = MapResponse),
-        ComputeErrors,
+        MapErrors,
 ))]
 pub async fn post_map(
     State(state): State<AppState>,
@@ -343,7 +344,7 @@ pub async fn post_map(
 /// and a full queue are answered before streaming, as by `/v1/map`.
 #[utoipa::path(post, path = "/v1/map/stream", tag = "maps", request_body = MapBody, responses(
         (status = 200, description = "NDJSON lines", content_type = "application/x-ndjson", body = StreamLine),
-        ComputeErrors,
+        MapErrors,
 ))]
 pub async fn post_map_stream(
     State(state): State<AppState>,

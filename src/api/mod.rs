@@ -19,7 +19,7 @@ pub mod presets;
 pub mod solve;
 pub mod stream;
 
-pub use error::AppError;
+pub use error::{AppError, ErrorCode};
 pub use pool::{ComputePool, JobContext, PoolConfig, PoolStatus};
 
 use std::sync::Arc;
@@ -28,7 +28,7 @@ use axum::Json;
 use axum::Router;
 use axum::extract::{DefaultBodyLimit, State};
 use axum::http::header;
-use axum::http::{Method, StatusCode, Uri};
+use axum::http::{Method, Uri};
 use axum::response::IntoResponse;
 use axum::routing::get;
 use utoipa::OpenApi;
@@ -87,6 +87,7 @@ pub fn app(config: Config) -> std::io::Result<Router> {
     let (api, _) = routes().split_for_parts();
     let router = api
         .route("/openapi.yaml", get(openapi_yaml))
+        .route("/openapi.json", get(openapi_json))
         .merge(assets::routes())
         .fallback(fallback)
         .method_not_allowed_fallback(method_not_allowed)
@@ -99,6 +100,7 @@ pub fn app(config: Config) -> std::io::Result<Router> {
 fn routes() -> OpenApiRouter<AppState> {
     OpenApiRouter::with_openapi(openapi::ApiDoc::openapi())
         .routes(routes!(healthz))
+        .routes(routes!(limits))
         .routes(routes!(presets::list))
         .routes(routes!(presets::get))
         .routes(routes!(map::post_map))
@@ -117,6 +119,56 @@ async fn openapi_yaml() -> impl IntoResponse {
         [(header::CONTENT_TYPE, "application/yaml")],
         openapi::yaml(),
     )
+}
+
+/// `GET /openapi.json`: the same OpenAPI 3.1 document as JSON.
+async fn openapi_json() -> impl IntoResponse {
+    (
+        [(header::CONTENT_TYPE, "application/json")],
+        openapi::json(),
+    )
+}
+
+/// The limits of this server's configuration, for clients that check a request before
+/// sending it.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize, utoipa::ToSchema)]
+pub struct Limits {
+    /// Most steady-state solves one MAP or comparison may ask for (count); above it
+    /// 422 `too_many_solves`.
+    pub max_solves: u64,
+    /// Largest JSON request body, bytes; above it 413 `body_too_large`.
+    pub max_body_bytes: usize,
+    /// Largest `/v1/kinematics` upload, bytes; above it 413 `body_too_large`.
+    pub max_upload_bytes: usize,
+    /// How many entries a comparison holds (count).
+    pub compare_entries: CountRange,
+}
+
+/// An inclusive range of counts.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize, utoipa::ToSchema)]
+pub struct CountRange {
+    /// Fewest (count).
+    pub min: usize,
+    /// Most (count).
+    pub max: usize,
+}
+
+/// The limits of this server (they depend on its options): solves per request, body
+/// and upload sizes, entries of a comparison.
+#[utoipa::path(get, path = "/v1/limits", tag = "service", responses(
+    (status = 200, description = "The limits", body = Limits),
+    error::CommonErrors))]
+async fn limits(State(state): State<AppState>) -> Json<Limits> {
+    let config = &state.config;
+    Json(Limits {
+        max_solves: config.max_solves,
+        max_body_bytes: config.max_body_bytes,
+        max_upload_bytes: config.max_upload_bytes,
+        compare_entries: CountRange {
+            min: *compare::ENTRIES.start(),
+            max: *compare::ENTRIES.end(),
+        },
+    })
 }
 
 /// CORS for the configured origins, or none.
@@ -173,8 +225,7 @@ async fn fallback(uri: Uri) -> AppError {
 /// A known route with the wrong method: 405 `method_not_allowed`.
 async fn method_not_allowed(method: Method, uri: Uri) -> AppError {
     AppError::new(
-        StatusCode::METHOD_NOT_ALLOWED,
-        "method_not_allowed",
+        ErrorCode::MethodNotAllowed,
         format!(
             "{method} is not allowed on {}; see GET / for the endpoints",
             uri.path()

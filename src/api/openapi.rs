@@ -8,7 +8,9 @@ use std::sync::LazyLock;
 use serde::Deserialize;
 use utoipa::{OpenApi, ToSchema};
 
-use crate::setup::{FieldError, SetUp, StepRange};
+use super::error::{ErrorBody, ErrorCode, ErrorDetail};
+use crate::request::FieldError;
+use crate::setup::{SetUp, StepRange};
 
 /// The document's fixed part; paths and schemas are added by the router.
 #[derive(OpenApi)]
@@ -20,6 +22,7 @@ use crate::setup::{FieldError, SetUp, StepRange};
             SI units everywhere; angles in degrees where the name ends in `_deg`.",
         license(name = "MIT")
     ),
+    components(schemas(ErrorBody, ErrorCode, FieldError)),
     tags(
         (name = "maps", description = "MAPs, comparisons and single steady states"),
         (name = "presets", description = "The built-in cars"),
@@ -44,6 +47,17 @@ pub fn yaml() -> &'static str {
             .unwrap_or_else(|e| format!("# the OpenAPI document could not be written: {e}\n"))
     });
     &YAML
+}
+
+/// The document as JSON, built once.
+pub fn json() -> &'static str {
+    static JSON: LazyLock<String> = LazyLock::new(|| {
+        document().to_json().unwrap_or_else(|e| {
+            serde_json::json!({"error": format!("the OpenAPI document could not be written: {e}")})
+                .to_string()
+        })
+    });
+    &JSON
 }
 
 /// Forward speeds, m/s: a list, or evenly spaced values.
@@ -188,62 +202,6 @@ pub struct KinematicsBody {
     pub r_dot_window_s: Option<f64>,
 }
 
-/// The error responses of the computing endpoints (map, compare, solve).
-#[derive(utoipa::IntoResponses)]
-#[allow(dead_code)]
-pub enum ComputeErrors {
-    /// The body is not JSON.
-    #[response(
-        status = 400,
-        description = "Malformed JSON (`malformed_json`, with line and column)"
-    )]
-    MalformedJson(ErrorBody),
-    /// An unknown preset id.
-    #[response(status = 404, description = "Unknown preset (`unknown_preset`)")]
-    UnknownPreset(ErrorBody),
-    /// The body is over the size limit.
-    #[response(
-        status = 413,
-        description = "Body over the size limit (`body_too_large`)"
-    )]
-    BodyTooLarge(ErrorBody),
-    /// Invalid input or too many solves.
-    #[response(
-        status = 422,
-        description = "Invalid input, every failing field by JSON path (`invalid_input`), or too many solves asked (`too_many_solves`)"
-    )]
-    Invalid(ErrorBody),
-    /// The queue is full or the deadline passed.
-    #[response(
-        status = 503,
-        description = "Queue full (`queue_full`, with Retry-After) or deadline passed (`deadline_exceeded`)"
-    )]
-    Unavailable(ErrorBody),
-}
-
-/// An error: `{"error": {"code", "message", "fields"}}`.
-#[derive(ToSchema)]
-#[allow(dead_code)]
-pub struct ErrorBody {
-    /// The error.
-    pub error: ErrorDetail,
-}
-
-/// What went wrong.
-#[derive(ToSchema)]
-#[allow(dead_code)]
-pub struct ErrorDetail {
-    /// Stable code: `malformed_json`, `invalid_input`, `unknown_preset`,
-    /// `body_too_large`, `too_many_solves`, `beyond_limit`, `no_solution`,
-    /// `queue_full`, `deadline_exceeded`, `cancelled`, `not_found`,
-    /// `method_not_allowed`, `internal`.
-    pub code: String,
-    /// In words.
-    pub message: String,
-    /// Every offending field, as a JSON path relative to the request body.
-    pub fields: Vec<FieldError>,
-}
-
 /// One line of an NDJSON stream: exactly one member is present.
 #[derive(ToSchema)]
 #[allow(dead_code)]
@@ -253,7 +211,7 @@ pub struct StreamLine {
     /// The final result: the body of the plain endpoint (`/v1/map` or `/v1/compare`).
     pub result: Option<serde_json::Value>,
     /// The final error, when the computation stopped (e.g. `deadline_exceeded`).
-    pub error: Option<ErrorDetail>,
+    pub error: Option<ErrorDetail<'static>>,
 }
 
 /// Progress of a streamed computation, in constant-speed lines.
@@ -326,6 +284,32 @@ mod tests {
         );
     }
 
+    /// B.10: every code the server can send is documented, at its status, on the
+    /// operations that send it; the router's own 404 and 405 are documented in the
+    /// `ErrorCode` schema, which lists every code.
+    #[test]
+    fn every_error_code_is_documented_at_its_status() {
+        let doc = serde_json::to_value(document()).expect("serialisable");
+        let listed = &doc["components"]["schemas"]["ErrorCode"]["enum"];
+        let all: Vec<&str> = ErrorCode::ALL.iter().map(|c| c.as_str()).collect();
+        assert_eq!(listed, &serde_json::json!(all));
+        let routed = [ErrorCode::NotFound, ErrorCode::MethodNotAllowed];
+        for code in ErrorCode::ALL.iter().filter(|c| !routed.contains(c)) {
+            let status = code.status().as_u16().to_string();
+            let documented = doc["paths"]
+                .as_object()
+                .expect("paths")
+                .values()
+                .flat_map(|item| item.as_object().expect("path item").values())
+                .filter_map(|operation| operation["responses"][&status]["description"].as_str())
+                .any(|d| d.contains(&format!("`{code}`")));
+            assert!(
+                documented,
+                "`{code}` is documented at {status} on no operation"
+            );
+        }
+    }
+
     #[test]
     fn every_route_is_documented() {
         let doc = document();
@@ -340,6 +324,7 @@ mod tests {
             "/v1/solve",
             "/v1/compare",
             "/v1/compare/stream",
+            "/v1/limits",
         ] {
             assert!(doc.paths.paths.contains_key(path), "{path} documented");
         }

@@ -8,11 +8,10 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
-use axum::http::StatusCode;
 use serde::Serialize;
 use tokio::sync::{OwnedSemaphorePermit, Semaphore, oneshot};
 
-use super::error::AppError;
+use super::error::{AppError, ErrorCode};
 
 /// Sizes and deadline of the pool.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -235,8 +234,7 @@ impl Drop for Decrement<'_> {
 /// 503 `queue_full`, with `Retry-After`.
 fn queue_full(queue: usize) -> AppError {
     AppError::new(
-        StatusCode::SERVICE_UNAVAILABLE,
-        "queue_full",
+        ErrorCode::QueueFull,
         format!("the compute queue is full ({queue} waiting jobs at most); retry shortly"),
     )
     .with_retry_after(1)
@@ -245,8 +243,7 @@ fn queue_full(queue: usize) -> AppError {
 /// 503 `deadline_exceeded`.
 pub fn deadline_exceeded(deadline: Duration) -> AppError {
     AppError::new(
-        StatusCode::SERVICE_UNAVAILABLE,
-        "deadline_exceeded",
+        ErrorCode::DeadlineExceeded,
         format!(
             "the computation took longer than the deadline of {} ms and was stopped",
             deadline.as_millis()

@@ -3,10 +3,9 @@
 use axum::Json;
 use axum::extract::Path;
 use axum::extract::rejection::PathRejection;
-use axum::http::StatusCode;
 use serde::Serialize;
 
-use super::error::AppError;
+use super::error::{AppError, ErrorCode};
 use crate::setup::{Grid, SetUp, preset, presets};
 
 /// One entry of the preset list.
@@ -56,10 +55,9 @@ pub async fn list() -> Json<Vec<PresetSummary>> {
     params(("id" = String, Path, description = "Preset id: formula, gp2, fsae or road")),
     responses(
         (status = 200, description = "The preset", body = PresetDetail),
-        (status = 404, description = "Unknown preset (`unknown_preset`)", body = super::openapi::ErrorBody)))]
+        super::error::PresetErrors))]
 pub async fn get(id: Result<Path<String>, PathRejection>) -> Result<Json<PresetDetail>, AppError> {
-    let Path(id) =
-        id.map_err(|e| AppError::new(StatusCode::BAD_REQUEST, "invalid_path", e.body_text()))?;
+    let Path(id) = id.map_err(|e| AppError::new(ErrorCode::InvalidPath, e.body_text()))?;
     let p = preset(&id).ok_or_else(|| AppError::unknown_preset(&id))?;
     Ok(Json(PresetDetail {
         id: p.id,

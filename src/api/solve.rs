@@ -2,14 +2,15 @@
 
 use axum::Json;
 use axum::extract::State;
-use axum::http::StatusCode;
 
 use super::body::{Fields, JsonBody};
-use super::error::AppError;
-use super::map::MAX_LONGITUDINAL_ACCELERATION;
-use super::openapi::{ComputeErrors, SolveBody};
+use super::error::SolveErrors;
+use super::error::{AppError, ErrorCode};
+use super::map::LONGITUDINAL_ACCELERATION;
+use super::openapi::SolveBody;
 use super::{AppState, compute};
 use crate::map::{Point, SinglePointError, Target, solve_point};
+use crate::request::Range;
 
 /// Members a solve request may have.
 pub(crate) const MEMBERS: &[&str] = &[
@@ -21,19 +22,20 @@ pub(crate) const MEMBERS: &[&str] = &[
     "longitudinal_acceleration",
 ];
 
-/// Largest forward speed, m/s (as for MAP grids).
-const MAX_SPEED: f64 = 150.0;
-/// Largest |δ| of a steer target, deg (as for MAP grids).
-const MAX_STEER_DEG: f64 = 45.0;
-/// Largest |ã_y| of a lateral-acceleration target, m/s² (as for MAP ay levels).
-const MAX_AY: f64 = 100.0;
+/// Forward speed, m/s (as for MAP grids).
+const SPEED: Range = Range::above_to(0.0, 150.0, "m/s");
+/// Road-wheel steer of a steer target, deg (as for MAP grids).
+const STEER_DEG: Range = Range::between(-45.0, 45.0, "deg");
+/// Lateral acceleration of an ã_y target, m/s² (as for MAP ay levels; 0 is refused
+/// apart).
+const AY: Range = Range::between(-100.0, 100.0, "m/s²");
 
 /// One steady state on the primary branch (continued from δ = 0) at a speed and a
 /// steer or lateral acceleration, with every field and the per-wheel loads, slips and
 /// forces; 422 `beyond_limit` (the limit in the message) past the line's limit.
 #[utoipa::path(post, path = "/v1/solve", tag = "maps", request_body = SolveBody, responses(
         (status = 200, description = "The steady state", body = Point),
-        ComputeErrors,
+        SolveErrors,
 ))]
 pub async fn post_solve(
     State(state): State<AppState>,
@@ -42,19 +44,10 @@ pub async fn post_solve(
     let mut fields = Fields::new(body, MEMBERS)?;
     let car = fields.take_car()?;
     let u_given = fields.has("u");
-    let u = match fields.take::<f64>("u") {
-        Some(u) if u > 0.0 && u <= MAX_SPEED => Some(u),
-        Some(u) => {
-            fields.error("u", format!("must be in (0, {MAX_SPEED}] m/s (got {u})"));
-            None
-        }
-        None => {
-            if !u_given {
-                fields.error("u", "missing field `u` (forward speed, m/s)");
-            }
-            None
-        }
-    };
+    let u = fields.take_number("u", &SPEED);
+    if !u_given {
+        fields.error("u", "missing field `u` (forward speed, m/s)");
+    }
     let target = match (fields.has("delta_deg"), fields.has("ay")) {
         (true, true) => {
             fields.error("ay", "give either `delta_deg` or `ay`, not both");
@@ -68,9 +61,9 @@ pub async fn post_solve(
             None
         }
         (true, false) => fields
-            .take_number("delta_deg", -MAX_STEER_DEG, MAX_STEER_DEG, "deg")
+            .take_number("delta_deg", &STEER_DEG)
             .map(Target::SteerDeg),
-        (false, true) => match fields.take_number("ay", -MAX_AY, MAX_AY, "m/s²") {
+        (false, true) => match fields.take_number("ay", &AY) {
             Some(0.0) => {
                 fields.error(
                     "ay",
@@ -81,12 +74,7 @@ pub async fn post_solve(
             other => other.map(Target::Ay),
         },
     };
-    let ax = fields.take_number(
-        "longitudinal_acceleration",
-        -MAX_LONGITUDINAL_ACCELERATION,
-        MAX_LONGITUDINAL_ACCELERATION,
-        "m/s²",
-    );
+    let ax = fields.take_number("longitudinal_acceleration", &LONGITUDINAL_ACCELERATION);
     fields.check()?;
     let (Some(car), Some(u), Some(target)) = (car, u, target) else {
         // `check` passed, so every part was given and valid; be safe regardless.
@@ -106,16 +94,10 @@ pub async fn post_solve(
 /// The response to a failed single solve.
 fn solve_error(err: SinglePointError) -> AppError {
     match err {
-        SinglePointError::BeyondLimit { .. } => AppError::new(
-            StatusCode::UNPROCESSABLE_ENTITY,
-            "beyond_limit",
-            err.to_string(),
-        ),
-        SinglePointError::NoSolution(_) => AppError::new(
-            StatusCode::UNPROCESSABLE_ENTITY,
-            "no_solution",
-            err.to_string(),
-        ),
+        SinglePointError::BeyondLimit { .. } => {
+            AppError::new(ErrorCode::BeyondLimit, err.to_string())
+        }
+        SinglePointError::NoSolution(_) => AppError::new(ErrorCode::NoSolution, err.to_string()),
         SinglePointError::Cancelled(_) => AppError::cancelled(),
     }
 }

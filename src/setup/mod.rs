@@ -11,8 +11,9 @@ pub mod presets;
 pub mod schema;
 pub mod validate;
 
+pub use crate::request::FieldError;
 pub use grid::{Grid, StepRange};
 pub use parse::{SetUpError, from_value, parse_setup};
 pub use presets::{Preset, preset, presets};
 pub use schema::*;
-pub use validate::{FieldError, validate, validate_grid};
+pub use validate::{validate, validate_grid};

@@ -8,7 +8,8 @@
 use serde::Deserialize as _;
 
 use super::schema::{Differential, SetUp};
-use super::validate::{FieldError, validate};
+use super::validate::validate;
+use crate::request::FieldError;
 
 /// Why a set-up was rejected.
 #[derive(Debug, thiserror::Error)]
@@ -141,7 +142,7 @@ fn message_without_position(err: &serde_json::Error) -> String {
 /// object for a missing field (and for any error inside the internally tagged
 /// differential, which serde buffers), so append the field that serde's message
 /// names: "missing field `nominal_load`" at `front.tire` → `front.tire.nominal_load`.
-fn field_path(located: &str, message: &str) -> String {
+pub(crate) fn field_path(located: &str, message: &str) -> String {
     // The crate writes the root as ".".
     let located = if located == "." { "" } else { located };
     let Some(field) = named_field(message) else {

@@ -5,41 +5,9 @@
 //! round trip instead of one field at a time. Paths are JSON paths relative to the
 //! checked object (`front.tire.friction`, `speeds[3]`).
 
-use std::fmt;
-
 use super::grid::{Grid, StepRange};
 use super::schema::{Aero, Axle, Differential, Driveline, SetUp, Steering, TireParams};
-
-/// One violated rule: where, and what is wrong.
-#[derive(Clone, Debug, PartialEq, serde::Serialize, utoipa::ToSchema)]
-pub struct FieldError {
-    /// JSON path of the offending value, dot-separated with `[k]` for array elements
-    /// (`front.tire.friction`, `speeds[3]`); empty for the object itself.
-    pub path: String,
-    /// What the value must be, with the value received, e.g.
-    /// `must be between 50 and 5000 kg (got 20)`.
-    pub message: String,
-}
-
-impl FieldError {
-    /// A violation at `path` (see [`FieldError::path`]).
-    pub fn new(path: impl Into<String>, message: impl Into<String>) -> Self {
-        Self {
-            path: path.into(),
-            message: message.into(),
-        }
-    }
-}
-
-impl fmt::Display for FieldError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.path.is_empty() {
-            f.write_str(&self.message)
-        } else {
-            write!(f, "{}: {}", self.path, self.message)
-        }
-    }
-}
+use crate::request::rules::{Bound, FieldError, Range, num};
 
 /// Checks every rule of model.md section 2 (set-up) and section 4 (tyre) plus the
 /// physical-consistency rules, and returns all violations, in field order.
@@ -375,88 +343,6 @@ fn check_steer_range(report: &mut Report, range: &StepRange) {
 // ---------------------------------------------------------------------------------
 // Machinery: ranges and the error collector.
 
-/// One end of a [`Range`].
-#[derive(Clone, Copy, Debug)]
-enum Bound {
-    Unbounded,
-    Inclusive(f64),
-    Exclusive(f64),
-}
-
-/// The allowed values of one number, with its unit for messages ("" when
-/// dimensionless).
-#[derive(Clone, Copy, Debug)]
-struct Range {
-    lo: Bound,
-    hi: Bound,
-    unit: &'static str,
-}
-
-impl Range {
-    /// `lo ≤ x ≤ hi`.
-    const fn between(lo: f64, hi: f64, unit: &'static str) -> Self {
-        Self {
-            lo: Bound::Inclusive(lo),
-            hi: Bound::Inclusive(hi),
-            unit,
-        }
-    }
-
-    /// `x > lo`.
-    const fn above(lo: f64, unit: &'static str) -> Self {
-        Self {
-            lo: Bound::Exclusive(lo),
-            hi: Bound::Unbounded,
-            unit,
-        }
-    }
-
-    /// `x ≥ lo`.
-    const fn at_least(lo: f64, unit: &'static str) -> Self {
-        Self {
-            lo: Bound::Inclusive(lo),
-            hi: Bound::Unbounded,
-            unit,
-        }
-    }
-
-    /// Whether a finite `x` lies in the range.
-    fn contains(&self, x: f64) -> bool {
-        let lo_ok = match self.lo {
-            Bound::Unbounded => true,
-            Bound::Inclusive(lo) => x >= lo,
-            Bound::Exclusive(lo) => x > lo,
-        };
-        let hi_ok = match self.hi {
-            Bound::Unbounded => true,
-            Bound::Inclusive(hi) => x <= hi,
-            Bound::Exclusive(hi) => x < hi,
-        };
-        lo_ok && hi_ok
-    }
-
-    /// The range in words, e.g. "between 50 and 5000 kg", "greater than 0 N".
-    fn describe(&self) -> String {
-        use Bound::{Exclusive as Ex, Inclusive as In, Unbounded as Un};
-        let words = match (self.lo, self.hi) {
-            (In(lo), In(hi)) => format!("between {} and {}", num(lo), num(hi)),
-            (Ex(lo), In(hi)) => format!("greater than {} and at most {}", num(lo), num(hi)),
-            (In(lo), Ex(hi)) => format!("at least {} and less than {}", num(lo), num(hi)),
-            (Ex(lo), Ex(hi)) => format!("strictly between {} and {}", num(lo), num(hi)),
-            (In(lo), Un) => format!("at least {}", num(lo)),
-            (Ex(lo), Un) => format!("greater than {}", num(lo)),
-            (Un, In(hi)) => format!("at most {}", num(hi)),
-            (Un, Ex(hi)) => format!("less than {}", num(hi)),
-            (Un, Un) => "a number".to_owned(),
-        };
-        if self.unit.is_empty() {
-            words
-        } else {
-            format!("{words} {}", self.unit)
-        }
-    }
-}
-
 /// Collects violations; never stops at the first.
 #[derive(Default)]
 struct Report {
@@ -471,22 +357,12 @@ impl Report {
     /// Checks that `value` is finite and in `range`; returns whether it is, so that
     /// rules depending on this value can be skipped instead of piling up messages.
     fn number(&mut self, path: &str, value: f64, range: Range) -> bool {
-        if !value.is_finite() {
-            let message = format!(
-                "must be finite and {} (got {})",
-                range.describe(),
-                num(value)
-            );
-            self.push(path, message);
-            false
-        } else if !range.contains(value) {
-            self.push(
-                path,
-                format!("must be {} (got {})", range.describe(), num(value)),
-            );
-            false
-        } else {
-            true
+        match range.check(path, value) {
+            Ok(_) => true,
+            Err(error) => {
+                self.errors.push(error);
+                false
+            }
         }
     }
 
@@ -496,17 +372,6 @@ impl Report {
         } else {
             Err(self.errors)
         }
-    }
-}
-
-/// A number as a user would write it: `20`, `0.05`, and `1e300` rather than 301
-/// digits (f64's `Display` never uses an exponent).
-fn num(x: f64) -> String {
-    let magnitude = x.abs();
-    if !x.is_finite() || x == 0.0 || (1e-4..1e16).contains(&magnitude) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
     }
 }
 
@@ -634,12 +499,20 @@ mod tests {
     fn message_states_range_and_value() {
         let mut setup = base();
         setup.mass = 20.0;
+        let errors = errors_of(&setup);
+        assert_eq!(errors.len(), 1, "{errors:?}");
+        let e = &errors[0];
         assert_eq!(
-            errors_of(&setup),
-            [FieldError::new(
-                "mass",
-                "must be between 50 and 5000 kg (got 20)"
-            )]
+            (e.path.as_str(), e.message.as_str()),
+            ("mass", "must be between 50 and 5000 kg (got 20)")
+        );
+        assert_eq!(
+            (e.min, e.max, e.got, e.unit),
+            (Some(50.0), Some(5000.0), Some(20.0), Some("kg"))
+        );
+        assert_eq!(
+            (e.min_exclusive, e.max_exclusive),
+            (Some(false), Some(false))
         );
     }
 
@@ -647,21 +520,18 @@ mod tests {
     fn message_of_non_finite_value_says_finite() {
         let mut setup = base();
         setup.front.tire.slip_stiffness = f64::INFINITY;
+        let errors = errors_of(&setup);
+        let messages: Vec<(&str, &str)> = errors
+            .iter()
+            .map(|e| (e.path.as_str(), e.message.as_str()))
+            .collect();
         assert_eq!(
-            errors_of(&setup),
-            [FieldError::new(
+            messages,
+            [(
                 "front.tire.slip_stiffness",
                 "must be finite and greater than 0 N (got inf)"
             )]
         );
-    }
-
-    #[test]
-    fn huge_values_are_printed_with_an_exponent() {
-        assert_eq!(num(1e300), "1e300");
-        assert_eq!(num(0.05), "0.05");
-        assert_eq!(num(-3.5), "-3.5");
-        assert_eq!(num(f64::NAN), "NaN");
     }
 
     // ----- top level ---------------------------------------------------------------
