@@ -657,18 +657,26 @@ components:
           type: number
           format: double
           description: Air density ρ_a, kg/m³.
+          maximum: 1.5
+          minimum: 0.5
         drag_area:
           type: number
           format: double
           description: Drag area S_a C_x, m².
+          maximum: 10
+          minimum: 0
         front_downforce_area:
           type: number
           format: double
           description: Front downforce area S_a C_z1, m².
+          maximum: 10
+          minimum: 0
         rear_downforce_area:
           type: number
           format: double
           description: Rear downforce area S_a C_z2, m².
+          maximum: 10
+          minimum: 0
       additionalProperties: false
     AnalyzeBody:
       type: object
@@ -731,30 +739,42 @@ components:
           - 'null'
           format: double
           description: |-
-            Camber arm c_i of (7.15), m, positive inboard; `None` = infinite (wheel stays
-            parallel to the body).
+            Camber arm c_i of (7.15), m, positive inboard; not 0; `None` (null) = infinite
+            (wheel stays parallel to the body).
         roll_center_height:
           type: number
           format: double
-          description: Height q_i of the no-roll centre, m (at most the centre-of-mass height).
+          description: |-
+            Height q_i of the no-roll centre, m; at most this set-up's `cg_height` (a rule
+            the schema's maximum, the largest `cg_height`, cannot state).
+          maximum: 2
+          minimum: -0.3
         roll_steer:
           type: number
           format: double
           description: |-
             Roll steer of both wheels per radian of suspension roll φ_i^s, rad/rad
             (positive steers into the turn).
+          maximum: 1
+          minimum: -1
         roll_stiffness:
           type: number
           format: double
           description: Suspension roll stiffness k_φi^s (springs and bars), N m/rad.
+          maximum: 100000000
+          exclusiveMinimum: 0
         static_camber_deg:
           type: number
           format: double
           description: Static camber γ_i^0, deg, negative = top of wheel towards the centreline.
+          maximum: 10
+          minimum: -10
         static_toe_deg:
           type: number
           format: double
           description: Static toe δ_i^0, deg, positive = toe-in.
+          maximum: 5
+          minimum: -5
         tire:
           $ref: '#/components/schemas/TireParams'
           description: Tyre parameters (model.md section 4).
@@ -764,10 +784,14 @@ components:
           - 'null'
           format: double
           description: Radial stiffness p_i of one tyre, N/m; `None` means rigid tyres.
+          maximum: 1000000000
+          exclusiveMinimum: 0
         track:
           type: number
           format: double
           description: Track t_i, m.
+          maximum: 3
+          minimum: 0.5
       additionalProperties: false
     AxleLateralResponse:
       type: object
@@ -1271,10 +1295,16 @@ components:
             type: number
             format: double
             description: Internal efficiency η_h, 0 < η_h ≤ 1 (torque bias ratio 1/η_h), dimensionless.
+            maximum: 1
+            exclusiveMinimum: 0
           sharpness:
             type: number
             format: double
-            description: Sharpness χ of the lock transition, s.
+            description: |-
+              Sharpness χ of the lock transition, s (at most 1e6 s, a bound model.md does
+              not state: a thousand times the default).
+            maximum: 1000000
+            exclusiveMinimum: 0
           type:
             type: string
             enum:
@@ -1294,6 +1324,8 @@ components:
           type: number
           format: double
           description: Rolling radius r_2 of the driven wheels, m.
+          maximum: 1
+          minimum: 0.1
       additionalProperties: false
     EntryOut:
       type: object
@@ -2318,6 +2350,8 @@ components:
           type: number
           format: double
           description: Height h of the centre of mass G, m.
+          maximum: 2
+          minimum: 0.05
         driveline:
           $ref: '#/components/schemas/Driveline'
           description: Driven rear axle and differential.
@@ -2328,13 +2362,19 @@ components:
           type: number
           format: double
           description: Static front axle share of the weight, a2/l (dimensionless).
+          maximum: 0.8
+          minimum: 0.2
         mass:
           type: number
           format: double
           description: Total mass m with driver, kg.
+          maximum: 5000
+          minimum: 50
         name:
           type: string
           description: Label, 1–200 characters.
+          maxLength: 200
+          minLength: 1
         rear:
           $ref: '#/components/schemas/Axle'
           description: Rear axle (axle 2), the driven one.
@@ -2345,10 +2385,14 @@ components:
           type: number
           format: double
           description: Wheelbase l = a1 + a2, m.
+          maximum: 6
+          minimum: 0.5
         yaw_inertia:
           type: number
           format: double
           description: Yaw moment of inertia J_z, kg m².
+          maximum: 100000
+          exclusiveMinimum: 0
       additionalProperties: false
     SetUpAnalysis:
       type: object
@@ -2523,10 +2567,14 @@ components:
           type: number
           format: double
           description: Ackermann coefficient ε1 of (7.16); 0 = parallel steer (dimensionless).
+          maximum: 2
+          minimum: -2
         ratio:
           type: number
           format: double
           description: 'τ1: road-wheel angle per steering-wheel angle (a 12:1 rack is 0.0833), dimensionless.'
+          maximum: 1
+          minimum: 0.02
       additionalProperties: false
     StepRange:
       type: object
@@ -2577,38 +2625,56 @@ components:
           type: number
           format: double
           description: Loss of peak force per rad² of camber, μ_γ (1/rad²).
+          maximum: 30
+          minimum: 0
         camber_slip_ratio:
           type: number
           format: double
           description: Equivalent lateral slip per radian of camber, s_γ (1/rad).
+          maximum: 1
+          minimum: 0
         curvature_factor:
           type: number
           format: double
           description: Magic Formula curvature factor E (dimensionless, < 1).
+          minimum: -10
+          exclusiveMaximum: 1
         friction:
           type: number
           format: double
           description: Peak friction coefficient μ_0 at Z_0 (dimensionless).
+          maximum: 3
+          minimum: 0.1
         friction_load_exponent:
           type: number
           format: double
           description: Load exponent p_μ of the friction, μ ∝ (Z/Z_0)^p_μ (dimensionless).
+          maximum: 0.5
+          minimum: -1
         nominal_load:
           type: number
           format: double
           description: Reference load Z_0, N.
+          maximum: 100000
+          exclusiveMinimum: 0
         shape_factor:
           type: number
           format: double
           description: Magic Formula shape factor C (dimensionless).
+          maximum: 2
+          minimum: 1
         slip_stiffness:
           type: number
           format: double
           description: Slip stiffness K_0 = dF/dσ at σ = 0 and Z = Z_0, N (per unit slip).
+          maximum: 10000000
+          exclusiveMinimum: 0
         stiffness_peak_load_ratio:
           type: number
           format: double
           description: Load of peak slip stiffness divided by Z_0, q_K (dimensionless).
+          maximum: 20
+          minimum: 0.5
       additionalProperties: false
     Wheel:
       type: object

@@ -4,7 +4,8 @@
 mod common;
 
 use common::{all_points, map, reevaluate, setup};
-use gripmap::setup::{Differential, Grid, SetUp, StepRange, validate};
+use gripmap::request::validate;
+use gripmap::setup::{Differential, Grid, SetUp, StepRange};
 use proptest::prelude::*;
 
 fn differential() -> impl Strategy<Value = Differential> {

@@ -12,7 +12,8 @@ use serde_json::{Map, Value};
 use super::AppState;
 use super::error::{AppError, ErrorCode};
 use crate::request::{FieldError, Range};
-use crate::setup::{Grid, SetUp, SetUpError, StepRange, from_value, preset};
+use crate::request::{SetUpError, from_value};
+use crate::setup::{Grid, SetUp, StepRange, preset};
 
 /// A request body parsed as JSON. Rejections are [`AppError`]s: 413 `body_too_large`
 /// over [`super::Config::max_body_bytes`], 400 `malformed_json` with line and column.
@@ -389,7 +390,7 @@ impl<T: DeserializeOwned, S: Send + Sync> FromRequestParts<S> for Query<T> {
             .map(Query)
             .map_err(|err| {
                 let message = err.inner().to_string();
-                let path = crate::setup::parse::field_path(&err.path().to_string(), &message);
+                let path = crate::request::parse::field_path(&err.path().to_string(), &message);
                 AppError::invalid_input(vec![FieldError::new(path, message)])
             })
     }

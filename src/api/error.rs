@@ -12,7 +12,7 @@ use serde::Serialize;
 use utoipa::openapi::schema::{ObjectBuilder, Schema, Type};
 use utoipa::openapi::{RefOr, ResponseBuilder};
 
-use crate::setup::FieldError;
+use crate::request::FieldError;
 
 /// Most field errors one answer lists; the number left out is `more_fields`.
 pub const MAX_FIELD_ERRORS: usize = 20;

@@ -12,7 +12,8 @@ use super::openapi::{MapBody, StreamLine};
 use super::{AppState, compute, stream};
 use crate::map::{self, Map, MapRequest, Point, PointColumns};
 use crate::request::Range;
-use crate::setup::{Grid, SetUp, StepRange, validate_grid};
+use crate::request::validate_grid;
+use crate::setup::{Grid, SetUp, StepRange};
 
 /// Members a map request may have.
 pub(crate) const MEMBERS: &[&str] = &[

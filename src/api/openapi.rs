@@ -34,8 +34,11 @@ pub struct ApiDoc;
 
 /// The document, built once.
 pub fn document() -> &'static utoipa::openapi::OpenApi {
-    static DOCUMENT: LazyLock<utoipa::openapi::OpenApi> =
-        LazyLock::new(|| super::routes().split_for_parts().1);
+    static DOCUMENT: LazyLock<utoipa::openapi::OpenApi> = LazyLock::new(|| {
+        let mut doc = super::routes().split_for_parts().1;
+        crate::request::setup_rules::apply_bounds(&mut doc);
+        doc
+    });
     &DOCUMENT
 }
 

@@ -7,8 +7,8 @@
 use std::sync::LazyLock;
 
 use super::grid::{Grid, StepRange};
-use super::parse::parse_setup;
 use super::schema::SetUp;
+use crate::request::parse_setup;
 
 /// A built-in car.
 #[derive(Clone, Debug, PartialEq)]
@@ -141,7 +141,7 @@ fn grid(speeds: StepRange, steer_deg: StepRange, ay_levels: StepRange) -> Grid {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::setup::validate::{validate, validate_grid};
+    use crate::request::{validate, validate_grid};
 
     fn ids() -> Vec<&'static str> {
         presets().iter().map(|p| p.id).collect()

@@ -1,7 +1,8 @@
 //! The set-up a user posts (model.md section 2): types, serde defaults, units.
 //!
 //! Field names are the JSON names. Angles whose name ends in `_deg` are in degrees;
-//! everything else is SI. Ranges are checked by [`mod@super::validate`], not here.
+//! everything else is SI. Ranges are checked by [`crate::request::validate()`], whose
+//! tables ([`crate::request::setup_rules`]) also put them in the OpenAPI schema.
 
 use serde::{Deserialize, Serialize};
 
@@ -10,6 +11,7 @@ use serde::{Deserialize, Serialize};
 #[serde(deny_unknown_fields)]
 pub struct SetUp {
     /// Label, 1–200 characters.
+    #[schema(min_length = 1, max_length = 200)]
     pub name: String,
     /// Total mass m with driver, kg.
     pub mass: f64,
@@ -41,15 +43,16 @@ pub struct SetUp {
 pub struct Axle {
     /// Track t_i, m.
     pub track: f64,
-    /// Height q_i of the no-roll centre, m (at most the centre-of-mass height).
+    /// Height q_i of the no-roll centre, m; at most this set-up's `cg_height` (a rule
+    /// the schema's maximum, the largest `cg_height`, cannot state).
     pub roll_center_height: f64,
     /// Suspension roll stiffness k_φi^s (springs and bars), N m/rad.
     pub roll_stiffness: f64,
     /// Radial stiffness p_i of one tyre, N/m; `None` means rigid tyres.
     #[serde(default)]
     pub tire_radial_stiffness: Option<f64>,
-    /// Camber arm c_i of (7.15), m, positive inboard; `None` = infinite (wheel stays
-    /// parallel to the body).
+    /// Camber arm c_i of (7.15), m, positive inboard; not 0; `None` (null) = infinite
+    /// (wheel stays parallel to the body).
     #[serde(default)]
     pub camber_arm: Option<f64>,
     /// Static camber γ_i^0, deg, negative = top of wheel towards the centreline.
@@ -184,7 +187,8 @@ pub enum Differential {
     LimitedSlip {
         /// Internal efficiency η_h, 0 < η_h ≤ 1 (torque bias ratio 1/η_h), dimensionless.
         efficiency: f64,
-        /// Sharpness χ of the lock transition, s.
+        /// Sharpness χ of the lock transition, s (at most 1e6 s, a bound model.md does
+        /// not state: a thousand times the default).
         #[serde(default = "default_sharpness")]
         sharpness: f64,
     },

@@ -5,9 +5,9 @@
 //! round trip instead of one field at a time. Paths are JSON paths relative to the
 //! checked object (`front.tire.friction`, `speeds[3]`).
 
-use super::grid::{Grid, StepRange};
-use super::schema::{Aero, Axle, Differential, Driveline, SetUp, Steering, TireParams};
-use crate::request::rules::{Bound, FieldError, Range, num};
+use super::rules::{Bound, FieldError, Range, join, num};
+use super::setup_rules::{FieldRule, ROLL_CENTER_HEIGHT, Ruled};
+use crate::setup::{Axle, Grid, SetUp, StepRange, TireParams};
 
 /// Checks every rule of model.md section 2 (set-up) and section 4 (tyre) plus the
 /// physical-consistency rules, and returns all violations, in field order.
@@ -18,20 +18,13 @@ use crate::request::rules::{Bound, FieldError, Range, num};
 pub fn validate(setup: &SetUp) -> Result<(), Vec<FieldError>> {
     let mut report = Report::default();
     check_name(&mut report, &setup.name);
-    report.number("mass", setup.mass, MASS);
-    report.number("yaw_inertia", setup.yaw_inertia, YAW_INERTIA);
-    report.number("cg_height", setup.cg_height, CG_HEIGHT);
-    report.number("wheelbase", setup.wheelbase, WHEELBASE);
-    report.number(
-        "front_weight_fraction",
-        setup.front_weight_fraction,
-        FRONT_WEIGHT_FRACTION,
-    );
+    report.rules("", setup);
     check_axle(&mut report, "front", &setup.front, setup.cg_height);
     check_axle(&mut report, "rear", &setup.rear, setup.cg_height);
-    check_steering(&mut report, &setup.steering);
-    check_aero(&mut report, &setup.aero);
-    check_driveline(&mut report, &setup.driveline);
+    report.rules("steering", &setup.steering);
+    report.rules("aero", &setup.aero);
+    report.rules("driveline", &setup.driveline);
+    report.rules("driveline.differential", &setup.driveline.differential);
     report.finish()
 }
 
@@ -54,53 +47,7 @@ pub fn validate_grid(grid: &Grid) -> Result<(), Vec<FieldError>> {
 }
 
 // ---------------------------------------------------------------------------------
-// Ranges (model.md section 2 and the tyre table of section 4).
-
-const MASS: Range = Range::between(50.0, 5000.0, "kg");
-const YAW_INERTIA: Range = Range::above(0.0, "kg m²");
-const CG_HEIGHT: Range = Range::between(0.05, 2.0, "m");
-const WHEELBASE: Range = Range::between(0.5, 6.0, "m");
-const FRONT_WEIGHT_FRACTION: Range = Range::between(0.2, 0.8, "");
-
-const TRACK: Range = Range::between(0.5, 3.0, "m");
-/// The upper bound, the centre-of-mass height, is the consistency rule
-/// [`check_roll_center_below_cg`].
-const ROLL_CENTER_HEIGHT: Range = Range::at_least(-0.3, "m");
-const ROLL_STIFFNESS: Range = Range::above(0.0, "N m/rad");
-const TIRE_RADIAL_STIFFNESS: Range = Range::above(0.0, "N/m");
-const STATIC_CAMBER: Range = Range::between(-10.0, 10.0, "deg");
-const STATIC_TOE: Range = Range::between(-5.0, 5.0, "deg");
-const ROLL_STEER: Range = Range::between(-1.0, 1.0, "rad/rad");
-
-const NOMINAL_LOAD: Range = Range::above(0.0, "N");
-const FRICTION: Range = Range::between(0.1, 3.0, "");
-const FRICTION_LOAD_EXPONENT: Range = Range::between(-1.0, 0.5, "");
-const SLIP_STIFFNESS: Range = Range::above(0.0, "N");
-const STIFFNESS_PEAK_LOAD_RATIO: Range = Range::between(0.5, 20.0, "");
-const SHAPE_FACTOR: Range = Range::between(1.0, 2.0, "");
-/// E < 1 keeps the Magic Formula's argument increasing in the slip.
-const CURVATURE_FACTOR: Range = Range {
-    lo: Bound::Inclusive(-10.0),
-    hi: Bound::Exclusive(1.0),
-    unit: "",
-};
-const CAMBER_SLIP_RATIO: Range = Range::between(0.0, 1.0, "1/rad");
-const CAMBER_GRIP_LOSS: Range = Range::between(0.0, 30.0, "1/rad²");
-
-const STEERING_RATIO: Range = Range::between(0.02, 1.0, "");
-const ACKERMANN: Range = Range::between(-2.0, 2.0, "");
-
-const AIR_DENSITY: Range = Range::between(0.5, 1.5, "kg/m³");
-const AREA: Range = Range::at_least(0.0, "m²");
-
-const ROLLING_RADIUS: Range = Range::between(0.1, 1.0, "m");
-/// η_h = 0 would make the torque bias ratio 1/η_h infinite.
-const EFFICIENCY: Range = Range {
-    lo: Bound::Exclusive(0.0),
-    hi: Bound::Inclusive(1.0),
-    unit: "",
-};
-const SHARPNESS: Range = Range::above(0.0, "s");
+// Grid ranges, and the set-up rules a range table cannot state.
 
 const NAME_CHARS: std::ops::RangeInclusive<usize> = 1..=200;
 
@@ -147,26 +94,19 @@ fn check_name(report: &mut Report, name: &str) {
 }
 
 fn check_axle(report: &mut Report, axle_path: &str, axle: &Axle, cg_height: f64) {
+    report.rules(axle_path, axle);
     let path = |field: &str| format!("{axle_path}.{field}");
-    report.number(&path("track"), axle.track, TRACK);
-    let rc_path = path("roll_center_height");
-    if report.number(&rc_path, axle.roll_center_height, ROLL_CENTER_HEIGHT) {
-        check_roll_center_below_cg(report, &rc_path, axle.roll_center_height, cg_height);
-    }
-    report.number(&path("roll_stiffness"), axle.roll_stiffness, ROLL_STIFFNESS);
-    if let Some(p) = axle.tire_radial_stiffness {
-        report.number(&path("tire_radial_stiffness"), p, TIRE_RADIAL_STIFFNESS);
+    if ROLL_CENTER_HEIGHT.contains(axle.roll_center_height) {
+        check_roll_center_below_cg(
+            report,
+            &path("roll_center_height"),
+            axle.roll_center_height,
+            cg_height,
+        );
     }
     if let Some(c) = axle.camber_arm {
         check_camber_arm(report, &path("camber_arm"), c);
     }
-    report.number(
-        &path("static_camber_deg"),
-        axle.static_camber_deg,
-        STATIC_CAMBER,
-    );
-    report.number(&path("static_toe_deg"), axle.static_toe_deg, STATIC_TOE);
-    report.number(&path("roll_steer"), axle.roll_steer, ROLL_STEER);
     check_tire(report, &path("tire"), &axle.tire);
 }
 
@@ -201,34 +141,12 @@ fn check_camber_arm(report: &mut Report, path: &str, c: f64) {
 }
 
 fn check_tire(report: &mut Report, tire_path: &str, tire: &TireParams) {
-    let path = |field: &str| format!("{tire_path}.{field}");
-    report.number(&path("nominal_load"), tire.nominal_load, NOMINAL_LOAD);
-    report.number(&path("friction"), tire.friction, FRICTION);
-    report.number(
-        &path("friction_load_exponent"),
-        tire.friction_load_exponent,
-        FRICTION_LOAD_EXPONENT,
+    report.rules(tire_path, tire);
+    check_camber_grip_keeps_force(
+        report,
+        &format!("{tire_path}.camber_grip_loss"),
+        tire.camber_grip_loss,
     );
-    report.number(&path("slip_stiffness"), tire.slip_stiffness, SLIP_STIFFNESS);
-    report.number(
-        &path("stiffness_peak_load_ratio"),
-        tire.stiffness_peak_load_ratio,
-        STIFFNESS_PEAK_LOAD_RATIO,
-    );
-    report.number(&path("shape_factor"), tire.shape_factor, SHAPE_FACTOR);
-    report.number(
-        &path("curvature_factor"),
-        tire.curvature_factor,
-        CURVATURE_FACTOR,
-    );
-    report.number(
-        &path("camber_slip_ratio"),
-        tire.camber_slip_ratio,
-        CAMBER_SLIP_RATIO,
-    );
-    let grip_path = path("camber_grip_loss");
-    report.number(&grip_path, tire.camber_grip_loss, CAMBER_GRIP_LOSS);
-    check_camber_grip_keeps_force(report, &grip_path, tire.camber_grip_loss);
 }
 
 /// Consistency: the peak force factor `1 − μ_γ γ²` of section 4 must stay above zero
@@ -250,34 +168,6 @@ fn check_camber_grip_keeps_force(report: &mut Report, path: &str, mu_gamma: f64)
                 num(mu_gamma)
             ),
         );
-    }
-}
-
-fn check_steering(report: &mut Report, steering: &Steering) {
-    report.number("steering.ratio", steering.ratio, STEERING_RATIO);
-    report.number("steering.ackermann", steering.ackermann, ACKERMANN);
-}
-
-fn check_aero(report: &mut Report, aero: &Aero) {
-    report.number("aero.air_density", aero.air_density, AIR_DENSITY);
-    report.number("aero.front_downforce_area", aero.front_downforce_area, AREA);
-    report.number("aero.rear_downforce_area", aero.rear_downforce_area, AREA);
-    report.number("aero.drag_area", aero.drag_area, AREA);
-}
-
-fn check_driveline(report: &mut Report, driveline: &Driveline) {
-    report.number(
-        "driveline.rolling_radius",
-        driveline.rolling_radius,
-        ROLLING_RADIUS,
-    );
-    if let Differential::LimitedSlip {
-        efficiency,
-        sharpness,
-    } = driveline.differential
-    {
-        report.number("driveline.differential.efficiency", efficiency, EFFICIENCY);
-        report.number("driveline.differential.sharpness", sharpness, SHARPNESS);
     }
 }
 
@@ -366,6 +256,15 @@ impl Report {
         }
     }
 
+    /// Checks every rule of `T`'s table on `value`, paths under `prefix`.
+    fn rules<T: Ruled>(&mut self, prefix: &str, value: &T) {
+        for FieldRule { name, range, get } in T::RULES {
+            if let Some(x) = get(value) {
+                self.number(&join(prefix, name), x, *range);
+            }
+        }
+    }
+
     fn finish(self) -> Result<(), Vec<FieldError>> {
         if self.errors.is_empty() {
             Ok(())
@@ -378,6 +277,7 @@ impl Report {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::setup::{Aero, Differential, Driveline, Steering};
 
     // ----- helpers ---------------------------------------------------------------
 
@@ -529,7 +429,7 @@ mod tests {
             messages,
             [(
                 "front.tire.slip_stiffness",
-                "must be finite and greater than 0 N (got inf)"
+                "must be finite and greater than 0 and at most 10000000 N (got inf)"
             )]
         );
     }
@@ -563,12 +463,12 @@ mod tests {
     }
 
     #[test]
-    fn yaw_inertia_positive() {
+    fn yaw_inertia_positive_up_to_1e5() {
         check(
             "yaw_inertia",
             |s, v| s.yaw_inertia = v,
-            &[up(0.0)],
-            &[0.0, -1.0],
+            &[up(0.0), 1e5],
+            &[0.0, -1.0, up(1e5)],
         );
     }
 
@@ -679,8 +579,8 @@ mod tests {
         check(
             "front.roll_stiffness",
             |s, v| s.front.roll_stiffness = v,
-            &[up(0.0)],
-            &[0.0],
+            &[up(0.0), 1e8],
+            &[0.0, up(1e8)],
         );
         check(
             "rear.roll_stiffness",
@@ -695,8 +595,8 @@ mod tests {
         check(
             "front.tire_radial_stiffness",
             |s, v| s.front.tire_radial_stiffness = Some(v),
-            &[up(0.0)],
-            &[0.0, -1.0],
+            &[up(0.0), 1e9],
+            &[0.0, -1.0, up(1e9)],
         );
         check(
             "rear.tire_radial_stiffness",
@@ -784,8 +684,8 @@ mod tests {
         check(
             "front.tire.nominal_load",
             |s, v| s.front.tire.nominal_load = v,
-            &[up(0.0)],
-            &[0.0],
+            &[up(0.0), 1e5],
+            &[0.0, up(1e5)],
         );
         check(
             "rear.tire.nominal_load",
@@ -832,8 +732,8 @@ mod tests {
         check(
             "front.tire.slip_stiffness",
             |s, v| s.front.tire.slip_stiffness = v,
-            &[up(0.0)],
-            &[0.0],
+            &[up(0.0), 1e7],
+            &[0.0, up(1e7)],
         );
         check(
             "rear.tire.slip_stiffness",
@@ -1002,24 +902,24 @@ mod tests {
     }
 
     #[test]
-    fn aero_areas_non_negative() {
+    fn aero_areas_0_to_10() {
         check(
             "aero.front_downforce_area",
             |s, v| s.aero.front_downforce_area = v,
-            &[0.0],
-            &[down(0.0)],
+            &[0.0, 1e1],
+            &[down(0.0), up(1e1)],
         );
         check(
             "aero.rear_downforce_area",
             |s, v| s.aero.rear_downforce_area = v,
-            &[0.0],
-            &[down(0.0)],
+            &[0.0, 10.0],
+            &[down(0.0), up(10.0)],
         );
         check(
             "aero.drag_area",
             |s, v| s.aero.drag_area = v,
-            &[0.0],
-            &[down(0.0)],
+            &[0.0, 10.0],
+            &[down(0.0), up(10.0)],
         );
     }
 
@@ -1048,8 +948,8 @@ mod tests {
         check(
             "driveline.differential.sharpness",
             |s, v| set_diff(s, None, Some(v)),
-            &[up(0.0)],
-            &[0.0],
+            &[up(0.0), 1e6],
+            &[0.0, up(1e6)],
         );
     }
 

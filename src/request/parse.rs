@@ -7,9 +7,9 @@
 
 use serde::Deserialize as _;
 
-use super::schema::{Differential, SetUp};
+use super::rules::FieldError;
 use super::validate::validate;
-use crate::request::FieldError;
+use crate::setup::{Differential, SetUp};
 
 /// Why a set-up was rejected.
 #[derive(Debug, thiserror::Error)]

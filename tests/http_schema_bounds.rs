@@ -1,0 +1,253 @@
+//! The set-up rules in the contract, tested by behaviour (issue 8 A): for every
+//! numeric set-up field, its bounds are read from the served `/openapi.json`; the
+//! bound is accepted and the closest number outside it is a 422 naming the field with
+//! the same `min`/`max`/`got`/`unit`. The rules a min/max cannot state are listed in
+//! [`rules_no_range_can_state`] and tested one by one.
+
+use gripmap::api::{Config, app};
+use serde_json::{Value, json};
+
+async fn start() -> String {
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
+        .await
+        .expect("bind");
+    let addr = listener.local_addr().expect("address");
+    let router = app(Config::default()).expect("compute pool starts");
+    tokio::spawn(async move { axum::serve(listener, router).await.expect("serves") });
+    format!("http://{addr}")
+}
+
+async fn get(base: &str, path: &str) -> Value {
+    reqwest::get(format!("{base}{path}"))
+        .await
+        .expect("request")
+        .json()
+        .await
+        .expect("JSON")
+}
+
+/// `/v1/setup/analyze` (no solve, the same set-up validation) on `setup`.
+async fn analyze(base: &str, setup: &Value) -> (u16, Value) {
+    let response = reqwest::Client::new()
+        .post(format!("{base}/v1/setup/analyze"))
+        .json(&json!({ "setup": setup }))
+        .send()
+        .await
+        .expect("request");
+    let status = response.status().as_u16();
+    (status, response.json().await.expect("JSON"))
+}
+
+/// The component schemas of a set-up and where each sits in one (JSON pointer).
+const PLACES: &[(&str, &[&str])] = &[
+    ("SetUp", &[""]),
+    ("Axle", &["/front", "/rear"]),
+    ("TireParams", &["/front/tire", "/rear/tire"]),
+    ("Steering", &["/steering"]),
+    ("Aero", &["/aero"]),
+    ("Driveline", &["/driveline"]),
+    ("Differential", &["/driveline/differential"]),
+];
+
+/// Numeric members that have no range because their rule is not one.
+const WITHOUT_RANGE: &[&str] = &["camber_arm"];
+
+/// A bound to probe: the member's pointer, the value, whether it must be accepted.
+struct Probe {
+    pointer: String,
+    value: f64,
+    accepted: bool,
+    bounds: (Option<f64>, Option<f64>, bool, bool),
+}
+
+/// The bounds of one property schema: (min, max, min exclusive, max exclusive).
+fn bounds(property: &Value) -> (Option<f64>, Option<f64>, bool, bool) {
+    let (min, min_exclusive) = match property["exclusiveMinimum"].as_f64() {
+        Some(x) => (Some(x), true),
+        None => (property["minimum"].as_f64(), false),
+    };
+    let (max, max_exclusive) = match property["exclusiveMaximum"].as_f64() {
+        Some(x) => (Some(x), true),
+        None => (property["maximum"].as_f64(), false),
+    };
+    (min, max, min_exclusive, max_exclusive)
+}
+
+fn is_number(property: &Value) -> bool {
+    property["type"] == "number"
+        || property["type"]
+            .as_array()
+            .is_some_and(|t| t.contains(&json!("number")))
+}
+
+fn probes(doc: &Value) -> Vec<Probe> {
+    let mut out = Vec::new();
+    for (component, places) in PLACES {
+        let schema = &doc["components"]["schemas"][component];
+        let objects: Vec<&Value> = match schema["oneOf"].as_array() {
+            Some(variants) => variants.iter().collect(),
+            None => vec![schema],
+        };
+        for object in objects {
+            let Some(properties) = object["properties"].as_object() else {
+                continue;
+            };
+            for (name, property) in properties.iter().filter(|(_, p)| is_number(p)) {
+                let b @ (min, max, min_exclusive, max_exclusive) = bounds(property);
+                if WITHOUT_RANGE.contains(&name.as_str()) {
+                    assert_eq!((min, max), (None, None), "{component}.{name}");
+                    continue;
+                }
+                // model.md section 2: every numeric field has a finite range.
+                let (Some(min), Some(max)) = (min, max) else {
+                    panic!("{component}.{name} has no finite range in the schema: {property}");
+                };
+                for place in *places {
+                    let pointer = format!("{place}/{name}");
+                    let at = |value, accepted| Probe {
+                        pointer: pointer.clone(),
+                        value,
+                        accepted,
+                        bounds: b,
+                    };
+                    if min_exclusive {
+                        out.push(at(min, false));
+                        out.push(at(min.next_up(), true));
+                    } else {
+                        out.push(at(min, true));
+                        out.push(at(min.next_down(), false));
+                    }
+                    if max_exclusive {
+                        out.push(at(max, false));
+                        out.push(at(max.next_down(), true));
+                    } else {
+                        out.push(at(max, true));
+                        out.push(at(max.next_up(), false));
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
+/// The gp2 set-up (limited slip, so the differential's members apply).
+async fn base_setup(base: &str) -> Value {
+    get(base, "/v1/presets/gp2").await["setup"].clone()
+}
+
+#[tokio::test]
+async fn every_numeric_set_up_bound_is_the_servers() {
+    let base = start().await;
+    let doc = get(&base, "/openapi.json").await;
+    let gp2 = base_setup(&base).await;
+    assert_eq!(gp2["driveline"]["differential"]["type"], "limited_slip");
+    let probes = probes(&doc);
+    assert!(probes.len() > 100, "{} probes", probes.len());
+    for probe in probes {
+        let mut setup = gp2.clone();
+        *setup.pointer_mut(&probe.pointer).expect("member exists") = json!(probe.value);
+        // The listed rule roll_center_height ≤ cg_height: probe the top with a cg
+        // there, and the bottom of cg_height with roll centres at the ground.
+        if probe.pointer.ends_with("/roll_center_height") && probe.value > 1.0 {
+            setup["cg_height"] = json!(2.0);
+        }
+        if probe.pointer == "/cg_height" {
+            setup["front"]["roll_center_height"] = json!(0.0);
+            setup["rear"]["roll_center_height"] = json!(0.0);
+        }
+        let (status, body) = analyze(&base, &setup).await;
+        let path = format!("setup{}", probe.pointer.replace('/', "."));
+        if probe.accepted {
+            assert_eq!(
+                status, 200,
+                "{path} = {} must be accepted: {body}",
+                probe.value
+            );
+            continue;
+        }
+        assert_eq!(status, 422, "{path} = {} must be refused", probe.value);
+        let fields = body["error"]["fields"].as_array().expect("fields");
+        assert_eq!(fields.len(), 1, "{path}: {body}");
+        let e = &fields[0];
+        assert_eq!(e["path"], path.as_str());
+        let (min, max, min_exclusive, max_exclusive) = probe.bounds;
+        assert_eq!(e["min"].as_f64(), min, "{path}");
+        assert_eq!(e["max"].as_f64(), max, "{path}");
+        assert_eq!(e["min_exclusive"], min_exclusive, "{path}");
+        assert_eq!(e["max_exclusive"], max_exclusive, "{path}");
+        assert_eq!(e["got"].as_f64(), Some(probe.value), "{path}");
+        assert!(e["unit"].is_string(), "{path}: {e}");
+    }
+}
+
+/// The rules no min/max can state, each written in its field's description.
+#[tokio::test]
+async fn rules_no_range_can_state() {
+    let base = start().await;
+    let doc = get(&base, "/openapi.json").await;
+    let axle = &doc["components"]["schemas"]["Axle"]["properties"];
+    assert!(
+        axle["roll_center_height"]["description"]
+            .as_str()
+            .expect("described")
+            .contains("cg_height")
+    );
+    assert!(
+        axle["camber_arm"]["description"]
+            .as_str()
+            .expect("described")
+            .contains("not 0")
+    );
+    let gp2 = base_setup(&base).await;
+
+    // roll_center_height ≤ cg_height.
+    let mut setup = gp2.clone();
+    setup["cg_height"] = json!(0.3);
+    setup["rear"]["roll_center_height"] = json!(0.3);
+    assert_eq!(analyze(&base, &setup).await.0, 200);
+    setup["rear"]["roll_center_height"] = json!(0.31);
+    let (status, body) = analyze(&base, &setup).await;
+    assert_eq!(status, 422);
+    assert_eq!(
+        body["error"]["fields"][0]["path"],
+        "setup.rear.roll_center_height"
+    );
+
+    // camber_arm ≠ 0 (null is an infinite arm).
+    for (arm, accepted) in [
+        (json!(0.5), true),
+        (json!(-0.5), true),
+        (Value::Null, true),
+        (json!(0), false),
+    ] {
+        let mut setup = gp2.clone();
+        setup["front"]["camber_arm"] = arm.clone();
+        let (status, body) = analyze(&base, &setup).await;
+        assert_eq!(status == 200, accepted, "camber_arm {arm}: {body}");
+        if !accepted {
+            assert_eq!(body["error"]["fields"][0]["path"], "setup.front.camber_arm");
+        }
+    }
+
+    // name: 1 to 200 characters (minLength/maxLength).
+    let name = &doc["components"]["schemas"]["SetUp"]["properties"]["name"];
+    assert_eq!(
+        (&name["minLength"], &name["maxLength"]),
+        (&json!(1), &json!(200))
+    );
+    for (name, accepted) in [
+        ("é".repeat(200), true),
+        ("é".repeat(201), false),
+        (String::new(), false),
+    ] {
+        let mut setup = gp2.clone();
+        setup["name"] = json!(name);
+        assert_eq!(
+            analyze(&base, &setup).await.0 == 200,
+            accepted,
+            "{} chars",
+            name.chars().count()
+        );
+    }
+}
