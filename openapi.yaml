@@ -190,8 +190,14 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: Neither JSON nor CSV (`unsupported_media_type`)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '422':
-          description: Bad samples, naming the column and row (`invalid_input`)
+          description: Bad samples, naming the column and row (`invalid_input`), or an answer of more values than allowed (`output_too_large`)
           content:
             application/json:
               schema:

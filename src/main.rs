@@ -4,7 +4,8 @@ use std::net::SocketAddr;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use gripmap::api::{Config, PoolConfig, app};
+use gripmap::api::server::{ServerConfig, serve as serve_on};
+use gripmap::api::{Config, PoolConfig, app, default_allowed_hosts};
 use std::time::Duration;
 
 /// Maps of Achievable Performance of race cars.
@@ -32,8 +33,8 @@ struct Cli {
     #[arg(long, env = "GRIPMAP_MAX_UPLOAD_BYTES", default_value_t = Config::default().max_upload_bytes, global = true)]
     max_upload_bytes: usize,
     /// Compute threads (and jobs running at once); default: one per core.
-    #[arg(long, env = "GRIPMAP_THREADS", global = true)]
-    threads: Option<usize>,
+    #[arg(long, env = "GRIPMAP_THREADS", global = true, value_parser = clap::value_parser!(u16).range(1..))]
+    threads: Option<u16>,
     /// Jobs that may wait for a compute slot before requests get 503.
     #[arg(long, env = "GRIPMAP_QUEUE", default_value_t = PoolConfig::default().queue, global = true)]
     queue: usize,
@@ -42,10 +43,13 @@ struct Cli {
         long,
         env = "GRIPMAP_DEADLINE_MS",
         default_value_t = 30_000,
-        global = true
+        global = true,
+        value_parser = clap::value_parser!(u64).range(1..)
     )]
     deadline_ms: u64,
-    /// An origin allowed by CORS (repeat for several); none by default.
+    /// An origin allowed by CORS and to POST from its pages (repeat for several), like
+    /// `https://pit.example`; `*` allows any origin (without credentials). None by
+    /// default.
     #[arg(
         long = "cors-origin",
         env = "GRIPMAP_CORS_ORIGINS",
@@ -53,6 +57,74 @@ struct Cli {
         global = true
     )]
     cors_origins: Vec<String>,
+    #[command(flatten)]
+    service: ServiceArgs,
+}
+
+/// Limits and timeouts of the service (`serve` only).
+#[derive(Debug, clap::Args)]
+struct ServiceArgs {
+    /// Largest number of values (rows × channels) one `/v1/kinematics` answer may have.
+    #[arg(long, env = "GRIPMAP_MAX_OUTPUT_VALUES", default_value_t = Config::default().max_output_values, global = true)]
+    max_output_values: u64,
+    /// Streams open at once (`/v1/map/stream`, `/v1/compare/stream`); more get 503.
+    #[arg(long, env = "GRIPMAP_MAX_STREAMS", default_value_t = 32, global = true,
+          value_parser = clap::value_parser!(u32).range(1..))]
+    max_streams: u32,
+    /// A `Host` accepted (`name` for any port, or `name:port`; repeat for several).
+    /// Default: on a loopback address `localhost`, `127.0.0.1` and `[::1]` with the
+    /// bound port; on any other address every host.
+    #[arg(
+        long = "allowed-host",
+        env = "GRIPMAP_ALLOWED_HOSTS",
+        value_delimiter = ',',
+        global = true
+    )]
+    allowed_hosts: Vec<String>,
+    /// Time a client has to finish a request head once it started it, ms.
+    #[arg(long, env = "GRIPMAP_HEADER_TIMEOUT_MS", default_value_t = 10_000, global = true,
+          value_parser = clap::value_parser!(u64).range(1..))]
+    header_timeout_ms: u64,
+    /// Time a connection may wait for its next request sending nothing, ms.
+    #[arg(long, env = "GRIPMAP_IDLE_TIMEOUT_MS", default_value_t = 60_000, global = true,
+          value_parser = clap::value_parser!(u64).range(1..))]
+    idle_timeout_ms: u64,
+    /// Time a write may make no progress (the client stopped reading), ms.
+    #[arg(long, env = "GRIPMAP_WRITE_TIMEOUT_MS", default_value_t = 30_000, global = true,
+          value_parser = clap::value_parser!(u64).range(1..))]
+    write_timeout_ms: u64,
+    /// Time open requests may run on after SIGTERM or Ctrl-C, ms; then the process
+    /// exits with connections still open.
+    #[arg(
+        long,
+        env = "GRIPMAP_SHUTDOWN_GRACE_MS",
+        default_value_t = 30_000,
+        global = true
+    )]
+    shutdown_grace_ms: u64,
+    /// Log format on standard error: `text` or `json` (one object a line).
+    #[arg(long, env = "GRIPMAP_LOG_FORMAT", value_enum, default_value_t = LogFormat::Text, global = true)]
+    log_format: LogFormat,
+}
+
+/// How log lines are written.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum LogFormat {
+    /// Human-readable, coloured on a terminal only.
+    Text,
+    /// One JSON object a line, the fields at the top level.
+    Json,
+}
+
+impl ServiceArgs {
+    fn server(&self) -> ServerConfig {
+        ServerConfig {
+            header_timeout: Duration::from_millis(self.header_timeout_ms),
+            idle_timeout: Duration::from_millis(self.idle_timeout_ms),
+            write_timeout: Duration::from_millis(self.write_timeout_ms),
+            shutdown_grace: Duration::from_millis(self.shutdown_grace_ms),
+        }
+    }
 }
 
 impl Cli {
@@ -63,11 +135,15 @@ impl Cli {
             max_solves: self.max_solves,
             max_upload_bytes: self.max_upload_bytes,
             pool: PoolConfig {
-                threads: self.threads.unwrap_or(defaults.threads),
+                threads: self.threads.map_or(defaults.threads, usize::from),
                 queue: self.queue,
                 deadline: Duration::from_millis(self.deadline_ms),
             },
             cors_origins: self.cors_origins.clone(),
+            max_output_values: self.service.max_output_values,
+            max_streams: self.service.max_streams as usize,
+            // Known once bound (the port); see `serve`.
+            allowed_hosts: self.service.allowed_hosts.clone(),
         }
     }
 }
@@ -179,7 +255,7 @@ fn main() -> ExitCode {
             }
             ExitCode::SUCCESS
         }
-        Command::Serve => match serve(cli.addr, cli.config()) {
+        Command::Serve => match serve(&cli) {
             Ok(()) => ExitCode::SUCCESS,
             Err(e) => {
                 eprintln!("gripmap: {e}");
@@ -318,25 +394,48 @@ fn describe(e: &gripmap::api::AppError) -> String {
     text
 }
 
-/// Serves on `addr` until a shutdown signal, then drains open requests.
-fn serve(addr: SocketAddr, config: Config) -> std::io::Result<()> {
-    tracing_subscriber::fmt()
-        .with_env_filter(
-            tracing_subscriber::EnvFilter::try_from_default_env()
-                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info")),
-        )
-        .init();
+/// Serves on `--addr` until a shutdown signal, then lets open requests finish within
+/// the grace period. Every option is checked before "listening" is printed.
+fn serve(cli: &Cli) -> std::io::Result<()> {
+    init_logs(cli.service.log_format);
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .enable_all()
         .build()?;
-    runtime.block_on(async {
-        let listener = tokio::net::TcpListener::bind(addr).await?;
+    let mut config = cli.config();
+    let served = runtime.block_on(async {
+        let listener = tokio::net::TcpListener::bind(cli.addr).await?;
         let local = listener.local_addr()?;
+        if config.allowed_hosts.is_empty() {
+            config.allowed_hosts = default_allowed_hosts(local);
+        }
+        let router = app(config)?;
         println!("gripmap listening on http://{local}");
-        axum::serve(listener, app(config)?)
-            .with_graceful_shutdown(shutdown_signal())
-            .await
-    })
+        serve_on(listener, router, cli.service.server(), shutdown_signal()).await;
+        Ok(())
+    });
+    // Connections still open after the grace period are dropped here.
+    runtime.shutdown_timeout(Duration::from_millis(100));
+    served
+}
+
+/// Logs on standard error at `info` (or `RUST_LOG`), colours only on a terminal.
+fn init_logs(format: LogFormat) {
+    use std::io::IsTerminal;
+    let filter = tracing_subscriber::EnvFilter::try_from_default_env()
+        .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info"));
+    let builder = tracing_subscriber::fmt()
+        .with_env_filter(filter)
+        .with_writer(std::io::stderr)
+        .with_ansi(std::io::stderr().is_terminal());
+    match format {
+        LogFormat::Text => builder.init(),
+        LogFormat::Json => builder
+            .json()
+            .flatten_event(true)
+            .with_current_span(false)
+            .with_span_list(false)
+            .init(),
+    }
 }
 
 /// Resolves on Ctrl-C or (on Unix) SIGTERM.

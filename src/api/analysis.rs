@@ -11,7 +11,7 @@ use serde::Deserialize;
 use super::body::{Fields, JsonBody};
 use super::error::AppError;
 use super::openapi::{AnalyzeBody, ErrorBody, KinematicsBody};
-use super::{AppState, compute};
+use super::{AppState, JobContext, compute};
 use crate::analysis::{
     self, Channels, KinematicsError, KinematicsOptions, Lateral, Samples, SetUpAnalysis,
 };
@@ -179,7 +179,8 @@ fn wants_csv(headers: &HeaderMap) -> bool {
         (status = 200, description = "The channels, columnar (or CSV when asked)", body = Channels),
         (status = 400, description = "Malformed JSON or CSV (`malformed_json`, `malformed_csv`)", body = ErrorBody),
         (status = 413, description = "Upload over 32 MiB (`body_too_large`)", body = ErrorBody),
-        (status = 422, description = "Bad samples, naming the column and row (`invalid_input`)", body = ErrorBody),
+        (status = 415, description = "Neither JSON nor CSV (`unsupported_media_type`)", body = ErrorBody),
+        (status = 422, description = "Bad samples, naming the column and row (`invalid_input`), or an answer of more values than allowed (`output_too_large`)", body = ErrorBody),
         (status = 503, description = "Queue full or deadline passed", body = ErrorBody)))]
 pub async fn post_kinematics(
     State(state): State<AppState>,
@@ -188,7 +189,8 @@ pub async fn post_kinematics(
     upload: Upload,
 ) -> Result<Response, AppError> {
     let csv_out = wants_csv(&headers);
-    let channels = compute(&state, move |_| {
+    let max_values = state.config.max_output_values;
+    let (content_type, bytes) = compute(&state, move |job| {
         let (samples, options) = if upload.csv {
             let text = std::str::from_utf8(&upload.bytes).map_err(|e| {
                 AppError::new(
@@ -211,23 +213,79 @@ pub async fn post_kinematics(
         } else {
             json_samples(&upload.bytes)?
         };
-        analysis::channels(&samples, &options).map_err(kinematics_error)
+        drop(upload);
+        let values = samples.t.len() as u64 * CHANNEL_COUNT;
+        if values > max_values {
+            return Err(AppError::output_too_large(values, max_values));
+        }
+        stop_if_cancelled(job)?;
+        let channels = analysis::channels(&samples, &options).map_err(kinematics_error)?;
+        drop(samples);
+        stop_if_cancelled(job)?;
+        render_channels(&channels, csv_out, job)
     })
     .await?;
-    render_channels(&channels, csv_out)
+    Ok(([(header::CONTENT_TYPE, content_type)], bytes).into_response())
 }
 
-fn render_channels(channels: &Channels, csv: bool) -> Result<Response, AppError> {
+/// Arrays in a JSON answer of `/v1/kinematics`: the members of [`Channels`].
+const CHANNEL_COUNT: u64 = 19;
+
+fn stop_if_cancelled(job: &JobContext) -> Result<(), AppError> {
+    if job.cancelled() {
+        Err(job.stop_reason())
+    } else {
+        Ok(())
+    }
+}
+
+/// The answer's content type and bytes, rendered in the pool; JSON rendering stops
+/// when the job is cancelled or its deadline passes.
+fn render_channels(
+    channels: &Channels,
+    csv: bool,
+    job: &JobContext,
+) -> Result<(&'static str, Vec<u8>), AppError> {
     if csv {
         return Ok((
-            [(header::CONTENT_TYPE, "text/csv; charset=utf-8")],
-            analysis::to_csv(channels),
-        )
-            .into_response());
+            "text/csv; charset=utf-8",
+            analysis::to_csv(channels).into_bytes(),
+        ));
     }
-    let bytes = serde_json::to_vec(channels)
-        .map_err(|e| AppError::internal(format!("serialising the channels: {e}")))?;
-    Ok(([(header::CONTENT_TYPE, "application/json")], bytes).into_response())
+    let mut out = CheckedWriter {
+        bytes: Vec::new(),
+        checked_at: 0,
+        job,
+    };
+    match serde_json::to_writer(&mut out, channels) {
+        Ok(()) => Ok(("application/json", out.bytes)),
+        Err(e) if e.is_io() => Err(job.stop_reason()),
+        Err(e) => Err(AppError::internal(format!("serialising the channels: {e}"))),
+    }
+}
+
+/// A buffer that fails a write once its job is cancelled (checked every MiB).
+struct CheckedWriter<'a> {
+    bytes: Vec<u8>,
+    checked_at: usize,
+    job: &'a JobContext,
+}
+
+impl std::io::Write for CheckedWriter<'_> {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        if self.bytes.len() - self.checked_at >= 1 << 20 {
+            self.checked_at = self.bytes.len();
+            if self.job.cancelled() {
+                return Err(std::io::Error::other("the job was stopped"));
+            }
+        }
+        self.bytes.extend_from_slice(buf);
+        Ok(buf.len())
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
 }
 
 /// Samples and options from a JSON body, every failing member reported.
@@ -295,4 +353,16 @@ fn kinematics_error(e: KinematicsError) -> AppError {
         }
     };
     AppError::invalid_input(vec![FieldError::new(path, message)])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_channel_count_is_the_number_of_arrays_answered() {
+        let json = serde_json::to_value(Channels::default()).expect("serialises");
+        let members = json.as_object().expect("an object").len() as u64;
+        assert_eq!(members, CHANNEL_COUNT);
+    }
 }

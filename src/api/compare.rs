@@ -1,6 +1,7 @@
 //! `POST /v1/compare`: several set-ups (or one car in several conditions) on one
 //! grid, each a full MAP, with per-speed differences to the first entry.
 
+use axum::Extension;
 use axum::extract::State;
 use axum::http::header;
 use axum::response::{IntoResponse, Response};
@@ -13,7 +14,7 @@ use super::map::{
     take_longitudinal_acceleration,
 };
 use super::openapi::{CompareBody, ComputeErrors, StreamLine};
-use super::{AppState, JobContext, compute, stream};
+use super::{AppState, JobContext, Solves, compute, stream};
 use crate::map::{self, Map, MapRequest, line_count};
 
 /// Members a compare request may have.
@@ -209,6 +210,21 @@ fn minus(a: &[Option<f64>], b: &[Option<f64>]) -> Vec<Option<f64>> {
 }
 
 fn render(parsed: &Parsed, maps: &[Map]) -> Result<Vec<u8>, AppError> {
+    serde_json::to_vec(&body(parsed, maps))
+        .map_err(|e| AppError::internal(format!("serialising the comparison: {e}")))
+}
+
+/// The comparison as a stream's result.
+fn render_into(
+    parsed: &Parsed,
+    maps: &[Map],
+    out: &mut stream::ResultWriter,
+) -> Result<(), AppError> {
+    stream::write_json(out, &body(parsed, maps))
+}
+
+/// The body of `/v1/compare`.
+fn body<'a>(parsed: &'a Parsed, maps: &'a [Map]) -> CompareResponse<'a> {
     let base = (&parsed.entries[0], &maps[0]);
     let base_limits = limits(base.1);
     let base_gains = curvature_gains(base.1, &base.0.request);
@@ -225,7 +241,7 @@ fn render(parsed: &Parsed, maps: &[Map]) -> Result<Vec<u8>, AppError> {
             curvature_gain,
         }
     });
-    let body = CompareResponse {
+    CompareResponse {
         differences: differences.collect(),
         entries: parsed
             .entries
@@ -242,9 +258,7 @@ fn render(parsed: &Parsed, maps: &[Map]) -> Result<Vec<u8>, AppError> {
             failures: maps.iter().map(|m| m.stats.failures).sum(),
             time_ms: maps.iter().map(|m| m.stats.time_ms).sum(),
         },
-    };
-    serde_json::to_vec(&body)
-        .map_err(|e| AppError::internal(format!("serialising the comparison: {e}")))
+    }
 }
 
 /// Several set-ups, or one car in several conditions (power-off, steady, power-on),
@@ -259,12 +273,18 @@ pub async fn post_compare(
     JsonBody(body): JsonBody,
 ) -> Result<Response, AppError> {
     let parsed = parse(body, state.config.max_solves)?;
+    let solves = Solves(planned_solves(&parsed));
     let bytes = compute(&state, move |job| {
         let maps = compute_all(&parsed, job, &|_, _| {})?;
         render(&parsed, &maps)
     })
     .await?;
-    Ok(([(header::CONTENT_TYPE, "application/json")], bytes).into_response())
+    Ok((
+        [(header::CONTENT_TYPE, "application/json")],
+        Extension(solves),
+        bytes,
+    )
+        .into_response())
 }
 
 /// The comparison as NDJSON: progress over all entries' lines, then `{"result": …}`
@@ -278,9 +298,19 @@ pub async fn post_compare_stream(
     JsonBody(body): JsonBody,
 ) -> Result<Response, AppError> {
     let parsed = parse(body, state.config.max_solves)?;
-    stream::respond(&state, move |job, progress| {
+    let solves = planned_solves(&parsed);
+    stream::respond(&state, solves, move |job, progress, out| {
         let maps = compute_all(&parsed, job, progress)?;
-        render(&parsed, &maps)
+        render_into(&parsed, &maps, out)
     })
     .await
+}
+
+/// The solves every entry's grid asks for, for the request log.
+fn planned_solves(parsed: &Parsed) -> u64 {
+    parsed
+        .entries
+        .iter()
+        .map(|e| super::map::solve_count(&e.request.grid))
+        .sum()
 }

@@ -116,6 +116,47 @@ impl AppError {
         Self::new(StatusCode::INTERNAL_SERVER_ERROR, "internal", message)
     }
 
+    // The request guards and the answer-size bound.
+
+    /// 415 `unsupported_media_type`: a POST body whose `Content-Type` is not one the
+    /// endpoint reads (`expected` lists them).
+    pub fn unsupported_media_type(expected: &str) -> Self {
+        Self::new(
+            StatusCode::UNSUPPORTED_MEDIA_TYPE,
+            "unsupported_media_type",
+            format!("the request body must be sent with Content-Type {expected}"),
+        )
+    }
+
+    /// 403 `cross_site_request`: a browser request from another site's page.
+    pub fn cross_site_request() -> Self {
+        Self::new(
+            StatusCode::FORBIDDEN,
+            "cross_site_request",
+            "cross-site requests are refused unless their origin is allowed by --cors-origin",
+        )
+    }
+
+    /// 403 `host_not_allowed`: the `Host` header names a host not in the allowlist.
+    pub fn host_not_allowed() -> Self {
+        Self::new(
+            StatusCode::FORBIDDEN,
+            "host_not_allowed",
+            "the Host header is not an allowed host (see --allowed-host)",
+        )
+    }
+
+    /// 422 `output_too_large`: the answer would have more values than allowed.
+    pub fn output_too_large(values: u64, limit: u64) -> Self {
+        Self::new(
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "output_too_large",
+            format!(
+                "the answer would have {values} values (rows × channels); the limit is {limit}"
+            ),
+        )
+    }
+
     /// 503 `cancelled`: the computation was stopped before it finished.
     pub fn cancelled() -> Self {
         Self::new(

@@ -1,5 +1,6 @@
 //! `POST /v1/map`: a whole MAP for a set-up or a preset.
 
+use axum::Extension;
 use axum::extract::State;
 use axum::http::header;
 use axum::response::{IntoResponse, Response};
@@ -8,7 +9,7 @@ use serde::Serialize;
 use super::body::{Car, Fields, JsonBody};
 use super::error::AppError;
 use super::openapi::{ComputeErrors, MapBody, StreamLine};
-use super::{AppState, compute, stream};
+use super::{AppState, Solves, compute, stream};
 use crate::map::{self, Map, MapRequest, Point, PointColumns};
 use crate::setup::{Grid, SetUp, StepRange, validate_grid};
 
@@ -329,13 +330,19 @@ pub async fn post_map(
     JsonBody(body): JsonBody,
 ) -> Result<Response, AppError> {
     let parsed = parse(body, state.config.max_solves)?;
+    let solves = Solves(solve_count(&parsed.request.grid));
     let bytes = compute(&state, move |job| {
         let map = map::compute(&parsed.request, &|_, _| {}, &|| job.cancelled())
             .map_err(|_| job.stop_reason())?;
         render(&parsed.request, &map, parsed.wheels)
     })
     .await?;
-    Ok(([(header::CONTENT_TYPE, "application/json")], bytes).into_response())
+    Ok((
+        [(header::CONTENT_TYPE, "application/json")],
+        Extension(solves),
+        bytes,
+    )
+        .into_response())
 }
 
 /// The MAP as NDJSON: `{"progress": {"done", "total"}}` lines as speed lines finish,
@@ -350,10 +357,11 @@ pub async fn post_map_stream(
     JsonBody(body): JsonBody,
 ) -> Result<Response, AppError> {
     let parsed = parse(body, state.config.max_solves)?;
-    stream::respond(&state, move |job, progress| {
+    let solves = solve_count(&parsed.request.grid);
+    stream::respond(&state, solves, move |job, progress, out| {
         let map = map::compute(&parsed.request, progress, &|| job.cancelled())
             .map_err(|_| job.stop_reason())?;
-        render(&parsed.request, &map, parsed.wheels)
+        stream::write_json(out, &map_body(&parsed.request, &map, parsed.wheels))
     })
     .await
 }

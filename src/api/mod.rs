@@ -16,6 +16,7 @@ pub mod map;
 pub mod openapi;
 pub mod pool;
 pub mod presets;
+pub mod server;
 pub mod solve;
 pub mod stream;
 
@@ -47,13 +48,51 @@ pub struct Config {
     pub max_upload_bytes: usize,
     /// The compute pool: threads, queue length, deadline.
     pub pool: PoolConfig,
-    /// Origins allowed by CORS; empty (the default) sends no CORS headers.
+    /// Origins allowed by CORS (and to POST cross-site); `*` allows any origin (without
+    /// credentials); empty (the default) sends no CORS headers.
     pub cors_origins: Vec<String>,
+    /// Largest number of values (rows × channels) a `/v1/kinematics` answer may have
+    /// (422 `output_too_large` above, before computing).
+    pub max_output_values: u64,
+    /// Streams (`/v1/map/stream`, `/v1/compare/stream`) open at once; more get 503
+    /// `queue_full`.
+    pub max_streams: usize,
+    /// `Host` values accepted (`name` matches any port, `name:port` that port only);
+    /// empty accepts every host. See [`default_allowed_hosts`].
+    pub allowed_hosts: Vec<String>,
 }
+
+/// The hosts accepted by default on `addr`: on a loopback address `localhost`,
+/// `127.0.0.1` and `[::1]` with its port (DNS rebinding cannot reach the service by
+/// another name); on any other address every host (a proxy or a probe sends its own).
+pub fn default_allowed_hosts(addr: std::net::SocketAddr) -> Vec<String> {
+    if !addr.ip().is_loopback() {
+        return Vec::new();
+    }
+    let port = addr.port();
+    ["localhost", "127.0.0.1", "[::1]"]
+        .iter()
+        .flat_map(|name| {
+            // Clients leave out the default port.
+            let bare = (port == 80).then(|| (*name).to_owned());
+            std::iter::once(format!("{name}:{port}")).chain(bare)
+        })
+        .collect()
+}
+
+/// The number of steady-state solves behind a response, in its extensions, for the
+/// request log.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Solves(pub u64);
 
 impl Default for Config {
     /// 2 MiB bodies (32 MiB telemetry uploads), 250 000 solves, the default pool, no
-    /// CORS.
+    /// CORS, 20 million output values, 32 streams, any host.
+    ///
+    /// 20 million values: a 32 MiB CSV log of six columns written with 4–6 significant
+    /// digits has about 32 bytes a row, so about 1.05 million rows, times the 19
+    /// channels of [`crate::analysis::Channels`]: such an upload still gets its
+    /// answer (about 400 MB of JSON, rendered in the pool in about 2 s).
     fn default() -> Self {
         Self {
             max_body_bytes: 2 * 1024 * 1024,
@@ -61,6 +100,9 @@ impl Default for Config {
             max_upload_bytes: 32 * 1024 * 1024,
             pool: PoolConfig::default(),
             cors_origins: Vec::new(),
+            max_output_values: 20_000_000,
+            max_streams: 32,
+            allowed_hosts: Vec::new(),
         }
     }
 }
@@ -72,18 +114,23 @@ pub struct AppState {
     pub config: Arc<Config>,
     /// Where the solves run.
     pub pool: Arc<ComputePool>,
+    /// One permit per open stream (`max_streams`).
+    pub streams: Arc<tokio::sync::Semaphore>,
 }
 
-/// The service's router, with its limits. Fails only if the compute threads cannot
-/// be started.
+/// The service's router, with its limits. Fails (`InvalidInput`, naming the option)
+/// on an origin that is not `*` or `scheme://host[:port]`, or if the compute threads
+/// cannot be started.
 pub fn app(config: Config) -> std::io::Result<Router> {
-    let pool = Arc::new(ComputePool::new(config.pool)?);
     let cors = cors_layer(&config.cors_origins)?;
+    let pool = Arc::new(ComputePool::new(config.pool)?);
     let max_body = config.max_body_bytes;
     let state = AppState {
+        streams: Arc::new(tokio::sync::Semaphore::new(config.max_streams.max(1))),
         config: Arc::new(config),
         pool,
     };
+    let state_for_layers = state.clone();
     let (api, _) = routes().split_for_parts();
     let router = api
         .route("/openapi.yaml", get(openapi_yaml))
@@ -92,7 +139,7 @@ pub fn app(config: Config) -> std::io::Result<Router> {
         .method_not_allowed_fallback(method_not_allowed)
         .layer(DefaultBodyLimit::max(max_body))
         .with_state(state);
-    Ok(layers::wrap(router, cors))
+    Ok(layers::wrap(router, cors, state_for_layers))
 }
 
 /// The documented routes, with their OpenAPI description.
@@ -119,24 +166,47 @@ async fn openapi_yaml() -> impl IntoResponse {
     )
 }
 
-/// CORS for the configured origins, or none.
+/// CORS for the configured origins, or none; `*` is any origin, never with
+/// credentials.
 fn cors_layer(origins: &[String]) -> std::io::Result<Option<tower_http::cors::CorsLayer>> {
+    use tower_http::cors::{AllowOrigin, CorsLayer};
     if origins.is_empty() {
         return Ok(None);
     }
-    let origins = origins
-        .iter()
-        .map(|o| {
-            o.parse::<axum::http::HeaderValue>()
-                .map_err(std::io::Error::other)
-        })
-        .collect::<Result<Vec<_>, _>>()?;
+    let allow = if origins.iter().any(|o| o == "*") {
+        AllowOrigin::any()
+    } else {
+        let values = origins
+            .iter()
+            .map(|o| parse_origin(o))
+            .collect::<Result<Vec<_>, _>>()?;
+        AllowOrigin::list(values)
+    };
     Ok(Some(
-        tower_http::cors::CorsLayer::new()
-            .allow_origin(origins)
-            .allow_methods([axum::http::Method::GET, axum::http::Method::POST])
-            .allow_headers([axum::http::header::CONTENT_TYPE]),
+        CorsLayer::new()
+            .allow_origin(allow)
+            .allow_methods([Method::GET, Method::POST])
+            .allow_headers([header::CONTENT_TYPE, layers::REQUEST_ID]),
     ))
+}
+
+/// An origin as browsers send it: `http://host[:port]` or `https://…`, no path.
+fn parse_origin(origin: &str) -> std::io::Result<axum::http::HeaderValue> {
+    let invalid = || {
+        std::io::Error::new(
+            std::io::ErrorKind::InvalidInput,
+            format!(
+                "--cors-origin `{origin}` is not `*` or an origin like `https://example.com:8443`"
+            ),
+        )
+    };
+    let uri: Uri = origin.parse().map_err(|_| invalid())?;
+    let scheme_ok = matches!(uri.scheme_str(), Some("http" | "https"));
+    let bare = uri.path_and_query().is_none_or(|p| p.as_str() == "/") && !origin.ends_with('/');
+    if !scheme_ok || uri.host().is_none() || !bare {
+        return Err(invalid());
+    }
+    origin.parse().map_err(|_| invalid())
 }
 
 /// Runs `work` on the compute pool: waits for a slot (503 when the queue is full),

@@ -164,6 +164,18 @@ impl ComputePool {
         }
     }
 
+    /// Whether a new job would be refused now: every slot taken and the queue full. A
+    /// cheap check (two atomic loads) to shed load before reading a request body.
+    pub fn is_full(&self) -> bool {
+        self.slots.available_permits() == 0
+            && self.queued.load(Ordering::Acquire) >= self.config.queue
+    }
+
+    /// 503 `queue_full`, as [`ComputePool::admit`] answers when the queue is full.
+    pub fn full_error(&self) -> AppError {
+        queue_full(self.config.queue)
+    }
+
     /// Waits for a slot: at once if one is free, in the queue if it has room (503
     /// `queue_full` if not), until the deadline (503 `deadline_exceeded`).
     pub async fn admit(&self) -> Result<Slot, AppError> {

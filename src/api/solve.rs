@@ -1,14 +1,14 @@
 //! `POST /v1/solve`: one steady state at a speed and a steer or lateral acceleration.
 
-use axum::Json;
 use axum::extract::State;
 use axum::http::StatusCode;
+use axum::{Extension, Json};
 
 use super::body::{Fields, JsonBody};
 use super::error::AppError;
 use super::map::MAX_LONGITUDINAL_ACCELERATION;
 use super::openapi::{ComputeErrors, SolveBody};
-use super::{AppState, compute};
+use super::{AppState, Solves, compute};
 use crate::map::{Point, SinglePointError, Target, solve_point};
 
 /// Members a solve request may have.
@@ -38,7 +38,7 @@ const MAX_AY: f64 = 100.0;
 pub async fn post_solve(
     State(state): State<AppState>,
     JsonBody(body): JsonBody,
-) -> Result<Json<Point>, AppError> {
+) -> Result<(Extension<Solves>, Json<Point>), AppError> {
     let mut fields = Fields::new(body, MEMBERS)?;
     let car = fields.take_car()?;
     let u_given = fields.has("u");
@@ -100,7 +100,7 @@ pub async fn post_solve(
         })
     })
     .await?;
-    Ok(Json(point))
+    Ok((Extension(Solves(1)), Json(point)))
 }
 
 /// The response to a failed single solve.
