@@ -49,6 +49,12 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: A cross-site browser request (`cross_site_request`) or a Host not allowed (`host_not_allowed`)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '404':
           description: Unknown preset (`unknown_preset`)
           content:
@@ -57,6 +63,12 @@ paths:
                 $ref: '#/components/schemas/ErrorBody'
         '413':
           description: Body over the size limit (`body_too_large`)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: The body is not declared `application/json` (`unsupported_media_type`)
           content:
             application/json:
               schema:
@@ -100,6 +112,12 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: A cross-site browser request (`cross_site_request`) or a Host not allowed (`host_not_allowed`)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '404':
           description: Unknown preset (`unknown_preset`)
           content:
@@ -108,6 +126,12 @@ paths:
                 $ref: '#/components/schemas/ErrorBody'
         '413':
           description: Body over the size limit (`body_too_large`)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: The body is not declared `application/json` (`unsupported_media_type`)
           content:
             application/json:
               schema:
@@ -184,6 +208,12 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: Cross-site request or Host not allowed (`cross_site_request`, `host_not_allowed`)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '413':
           description: Upload over 32 MiB (`body_too_large`)
           content:
@@ -236,6 +266,12 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: A cross-site browser request (`cross_site_request`) or a Host not allowed (`host_not_allowed`)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '404':
           description: Unknown preset (`unknown_preset`)
           content:
@@ -244,6 +280,12 @@ paths:
                 $ref: '#/components/schemas/ErrorBody'
         '413':
           description: Body over the size limit (`body_too_large`)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: The body is not declared `application/json` (`unsupported_media_type`)
           content:
             application/json:
               schema:
@@ -288,6 +330,12 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: A cross-site browser request (`cross_site_request`) or a Host not allowed (`host_not_allowed`)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '404':
           description: Unknown preset (`unknown_preset`)
           content:
@@ -296,6 +344,12 @@ paths:
                 $ref: '#/components/schemas/ErrorBody'
         '413':
           description: Body over the size limit (`body_too_large`)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: The body is not declared `application/json` (`unsupported_media_type`)
           content:
             application/json:
               schema:
@@ -382,8 +436,20 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: Cross-site request or Host not allowed (`cross_site_request`, `host_not_allowed`)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '404':
           description: Unknown preset (`unknown_preset`)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: Not JSON (`unsupported_media_type`)
           content:
             application/json:
               schema:
@@ -422,6 +488,12 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: A cross-site browser request (`cross_site_request`) or a Host not allowed (`host_not_allowed`)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '404':
           description: Unknown preset (`unknown_preset`)
           content:
@@ -430,6 +502,12 @@ paths:
                 $ref: '#/components/schemas/ErrorBody'
         '413':
           description: Body over the size limit (`body_too_large`)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: The body is not declared `application/json` (`unsupported_media_type`)
           content:
             application/json:
               schema:

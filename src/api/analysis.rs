@@ -50,7 +50,9 @@ const MAX_SPEEDS: usize = 1000;
 #[utoipa::path(post, path = "/v1/setup/analyze", tag = "analysis", request_body = AnalyzeBody, responses(
     (status = 200, description = "The analysis", body = SetUpAnalysis),
     (status = 400, description = "Malformed JSON (`malformed_json`)", body = ErrorBody),
+    (status = 403, description = "Cross-site request or Host not allowed (`cross_site_request`, `host_not_allowed`)", body = ErrorBody),
     (status = 404, description = "Unknown preset (`unknown_preset`)", body = ErrorBody),
+    (status = 415, description = "Not JSON (`unsupported_media_type`)", body = ErrorBody),
     (status = 422, description = "Invalid input, every failing field (`invalid_input`)", body = ErrorBody)))]
 pub async fn post_analyze(JsonBody(body): JsonBody) -> Result<Json<SetUpAnalysis>, AppError> {
     analyze_json(body).map(Json)
@@ -178,6 +180,7 @@ fn wants_csv(headers: &HeaderMap) -> bool {
     responses(
         (status = 200, description = "The channels, columnar (or CSV when asked)", body = Channels),
         (status = 400, description = "Malformed JSON or CSV (`malformed_json`, `malformed_csv`)", body = ErrorBody),
+        (status = 403, description = "Cross-site request or Host not allowed (`cross_site_request`, `host_not_allowed`)", body = ErrorBody),
         (status = 413, description = "Upload over 32 MiB (`body_too_large`)", body = ErrorBody),
         (status = 415, description = "Neither JSON nor CSV (`unsupported_media_type`)", body = ErrorBody),
         (status = 422, description = "Bad samples, naming the column and row (`invalid_input`), or an answer of more values than allowed (`output_too_large`)", body = ErrorBody),

@@ -42,6 +42,9 @@ const COMPUTE_PATHS: &[&str] = &[
     "/v1/kinematics",
 ];
 
+/// How long a request refused by load shedding waits before its 503.
+pub const SHED_PAUSE: std::time::Duration = std::time::Duration::from_millis(50);
+
 /// Wraps the router in the service's middleware.
 pub fn wrap(router: Router, cors: Option<CorsLayer>, state: AppState) -> Router {
     // brotli's default quality takes seconds on a 4.8 MB MAP. The fastest levels
@@ -166,8 +169,8 @@ fn strip_port(host: &str) -> &str {
 /// The guards of state-changing requests and the load shedding: on a POST, 403
 /// `cross_site_request` for another site's page (unless its origin is allowed by
 /// CORS), 415 `unsupported_media_type` for a body that is not JSON (or CSV where read),
-/// and 503 `queue_full` on a compute route while the pool is full — all before the
-/// body is read.
+/// and 503 `queue_full` on a compute route while the pool is full (after
+/// [`SHED_PAUSE`]) — all before the body is read.
 async fn guard(State(state): State<AppState>, request: Request, next: Next) -> Response {
     if request.method() != Method::POST {
         return next.run(request).await;
@@ -187,6 +190,10 @@ async fn guard(State(state): State<AppState>, request: Request, next: Next) -> R
         return AppError::unsupported_media_type(expected).into_response();
     }
     if COMPUTE_PATHS.contains(&path) && state.pool.is_full() {
+        // Clients that retry at once would spend on rejections the CPU the solves
+        // need (64 such clients cut successful throughput to a quarter): pace them.
+        // The pause holds a timer, not a thread.
+        tokio::time::sleep(SHED_PAUSE).await;
         return state.pool.full_error().into_response();
     }
     next.run(request).await

@@ -198,6 +198,12 @@ pub enum ComputeErrors {
         description = "Malformed JSON (`malformed_json`, with line and column)"
     )]
     MalformedJson(ErrorBody),
+    /// A cross-site browser request or a host not allowed.
+    #[response(
+        status = 403,
+        description = "A cross-site browser request (`cross_site_request`) or a Host not allowed (`host_not_allowed`)"
+    )]
+    Forbidden(ErrorBody),
     /// An unknown preset id.
     #[response(status = 404, description = "Unknown preset (`unknown_preset`)")]
     UnknownPreset(ErrorBody),
@@ -207,6 +213,12 @@ pub enum ComputeErrors {
         description = "Body over the size limit (`body_too_large`)"
     )]
     BodyTooLarge(ErrorBody),
+    /// Not `application/json`.
+    #[response(
+        status = 415,
+        description = "The body is not declared `application/json` (`unsupported_media_type`)"
+    )]
+    UnsupportedMediaType(ErrorBody),
     /// Invalid input or too many solves.
     #[response(
         status = 422,
