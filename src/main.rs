@@ -78,7 +78,8 @@ struct ServiceArgs {
         long = "allowed-host",
         env = "GRIPMAP_ALLOWED_HOSTS",
         value_delimiter = ',',
-        global = true
+        global = true,
+        value_parser = host_entry
     )]
     allowed_hosts: Vec<String>,
     /// Time a client has to finish a request head once it started it, ms.
@@ -105,6 +106,16 @@ struct ServiceArgs {
     /// Log format on standard error: `text` or `json` (one object a line).
     #[arg(long, env = "GRIPMAP_LOG_FORMAT", value_enum, default_value_t = LogFormat::Text, global = true)]
     log_format: LogFormat,
+}
+
+/// An `--allowed-host` entry: what a `Host` header may hold (`name` or `name:port`).
+fn host_entry(entry: &str) -> Result<String, String> {
+    match entry.parse::<axum::http::uri::Authority>() {
+        Ok(a) if a.as_str() == entry && !entry.contains('@') => Ok(entry.to_owned()),
+        _ => Err(format!(
+            "`{entry}` is not a host name or `name:port` as a Host header holds"
+        )),
+    }
 }
 
 /// How log lines are written.

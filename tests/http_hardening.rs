@@ -586,6 +586,8 @@ fn bad_options_are_refused_before_listening() {
         ("--header-timeout-ms", "0"),
         ("--idle-timeout-ms", "soon"),
         ("--log-format", "xml"),
+        ("--allowed-host", "pit example"),
+        ("--allowed-host", "http://pit.example/"),
     ] {
         let message = refused(&[flag, value]);
         assert!(message.contains(flag), "{flag}: {message}");

@@ -14,9 +14,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
-if ! command -v wrk >/dev/null 2>&1; then
-  echo "installing Debian's wrk"
-  apt-get update -qq && apt-get install -y -qq wrk >/dev/null
+missing=""
+command -v wrk >/dev/null 2>&1 || missing="$missing wrk"
+command -v curl >/dev/null 2>&1 || missing="$missing curl"
+if [ -n "$missing" ]; then
+  echo "installing Debian's$missing"
+  apt-get update -qq && apt-get install -y -qq $missing >/dev/null
 fi
 
 cargo build --release --locked --quiet --bin gripmap
