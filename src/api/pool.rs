@@ -218,9 +218,12 @@ impl ComputePool {
         let done = Arc::clone(&finished);
         in_flight.fetch_add(1, Ordering::AcqRel);
         self.pool.spawn(move || {
-            let _slot = slot.permit;
+            let permit = slot.permit;
             let result = catch_unwind(AssertUnwindSafe(|| work(&context)));
             done.store(true, Ordering::Release);
+            // The slot is free before the count drops: `in_flight` 0 means a job
+            // admitted now runs at once (and is not shed as if the pool were full).
+            drop(permit);
             in_flight.fetch_sub(1, Ordering::AcqRel);
             // The requester may have gone; then nobody wants the value.
             let _ = sender.send(result);
