@@ -351,6 +351,43 @@ impl AppError {
         Self::new(ErrorCode::Internal, message)
     }
 
+    // The request guards and the answer-size bound.
+
+    /// 415 `unsupported_media_type`: a POST body whose `Content-Type` is not one the
+    /// endpoint reads (`expected` lists them).
+    pub fn unsupported_media_type(expected: &str) -> Self {
+        Self::new(
+            ErrorCode::UnsupportedMediaType,
+            format!("the request body must be sent with Content-Type {expected}"),
+        )
+    }
+
+    /// 403 `cross_site_request`: a browser request from another site's page.
+    pub fn cross_site_request() -> Self {
+        Self::new(
+            ErrorCode::CrossSiteRequest,
+            "cross-site requests are refused unless their origin is allowed by --cors-origin",
+        )
+    }
+
+    /// 403 `host_not_allowed`: the `Host` header names a host not in the allowlist.
+    pub fn host_not_allowed() -> Self {
+        Self::new(
+            ErrorCode::HostNotAllowed,
+            "the Host header is not an allowed host (see --allowed-host)",
+        )
+    }
+
+    /// 422 `output_too_large`: the answer would have more values than allowed.
+    pub fn output_too_large(values: u64, limit: u64) -> Self {
+        Self::new(
+            ErrorCode::OutputTooLarge,
+            format!(
+                "the answer would have {values} values (rows × channels); the limit is {limit}"
+            ),
+        )
+    }
+
     /// 503 `cancelled`: the computation was stopped before it finished.
     pub fn cancelled() -> Self {
         Self::new(ErrorCode::Cancelled, "the computation was cancelled")

@@ -1,5 +1,6 @@
 //! `POST /v1/map`: a whole MAP for a set-up or a preset.
 
+use axum::Extension;
 use axum::extract::State;
 use axum::http::header;
 use axum::response::{IntoResponse, Response};
@@ -9,7 +10,7 @@ use super::body::{Car, Fields, JsonBody};
 use super::error::AppError;
 use super::error::MapErrors;
 use super::openapi::{MapBody, StreamLine};
-use super::{AppState, compute, stream};
+use super::{AppState, Solves, compute, stream};
 use crate::map::{self, Map, MapRequest, Point, PointColumns};
 use crate::request::Range;
 use crate::request::validate_grid;
@@ -331,13 +332,19 @@ pub async fn post_map(
     JsonBody(body): JsonBody,
 ) -> Result<Response, AppError> {
     let parsed = parse(body, state.config.max_solves)?;
+    let solves = Solves(solve_count(&parsed.request.grid));
     let bytes = compute(&state, move |job| {
         let map = map::compute(&parsed.request, &|_, _| {}, &|| job.cancelled())
             .map_err(|_| job.stop_reason())?;
         render(&parsed.request, &map, parsed.wheels)
     })
     .await?;
-    Ok(([(header::CONTENT_TYPE, "application/json")], bytes).into_response())
+    Ok((
+        [(header::CONTENT_TYPE, "application/json")],
+        Extension(solves),
+        bytes,
+    )
+        .into_response())
 }
 
 /// The MAP as NDJSON: `{"progress": {"done", "total"}}` lines as speed lines finish,
@@ -352,10 +359,11 @@ pub async fn post_map_stream(
     JsonBody(body): JsonBody,
 ) -> Result<Response, AppError> {
     let parsed = parse(body, state.config.max_solves)?;
-    stream::respond(&state, move |job, progress| {
+    let solves = solve_count(&parsed.request.grid);
+    stream::respond(&state, solves, move |job, progress, out| {
         let map = map::compute(&parsed.request, progress, &|| job.cancelled())
             .map_err(|_| job.stop_reason())?;
-        render(&parsed.request, &map, parsed.wheels)
+        stream::write_json(out, &map_body(&parsed.request, &map, parsed.wheels))
     })
     .await
 }
