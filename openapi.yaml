@@ -684,6 +684,8 @@ components:
         Body of `POST /v1/setup/analyze`: a car, optional speeds and optionally one of a
         lateral acceleration and a lateral force (at G, split between the axles as the
         static weight is, N_X = 0).
+      required:
+      - patch
       properties:
         lateral_acceleration:
           type:
@@ -697,6 +699,13 @@ components:
           - 'null'
           format: double
           description: Lateral force Y at G, N.
+        patch:
+          type: object
+          description: |-
+            With `preset` only: a JSON Merge Patch (RFC 7396) of the preset's set-up, e.g.
+            `{"rear": {"roll_stiffness": 120000}}`; `null` removes a member (its default
+            applies), and an object that changes `driveline.differential.type` replaces the
+            differential whole.
         preset:
           type:
           - string
@@ -1128,6 +1137,8 @@ components:
     CompareEntry:
       type: object
       description: 'One entry of a comparison: a car and its condition.'
+      required:
+      - patch
       properties:
         label:
           type:
@@ -1140,6 +1151,13 @@ components:
           - 'null'
           format: double
           description: Pseudo longitudinal acceleration a_x^p of this entry, m/s², −5…5; default 0.
+        patch:
+          type: object
+          description: |-
+            With `preset` only: a JSON Merge Patch (RFC 7396) of the preset's set-up, e.g.
+            `{"rear": {"roll_stiffness": 120000}}`; `null` removes a member (its default
+            applies), and an object that changes `driveline.differential.type` replaces the
+            differential whole.
         preset:
           type:
           - string
@@ -1782,8 +1800,10 @@ components:
     MapBody:
       type: object
       description: |-
-        Body of `POST /v1/map`. Give exactly one of `setup` and `preset`; every grid member
+        Body of `POST /v1/map`. Give exactly one of `setup` and `preset` (the preset optionally with a `patch`); every grid member
         defaults to the preset's grid (the `formula` grid for a custom set-up).
+      required:
+      - patch
       properties:
         ay_levels:
           type:
@@ -1801,6 +1821,13 @@ components:
           description: |-
             Pseudo longitudinal acceleration a_x^p, m/s², −5…5 (+0.5 power-on, −0.5
             power-off); default 0.
+        patch:
+          type: object
+          description: |-
+            With `preset` only: a JSON Merge Patch (RFC 7396) of the preset's set-up, e.g.
+            `{"rear": {"roll_stiffness": 120000}}`; `null` removes a member (its default
+            applies), and an object that changes `driveline.differential.type` replaces the
+            differential whole.
         preset:
           type:
           - string
@@ -2431,6 +2458,7 @@ components:
       type: object
       description: 'Body of `POST /v1/solve`: a car, a speed, and exactly one of `delta_deg` and `ay`.'
       required:
+      - patch
       - u
       properties:
         ay:
@@ -2451,6 +2479,13 @@ components:
           - 'null'
           format: double
           description: Pseudo longitudinal acceleration a_x^p, m/s², −5…5; default 0.
+        patch:
+          type: object
+          description: |-
+            With `preset` only: a JSON Merge Patch (RFC 7396) of the preset's set-up, e.g.
+            `{"rear": {"roll_stiffness": 120000}}`; `null` removes a member (its default
+            applies), and an object that changes `driveline.differential.type` replaces the
+            differential whole.
         preset:
           type:
           - string

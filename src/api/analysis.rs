@@ -22,6 +22,7 @@ use crate::request::{FieldError, Range};
 pub(crate) const ANALYZE_MEMBERS: &[&str] = &[
     "setup",
     "preset",
+    "patch",
     "speeds",
     "speeds_kmh",
     "lateral_acceleration",

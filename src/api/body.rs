@@ -266,8 +266,16 @@ impl Fields {
     }
 
     /// The car: exactly one of `setup` (a set-up object; its error paths are prefixed
-    /// with `setup.`) and `preset` (an id). An unknown preset id is a 404 at once.
+    /// with `setup.`) and `preset` (an id), the preset optionally with a `patch` (a
+    /// JSON Merge Patch of its set-up, RFC 7396). An unknown preset id is a 404 at once.
     pub fn take_car(&mut self) -> Result<Option<Car>, AppError> {
+        if self.has("patch") && !self.has("preset") {
+            self.error(
+                "patch",
+                "a patch goes with `preset` only (it patches the preset's set-up)",
+            );
+            self.discard("patch");
+        }
         match (self.has("setup"), self.has("preset")) {
             (true, true) => {
                 self.error("preset", "give either `setup` or `preset`, not both");
@@ -285,8 +293,12 @@ impl Fields {
                     return Ok(None);
                 };
                 let preset = preset(&id).ok_or_else(|| AppError::unknown_preset(&id))?;
-                Ok(Some(Car {
-                    setup: preset.setup.clone(),
+                let setup = match self.members.remove("patch") {
+                    None => Some(preset.setup.clone()),
+                    Some(patch) => self.patched(&id, &preset.setup, patch)?,
+                };
+                Ok(setup.map(|setup| Car {
+                    setup,
                     default_grid: preset.grid.clone(),
                 }))
             }
@@ -294,21 +306,8 @@ impl Fields {
                 let Some(value) = self.members.remove("setup") else {
                     return Ok(None);
                 };
-                let setup = match from_value(value) {
-                    Ok(setup) => setup,
-                    Err(SetUpError::Structure(e)) => {
-                        self.push(e.within("setup"));
-                        return Ok(None);
-                    }
-                    Err(SetUpError::Invalid(errors)) => {
-                        self.absorb("setup", errors);
-                        return Ok(None);
-                    }
-                    Err(other @ SetUpError::Syntax { .. }) => {
-                        // A parsed value cannot have a syntax error; report it anyway.
-                        self.error("setup", other.to_string());
-                        return Ok(None);
-                    }
+                let Some(setup) = self.setup_from(value, "") else {
+                    return Ok(None);
                 };
                 let formula = preset("formula")
                     .ok_or_else(|| AppError::internal("the formula preset is missing"))?;
@@ -316,6 +315,61 @@ impl Fields {
                     setup,
                     default_grid: formula.grid.clone(),
                 }))
+            }
+        }
+    }
+
+    /// Preset `id`'s set-up with `patch` merged into it, validated; its errors name
+    /// the merged set-up's paths (`setup.rear.roll_stiffness`) and say so.
+    fn patched(
+        &mut self,
+        id: &str,
+        setup: &SetUp,
+        patch: Value,
+    ) -> Result<Option<SetUp>, AppError> {
+        if !patch.is_object() {
+            self.error(
+                "patch",
+                format!(
+                    "must be an object (a JSON Merge Patch of the set-up), got {}",
+                    kind(&patch)
+                ),
+            );
+            return Ok(None);
+        }
+        let mut merged = serde_json::to_value(setup)
+            .map_err(|e| AppError::internal(format!("serialising preset {id}: {e}")))?;
+        crate::request::patch::merge_patch(&mut merged, patch);
+        let note = format!(" (in preset `{id}` with the patch applied)");
+        Ok(self.setup_from(merged, &note))
+    }
+
+    /// A validated set-up from `value`, or `None` with its errors recorded under
+    /// `setup.`, each message followed by `note`.
+    fn setup_from(&mut self, value: Value, note: &str) -> Option<SetUp> {
+        let annotate = |e: FieldError| {
+            let e = e.within("setup");
+            FieldError {
+                message: format!("{}{note}", e.message),
+                ..e
+            }
+        };
+        match from_value(value) {
+            Ok(setup) => Some(setup),
+            Err(SetUpError::Structure(e)) => {
+                self.push(annotate(e));
+                None
+            }
+            Err(SetUpError::Invalid(errors)) => {
+                for e in errors {
+                    self.push(annotate(e));
+                }
+                None
+            }
+            Err(other @ SetUpError::Syntax { .. }) => {
+                // A parsed value cannot have a syntax error; report it anyway.
+                self.error("setup", other.to_string());
+                None
             }
         }
     }

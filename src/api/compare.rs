@@ -27,8 +27,13 @@ pub(crate) const MEMBERS: &[&str] = &[
     "wheels",
 ];
 /// Members of one entry.
-pub(crate) const ENTRY_MEMBERS: &[&str] =
-    &["label", "setup", "preset", "longitudinal_acceleration"];
+pub(crate) const ENTRY_MEMBERS: &[&str] = &[
+    "label",
+    "setup",
+    "preset",
+    "patch",
+    "longitudinal_acceleration",
+];
 /// Entries a comparison may have: a baseline and up to five others.
 pub const ENTRIES: std::ops::RangeInclusive<usize> = 2..=6;
 /// Longest label, characters.

@@ -19,6 +19,7 @@ use crate::setup::{Grid, SetUp, StepRange};
 pub(crate) const MEMBERS: &[&str] = &[
     "setup",
     "preset",
+    "patch",
     "speeds",
     "steer_deg",
     "steer_lines_deg",

@@ -74,7 +74,7 @@ pub enum Speeds {
     Range(StepRange),
 }
 
-/// Body of `POST /v1/map`. Give exactly one of `setup` and `preset`; every grid member
+/// Body of `POST /v1/map`. Give exactly one of `setup` and `preset` (the preset optionally with a `patch`); every grid member
 /// defaults to the preset's grid (the `formula` grid for a custom set-up).
 #[derive(Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
@@ -84,6 +84,12 @@ pub struct MapBody {
     pub setup: Option<SetUp>,
     /// A preset id (`formula`, `gp2`, `fsae`, `road`).
     pub preset: Option<String>,
+    /// With `preset` only: a JSON Merge Patch (RFC 7396) of the preset's set-up, e.g.
+    /// `{"rear": {"roll_stiffness": 120000}}`; `null` removes a member (its default
+    /// applies), and an object that changes `driveline.differential.type` replaces the
+    /// differential whole.
+    #[schema(value_type = Object, nullable = false)]
+    pub patch: Option<serde_json::Value>,
     /// Speeds of the constant-speed lines, m/s.
     pub speeds: Option<Speeds>,
     /// Road-wheel steer grid of the constant-speed lines, deg (0 ≤ from < to ≤ 45).
@@ -109,6 +115,12 @@ pub struct SolveBody {
     pub setup: Option<SetUp>,
     /// A preset id.
     pub preset: Option<String>,
+    /// With `preset` only: a JSON Merge Patch (RFC 7396) of the preset's set-up, e.g.
+    /// `{"rear": {"roll_stiffness": 120000}}`; `null` removes a member (its default
+    /// applies), and an object that changes `driveline.differential.type` replaces the
+    /// differential whole.
+    #[schema(value_type = Object, nullable = false)]
+    pub patch: Option<serde_json::Value>,
     /// Forward speed, m/s, in (0, 150].
     pub u: f64,
     /// Road-wheel steer δ, deg, −45…45 (negative: a right turn).
@@ -130,6 +142,12 @@ pub struct CompareEntry {
     pub setup: Option<SetUp>,
     /// A preset id.
     pub preset: Option<String>,
+    /// With `preset` only: a JSON Merge Patch (RFC 7396) of the preset's set-up, e.g.
+    /// `{"rear": {"roll_stiffness": 120000}}`; `null` removes a member (its default
+    /// applies), and an object that changes `driveline.differential.type` replaces the
+    /// differential whole.
+    #[schema(value_type = Object, nullable = false)]
+    pub patch: Option<serde_json::Value>,
     /// Pseudo longitudinal acceleration a_x^p of this entry, m/s², −5…5; default 0.
     pub longitudinal_acceleration: Option<f64>,
 }
@@ -165,6 +183,12 @@ pub struct AnalyzeBody {
     pub setup: Option<SetUp>,
     /// A preset id.
     pub preset: Option<String>,
+    /// With `preset` only: a JSON Merge Patch (RFC 7396) of the preset's set-up, e.g.
+    /// `{"rear": {"roll_stiffness": 120000}}`; `null` removes a member (its default
+    /// applies), and an object that changes `driveline.differential.type` replaces the
+    /// differential whole.
+    #[schema(value_type = Object, nullable = false)]
+    pub patch: Option<serde_json::Value>,
     /// Speeds for the aerodynamic loads, m/s.
     pub speeds: Option<Vec<f64>>,
     /// The same in km/h (merged with `speeds`).

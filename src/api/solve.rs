@@ -16,6 +16,7 @@ use crate::request::Range;
 pub(crate) const MEMBERS: &[&str] = &[
     "setup",
     "preset",
+    "patch",
     "u",
     "delta_deg",
     "ay",

@@ -10,6 +10,7 @@
 //!   errors.
 
 pub mod parse;
+pub mod patch;
 pub mod rules;
 pub mod setup_rules;
 pub mod validate;
