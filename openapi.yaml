@@ -693,12 +693,16 @@ components:
           - 'null'
           format: double
           description: Lateral acceleration a_y, m/s² (Y = m a_y).
+          maximum: 100
+          minimum: -100
         lateral_force:
           type:
           - number
           - 'null'
           format: double
           description: Lateral force Y at G, N.
+          maximum: 1000000
+          minimum: -1000000
         patch:
           type: object
           description: |-
@@ -723,7 +727,10 @@ components:
           items:
             type: number
             format: double
+            maximum: 540
+            minimum: 0
           description: Speeds for the aerodynamic loads, m/s.
+          maxItems: 1000
         speeds_kmh:
           type:
           - array
@@ -731,7 +738,10 @@ components:
           items:
             type: number
             format: double
+            maximum: 540
+            minimum: 0
           description: The same in km/h (merged with `speeds`).
+          maxItems: 1000
       additionalProperties: false
     Axle:
       type: object
@@ -1104,12 +1114,17 @@ components:
           items:
             type: number
             format: double
+            maximum: 100
+            exclusiveMinimum: 0
           description: Levels of the constant-lateral-acceleration lines, m/s².
+          maxItems: 1000
         entries:
           type: array
           items:
             $ref: '#/components/schemas/CompareEntry'
           description: The cars compared, the baseline first.
+          maxItems: 6
+          minItems: 2
         speeds:
           oneOf:
           - $ref: '#/components/schemas/Speeds'
@@ -1127,7 +1142,10 @@ components:
           items:
             type: number
             format: double
+            maximum: 45
+            minimum: 0
           description: Road-wheel steer of the constant-steer lines, deg.
+          maxItems: 1000
         wheels:
           type:
           - boolean
@@ -1145,12 +1163,16 @@ components:
           - string
           - 'null'
           description: Label, 1–60 characters; default `A`, `B`, … by position.
+          maxLength: 60
+          minLength: 1
         longitudinal_acceleration:
           type:
           - number
           - 'null'
           format: double
           description: Pseudo longitudinal acceleration a_x^p of this entry, m/s², −5…5; default 0.
+          maximum: 5
+          minimum: -5
         patch:
           type: object
           description: |-
@@ -1812,7 +1834,10 @@ components:
           items:
             type: number
             format: double
+            maximum: 100
+            exclusiveMinimum: 0
           description: Levels of the constant-lateral-acceleration lines, m/s², each in (0, 100].
+          maxItems: 1000
         longitudinal_acceleration:
           type:
           - number
@@ -1821,6 +1846,8 @@ components:
           description: |-
             Pseudo longitudinal acceleration a_x^p, m/s², −5…5 (+0.5 power-on, −0.5
             power-off); default 0.
+          maximum: 5
+          minimum: -5
         patch:
           type: object
           description: |-
@@ -1855,9 +1882,12 @@ components:
           items:
             type: number
             format: double
+            maximum: 45
+            minimum: 0
           description: |-
             Road-wheel steer of the constant-steer lines, deg; default every whole degree
             of the steer range.
+          maxItems: 1000
         wheels:
           type:
           - boolean
@@ -2467,18 +2497,24 @@ components:
           - 'null'
           format: double
           description: 'Lateral acceleration ã_y = u r, m/s², 0 < |ay| ≤ 100 (negative: a right turn).'
+          maximum: 100
+          minimum: -100
         delta_deg:
           type:
           - number
           - 'null'
           format: double
           description: 'Road-wheel steer δ, deg, −45…45 (negative: a right turn).'
+          maximum: 45
+          minimum: -45
         longitudinal_acceleration:
           type:
           - number
           - 'null'
           format: double
           description: Pseudo longitudinal acceleration a_x^p, m/s², −5…5; default 0.
+          maximum: 5
+          minimum: -5
         patch:
           type: object
           description: |-
@@ -2500,6 +2536,8 @@ components:
           type: number
           format: double
           description: Forward speed, m/s, in (0, 150].
+          maximum: 150
+          exclusiveMinimum: 0
       additionalProperties: false
     SpeedLineOut:
       type: object
@@ -2574,7 +2612,11 @@ components:
         items:
           type: number
           format: double
+          maximum: 150
+          exclusiveMinimum: 0
         description: Speeds in m/s, strictly increasing, each in (0, 150].
+        maxItems: 10000
+        minItems: 1
       - $ref: '#/components/schemas/StepRange'
         description: '`from`, `from + step`, … up to `to`, m/s.'
       description: 'Forward speeds, m/s: a list, or evenly spaced values.'

@@ -361,3 +361,39 @@ async fn limits_are_the_configured_ones_and_documented() {
         serde_json::to_value(gripmap::api::openapi::document()).expect("JSON")
     );
 }
+
+/// The schema says optional members are nullable: the server takes `null` as absent.
+#[tokio::test]
+async fn null_optional_members_count_as_absent() {
+    let base = start(Config::default()).await;
+    let (status, with_nulls) = post(
+        &base,
+        "/v1/solve",
+        &json!({"preset": "formula", "patch": null, "setup": null, "u": 40, "delta_deg": 1,
+                "ay": null, "longitudinal_acceleration": null}),
+    )
+    .await;
+    assert_eq!(status, 200, "{with_nulls}");
+    let (_, plain) = post(
+        &base,
+        "/v1/solve",
+        &json!({"preset": "formula", "u": 40, "delta_deg": 1}),
+    )
+    .await;
+    assert_eq!(with_nulls, plain);
+    // A required member given as null is missing.
+    let (status, body) = post(
+        &base,
+        "/v1/solve",
+        &json!({"preset": "formula", "u": null, "delta_deg": 1}),
+    )
+    .await;
+    assert_eq!(status, 422);
+    assert_eq!(fields(&body)[0]["path"], "u");
+    let doc = openapi(&base).await;
+    let ay = &doc["components"]["schemas"]["SolveBody"]["properties"]["ay"]["type"];
+    assert!(
+        ay.as_array().is_some_and(|t| t.contains(&json!("null"))),
+        "{ay}"
+    );
+}

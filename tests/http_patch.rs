@@ -187,7 +187,7 @@ async fn a_patch_goes_with_a_preset_only_and_is_an_object() {
         json!({"setup": setup, "patch": {"mass": 700}}),
         json!({"patch": {"mass": 700}}),
         json!({"preset": "gp2", "patch": [1]}),
-        json!({"preset": "gp2", "patch": null}),
+        json!({"preset": "gp2", "patch": 7}),
     ] {
         let (status, answer) = post(&base, "/v1/setup/analyze", &body).await;
         assert_eq!(status, 422, "{body}");

@@ -230,6 +230,16 @@ async fn rules_no_range_can_state() {
         }
     }
 
+    // /v1/solve: ay ≠ 0 (straight running is delta_deg = 0).
+    let (status, body) = post(
+        &base,
+        "/v1/solve",
+        &json!({"preset": "gp2", "u": 30, "ay": 0}),
+    )
+    .await;
+    assert_eq!(status, 422);
+    assert_eq!(body["error"]["fields"][0]["path"], "ay");
+
     // name: 1 to 200 characters (minLength/maxLength).
     let name = &doc["components"]["schemas"]["SetUp"]["properties"]["name"];
     assert_eq!(
@@ -250,4 +260,123 @@ async fn rules_no_range_can_state() {
             name.chars().count()
         );
     }
+}
+
+/// A cheap valid body for each request component, and where it is posted.
+fn request_base(component: &str) -> Option<(&'static str, Value, &'static str)> {
+    let grid =
+        json!({"speeds": [30], "steer_deg": {"from": 0, "to": 2, "step": 1}, "ay_levels": [5]});
+    let mut map = grid.clone();
+    map["preset"] = json!("formula");
+    Some(match component {
+        "MapBody" => ("/v1/map", map, ""),
+        "SolveBody" => (
+            "/v1/solve",
+            json!({"preset": "formula", "u": 30, "delta_deg": 0}),
+            "",
+        ),
+        "AnalyzeBody" => ("/v1/setup/analyze", json!({"preset": "formula"}), ""),
+        "CompareEntry" => {
+            let mut compare = grid;
+            compare["entries"] = json!([{"preset": "formula"}, {"preset": "gp2"}]);
+            ("/v1/compare", compare, "/entries/1")
+        }
+        _ => return None,
+    })
+}
+
+/// The request members' bounds (speed, steer, ã_y, a_x^p, lateral load, list items)
+/// read from the document and posted: the bound passes validation, just outside is
+/// a 422 naming the member.
+#[tokio::test]
+async fn every_numeric_request_bound_is_the_servers() {
+    let base = start().await;
+    let doc = get(&base, "/openapi.json").await;
+    let mut probed = 0;
+    for component in ["MapBody", "SolveBody", "AnalyzeBody", "CompareEntry"] {
+        let properties = doc["components"]["schemas"][component]["properties"]
+            .as_object()
+            .expect("properties");
+        for (name, property) in properties {
+            let (items, schema) = if property["items"].is_object() {
+                (true, &property["items"])
+            } else {
+                (false, property)
+            };
+            let (min, max, min_exclusive, max_exclusive) = bounds(schema);
+            let (Some(min), Some(max)) = (min, max) else {
+                assert!(
+                    !is_number(schema),
+                    "{component}.{name} is a number without a finite range"
+                );
+                continue;
+            };
+            let inside = |x: f64, exclusive: bool, up: bool| match (exclusive, up) {
+                (true, true) => x.next_up(),
+                (true, false) => x.next_down(),
+                (false, _) => x,
+            };
+            let outside = |x: f64, exclusive: bool, up: bool| match (exclusive, up) {
+                (true, _) => x,
+                (false, true) => x.next_down(),
+                (false, false) => x.next_up(),
+            };
+            let cases = [
+                (inside(min, min_exclusive, true), true),
+                (outside(min, min_exclusive, true), false),
+                (inside(max, max_exclusive, false), true),
+                (outside(max, max_exclusive, false), false),
+            ];
+            for (value, accepted) in cases {
+                let (path, mut body, at) = request_base(component).expect("a base body");
+                // solve: one target only; ay = 0 is the listed rule (straight running
+                // is delta_deg = 0), so probe ay without delta_deg.
+                if name == "ay" {
+                    body.as_object_mut().expect("object").remove("delta_deg");
+                }
+                let value_json = if items { json!([value]) } else { json!(value) };
+                let target = if at.is_empty() {
+                    &mut body
+                } else {
+                    body.pointer_mut(at).expect("entry")
+                };
+                target[name] = value_json;
+                let (status, answer) = post(&base, path, &body).await;
+                let member = if at.is_empty() {
+                    name.clone()
+                } else {
+                    format!("entries[1].{name}")
+                };
+                let member = if items {
+                    format!("{member}[0]")
+                } else {
+                    member
+                };
+                let refused = answer["error"]["code"] == "invalid_input";
+                assert_eq!(
+                    !refused, accepted,
+                    "{component}.{name} = {value}: {status} {answer}"
+                );
+                if refused {
+                    let e = &answer["error"]["fields"][0];
+                    assert_eq!(e["path"], member.as_str(), "{answer}");
+                    assert_eq!(e["got"].as_f64(), Some(value));
+                    assert!(e["unit"].is_string());
+                }
+                probed += 1;
+            }
+        }
+    }
+    assert!(probed >= 40, "{probed} probes");
+}
+
+async fn post(base: &str, path: &str, body: &Value) -> (u16, Value) {
+    let response = reqwest::Client::new()
+        .post(format!("{base}{path}"))
+        .json(body)
+        .send()
+        .await
+        .expect("request");
+    let status = response.status().as_u16();
+    (status, response.json().await.expect("JSON"))
 }

@@ -43,15 +43,15 @@ pub(crate) const KINEMATICS_MEMBERS: &[&str] = &[
     "r_dot_window_s",
 ];
 /// Most speeds one analysis may list (in each of `speeds` and `speeds_kmh`).
-const MAX_SPEEDS: usize = 1000;
+pub(crate) const MAX_SPEEDS: usize = 1000;
 /// Speeds of an analysis, m/s.
-const SPEED_MS: Range = Range::between(0.0, 540.0, "m/s");
+pub(crate) const SPEED_MS: Range = Range::between(0.0, 540.0, "m/s");
 /// Speeds of an analysis, km/h.
-const SPEED_KMH: Range = Range::between(0.0, 540.0, "km/h");
+pub(crate) const SPEED_KMH: Range = Range::between(0.0, 540.0, "km/h");
 /// Lateral acceleration of an analysis, m/s².
-const LATERAL_ACCELERATION: Range = Range::between(-100.0, 100.0, "m/s²");
+pub(crate) const LATERAL_ACCELERATION: Range = Range::between(-100.0, 100.0, "m/s²");
 /// Lateral force of an analysis, N.
-const LATERAL_FORCE: Range = Range::between(-1e6, 1e6, "N");
+pub(crate) const LATERAL_FORCE: Range = Range::between(-1e6, 1e6, "N");
 
 /// Static and aerodynamic axle loads and balance per speed, roll stiffnesses (also
 /// with rigid tyres), the no-roll axis height, the load-transfer coefficients ξ_ij and,

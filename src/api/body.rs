@@ -79,9 +79,10 @@ pub struct Fields {
 
 impl Fields {
     /// Starts on `body`, which must be an object with only the `allowed` members.
-    /// Unknown members are recorded as errors (all of them).
+    /// Unknown members are recorded as errors (all of them). A member whose value is
+    /// `null` counts as absent, as the schema's nullable optional members say.
     pub fn new(body: Value, allowed: &[&str]) -> Result<Self, AppError> {
-        let Value::Object(members) = body else {
+        let Value::Object(mut members) = body else {
             return Err(AppError::invalid_input(vec![FieldError::new(
                 "",
                 format!(
@@ -90,6 +91,7 @@ impl Fields {
                 ),
             )]));
         };
+        members.retain(|_, value| !value.is_null());
         let errors = members
             .keys()
             .filter(|key| !allowed.contains(&key.as_str()))

@@ -37,7 +37,7 @@ pub(crate) const ENTRY_MEMBERS: &[&str] = &[
 /// Entries a comparison may have: a baseline and up to five others.
 pub const ENTRIES: std::ops::RangeInclusive<usize> = 2..=6;
 /// Longest label, characters.
-const MAX_LABEL: usize = 60;
+pub(crate) const MAX_LABEL: usize = 60;
 
 /// One parsed entry.
 struct Entry {

@@ -9,7 +9,11 @@ use serde::Deserialize;
 use utoipa::{OpenApi, ToSchema};
 
 use super::error::{ErrorBody, ErrorCode, ErrorDetail};
+use super::{analysis, compare, map, solve};
 use crate::request::FieldError;
+use crate::request::Range;
+use crate::request::setup_rules::set_bounds;
+use crate::request::validate::{AY_LEVEL, SPEED, STEER_LINE};
 use crate::setup::{SetUp, StepRange};
 
 /// The document's fixed part; paths and schemas are added by the router.
@@ -37,9 +41,127 @@ pub fn document() -> &'static utoipa::openapi::OpenApi {
     static DOCUMENT: LazyLock<utoipa::openapi::OpenApi> = LazyLock::new(|| {
         let mut doc = super::routes().split_for_parts().1;
         crate::request::setup_rules::apply_bounds(&mut doc);
+        apply_request_bounds(&mut doc);
         doc
     });
     &DOCUMENT
+}
+
+/// A numeric member of a request body and its range (the handlers' own constants).
+const NUMBERS: &[(&str, &str, Range)] = &[
+    ("SolveBody", "u", solve::SPEED),
+    ("SolveBody", "delta_deg", solve::STEER_DEG),
+    ("SolveBody", "ay", solve::AY),
+    (
+        "SolveBody",
+        "longitudinal_acceleration",
+        map::LONGITUDINAL_ACCELERATION,
+    ),
+    (
+        "MapBody",
+        "longitudinal_acceleration",
+        map::LONGITUDINAL_ACCELERATION,
+    ),
+    (
+        "CompareEntry",
+        "longitudinal_acceleration",
+        map::LONGITUDINAL_ACCELERATION,
+    ),
+    (
+        "AnalyzeBody",
+        "lateral_acceleration",
+        analysis::LATERAL_ACCELERATION,
+    ),
+    ("AnalyzeBody", "lateral_force", analysis::LATERAL_FORCE),
+];
+
+/// A list member of a request body: its most items and each item's range.
+const LISTS: &[(&str, &str, usize, Range)] = &[
+    (
+        "MapBody",
+        "steer_lines_deg",
+        map::MAX_STEER_LINES,
+        STEER_LINE,
+    ),
+    ("MapBody", "ay_levels", map::MAX_AY_LEVELS, AY_LEVEL),
+    (
+        "CompareBody",
+        "steer_lines_deg",
+        map::MAX_STEER_LINES,
+        STEER_LINE,
+    ),
+    ("CompareBody", "ay_levels", map::MAX_AY_LEVELS, AY_LEVEL),
+    (
+        "AnalyzeBody",
+        "speeds",
+        analysis::MAX_SPEEDS,
+        analysis::SPEED_MS,
+    ),
+    (
+        "AnalyzeBody",
+        "speeds_kmh",
+        analysis::MAX_SPEEDS,
+        analysis::SPEED_KMH,
+    ),
+];
+
+/// Writes the request members' rules into the component schemas: ranges, list
+/// lengths (`maxItems`, checked before the items), the entries of a comparison and the
+/// length of a label.
+fn apply_request_bounds(doc: &mut utoipa::openapi::OpenApi) {
+    use utoipa::openapi::RefOr;
+    use utoipa::openapi::schema::{ArrayItems, Schema};
+    let Some(components) = doc.components.as_mut() else {
+        return;
+    };
+    fn property<'a>(
+        schemas: &'a mut std::collections::BTreeMap<String, RefOr<Schema>>,
+        component: &str,
+        name: &str,
+    ) -> Option<&'a mut Schema> {
+        match schemas.get_mut(component)? {
+            RefOr::T(Schema::Object(object)) => match object.properties.get_mut(name)? {
+                RefOr::T(schema) => Some(schema),
+                RefOr::Ref(_) => None,
+            },
+            _ => None,
+        }
+    }
+    let schemas = &mut components.schemas;
+    for (component, name, range) in NUMBERS {
+        if let Some(Schema::Object(number)) = property(schemas, component, name) {
+            set_bounds(number, range);
+        }
+    }
+    let list = |array: &mut utoipa::openapi::schema::Array, max: usize, range: &Range| {
+        array.max_items = Some(max);
+        if let ArrayItems::RefOrSchema(item) = &mut array.items
+            && let RefOr::T(Schema::Object(number)) = item.as_mut()
+        {
+            set_bounds(number, range);
+        }
+    };
+    for (component, name, max, range) in LISTS {
+        if let Some(Schema::Array(array)) = property(schemas, component, name) {
+            list(array, *max, range);
+        }
+    }
+    if let Some(Schema::Array(entries)) = property(schemas, "CompareBody", "entries") {
+        entries.min_items = Some(*compare::ENTRIES.start());
+        entries.max_items = Some(*compare::ENTRIES.end());
+    }
+    if let Some(Schema::Object(label)) = property(schemas, "CompareEntry", "label") {
+        label.min_length = Some(1);
+        label.max_length = Some(compare::MAX_LABEL);
+    }
+    if let Some(RefOr::T(Schema::OneOf(speeds))) = schemas.get_mut("Speeds") {
+        for variant in &mut speeds.items {
+            if let RefOr::T(Schema::Array(array)) = variant {
+                list(array, map::MAX_SPEEDS, &SPEED);
+                array.min_items = Some(1);
+            }
+        }
+    }
 }
 
 /// The document as YAML, built once.
@@ -88,7 +210,7 @@ pub struct MapBody {
     /// `{"rear": {"roll_stiffness": 120000}}`; `null` removes a member (its default
     /// applies), and an object that changes `driveline.differential.type` replaces the
     /// differential whole.
-    #[schema(value_type = Object, nullable = false)]
+    #[schema(value_type = Object)]
     pub patch: Option<serde_json::Value>,
     /// Speeds of the constant-speed lines, m/s.
     pub speeds: Option<Speeds>,
@@ -119,7 +241,7 @@ pub struct SolveBody {
     /// `{"rear": {"roll_stiffness": 120000}}`; `null` removes a member (its default
     /// applies), and an object that changes `driveline.differential.type` replaces the
     /// differential whole.
-    #[schema(value_type = Object, nullable = false)]
+    #[schema(value_type = Object)]
     pub patch: Option<serde_json::Value>,
     /// Forward speed, m/s, in (0, 150].
     pub u: f64,
@@ -146,7 +268,7 @@ pub struct CompareEntry {
     /// `{"rear": {"roll_stiffness": 120000}}`; `null` removes a member (its default
     /// applies), and an object that changes `driveline.differential.type` replaces the
     /// differential whole.
-    #[schema(value_type = Object, nullable = false)]
+    #[schema(value_type = Object)]
     pub patch: Option<serde_json::Value>,
     /// Pseudo longitudinal acceleration a_x^p of this entry, m/s², −5…5; default 0.
     pub longitudinal_acceleration: Option<f64>,
@@ -187,7 +309,7 @@ pub struct AnalyzeBody {
     /// `{"rear": {"roll_stiffness": 120000}}`; `null` removes a member (its default
     /// applies), and an object that changes `driveline.differential.type` replaces the
     /// differential whole.
-    #[schema(value_type = Object, nullable = false)]
+    #[schema(value_type = Object)]
     pub patch: Option<serde_json::Value>,
     /// Speeds for the aerodynamic loads, m/s.
     pub speeds: Option<Vec<f64>>,

@@ -24,12 +24,12 @@ pub(crate) const MEMBERS: &[&str] = &[
 ];
 
 /// Forward speed, m/s (as for MAP grids).
-const SPEED: Range = Range::above_to(0.0, 150.0, "m/s");
+pub(crate) const SPEED: Range = Range::above_to(0.0, 150.0, "m/s");
 /// Road-wheel steer of a steer target, deg (as for MAP grids).
-const STEER_DEG: Range = Range::between(-45.0, 45.0, "deg");
+pub(crate) const STEER_DEG: Range = Range::between(-45.0, 45.0, "deg");
 /// Lateral acceleration of an ã_y target, m/s² (as for MAP ay levels; 0 is refused
 /// apart).
-const AY: Range = Range::between(-100.0, 100.0, "m/s²");
+pub(crate) const AY: Range = Range::between(-100.0, 100.0, "m/s²");
 
 /// One steady state on the primary branch (continued from δ = 0) at a speed and a
 /// steer or lateral acceleration, with every field and the per-wheel loads, slips and

@@ -54,7 +54,8 @@ const NAME_CHARS: std::ops::RangeInclusive<usize> = 1..=200;
 /// Largest camber the grip-loss consistency rule covers, deg.
 const CAMBER_GRIP_CHECK_DEG: f64 = 10.0;
 
-const SPEED: Range = Range {
+/// Speeds of a MAP grid, m/s.
+pub const SPEED: Range = Range {
     lo: Bound::Exclusive(0.0),
     hi: Bound::Inclusive(150.0),
     unit: "m/s",
@@ -68,8 +69,10 @@ const STEER_TO: Range = Range {
 const STEER_STEP: Range = Range::above(0.0, "deg");
 /// A finer step would make one constant-speed line cost more than 10 000 solves.
 const MAX_STEER_INTERVALS: f64 = 10_000.0;
-const STEER_LINE: Range = Range::between(0.0, 45.0, "deg");
-const AY_LEVEL: Range = Range {
+/// Road-wheel steer of a constant-steer line, deg.
+pub const STEER_LINE: Range = Range::between(0.0, 45.0, "deg");
+/// Level of a constant-ã_y line, m/s².
+pub const AY_LEVEL: Range = Range {
     lo: Bound::Exclusive(0.0),
     hi: Bound::Inclusive(100.0),
     unit: "m/s²",
