@@ -1,4 +1,5 @@
-//! The command line: `gripmap map` writes what `POST /v1/map` answers; `presets` and
+//! The command line: `gripmap map` and `analyze` write what a real server answers to
+//! the same request (not what the function the CLI calls returns); `presets` and
 //! `openapi` print what the service serves.
 
 use std::process::Command;
@@ -17,8 +18,26 @@ fn without_time(mut v: Value) -> Value {
     v
 }
 
-#[test]
-fn map_writes_the_same_json_as_the_service() {
+/// The answer of a real server (on an ephemeral port) to `body` at `path`.
+async fn served(path: &str, body: &Value) -> Value {
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
+        .await
+        .expect("bind");
+    let addr = listener.local_addr().expect("address");
+    let router = gripmap::api::app(gripmap::api::Config::default()).expect("pool starts");
+    tokio::spawn(async move { axum::serve(listener, router).await.expect("serves") });
+    let response = reqwest::Client::new()
+        .post(format!("http://{addr}{path}"))
+        .json(body)
+        .send()
+        .await
+        .expect("request");
+    assert_eq!(response.status(), 200);
+    response.json().await.expect("JSON")
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn map_writes_what_the_server_answers() {
     let out = std::env::temp_dir().join(format!("gripmap-cli-{}.json", std::process::id()));
     let run = gripmap(&[
         "map",
@@ -43,11 +62,36 @@ fn map_writes_the_same_json_as_the_service() {
     let written: Value =
         serde_json::from_slice(&std::fs::read(&out).expect("written")).expect("JSON");
     std::fs::remove_file(&out).ok();
-    let body = json!({"preset": "gp2", "speeds": [30.0, 50.0], "steer_deg": {"from": 0.0, "to": 8.0, "step": 0.5},
-        "ay_levels": [5.0, 15.0], "longitudinal_acceleration": -0.5});
-    let service = gripmap::api::map::compute_json(body, u64::MAX, &|_, _| {}).expect("computes");
-    let service: Value = serde_json::from_slice(&service).expect("JSON");
-    assert_eq!(without_time(written), without_time(service));
+    let body = json!({"preset": "gp2", "speeds": [30, 50], "steer_deg": {"from": 0, "to": 8, "step": 0.5},
+        "ay_levels": [5, 15], "longitudinal_acceleration": -0.5});
+    let service = served("/v1/map", &body).await;
+    assert!(
+        without_time(written) == without_time(service),
+        "the CLI's MAP differs from the server's"
+    );
+}
+
+#[tokio::test(flavor = "multi_thread")]
+async fn analyze_prints_what_the_server_answers() {
+    let run = gripmap(&[
+        "analyze",
+        "--preset",
+        "fsae",
+        "--speeds",
+        "10,20",
+        "--speeds-kmh",
+        "100",
+        "--lateral-acceleration",
+        "-12",
+    ]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let printed: Value = serde_json::from_slice(&run.stdout).expect("JSON");
+    let body = json!({"preset": "fsae", "speeds": [10, 20], "speeds_kmh": [100], "lateral_acceleration": -12});
+    assert_eq!(printed, served("/v1/setup/analyze", &body).await);
 }
 
 #[test]
@@ -84,28 +128,6 @@ fn presets_and_openapi_print_what_the_service_serves() {
         String::from_utf8_lossy(&openapi.stdout),
         include_str!("../openapi.yaml")
     );
-}
-
-#[test]
-fn analyze_prints_the_service_json() {
-    let run = gripmap(&[
-        "analyze",
-        "--preset",
-        "gp2",
-        "--speeds-kmh",
-        "0,150,300",
-        "--lateral-acceleration",
-        "10",
-    ]);
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
-    let printed: Value = serde_json::from_slice(&run.stdout).expect("JSON");
-    let body = json!({"preset": "gp2", "speeds": [], "speeds_kmh": [0.0, 150.0, 300.0], "lateral_acceleration": 10.0});
-    let service = gripmap::api::analysis::analyze_json(body).expect("analyses");
-    assert_eq!(printed, serde_json::to_value(service).expect("JSON"));
 }
 
 #[test]
