@@ -397,3 +397,30 @@ async fn null_optional_members_count_as_absent() {
         "{ay}"
     );
 }
+
+/// B.2: per-wheel output doubles the answer, so `wheels: true` counts twice against
+/// `--max-solves` (3 solves here, 6 with wheels; the limit is 5).
+#[tokio::test]
+async fn wheels_count_twice_against_the_solve_limit() {
+    let base = start(Config {
+        max_solves: 5,
+        ..Config::default()
+    })
+    .await;
+    let grid = json!({"preset": "formula", "speeds": [30], "steer_deg": {"from": 0, "to": 2, "step": 1},
+        "steer_lines_deg": [], "ay_levels": []});
+    let (status, body) = post(&base, "/v1/map", &grid).await;
+    assert_eq!(status, 200, "{body}");
+    let mut with_wheels = grid.clone();
+    with_wheels["wheels"] = json!(true);
+    let (status, body) = post(&base, "/v1/map", &with_wheels).await;
+    assert_eq!(status, 422);
+    assert_eq!(body["error"]["code"], "too_many_solves");
+    assert!(
+        body["error"]["message"]
+            .as_str()
+            .expect("message")
+            .contains("asks for 6 solves"),
+        "{body}"
+    );
+}

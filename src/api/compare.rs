@@ -10,7 +10,7 @@ use super::body::{Fields, JsonBody};
 use super::error::AppError;
 use super::error::MapErrors;
 use super::map::{
-    GridParts, MapResponse, check_solve_count, default_grid, map_body, solve_count,
+    GridParts, MapResponse, check_solve_count, default_grid, map_body,
     take_longitudinal_acceleration,
 };
 use super::openapi::{CompareBody, StreamLine};
@@ -94,7 +94,10 @@ fn parse(body: serde_json::Value, max_solves: u64) -> Result<Parsed, AppError> {
     let (entries, Some(grid)) = (entries.unwrap_or_default(), grid) else {
         return Err(AppError::internal("comparison without a grid"));
     };
-    let asked = solve_count(&grid).saturating_mul(entries.len() as u64);
+    let wheels = wheels.unwrap_or(false);
+    let asked = grid
+        .solve_count(wheels)
+        .saturating_mul(entries.len() as u64);
     check_solve_count(asked, max_solves)?;
     let entries = entries
         .into_iter()
@@ -107,10 +110,7 @@ fn parse(body: serde_json::Value, max_solves: u64) -> Result<Parsed, AppError> {
             },
         })
         .collect();
-    Ok(Parsed {
-        entries,
-        wheels: wheels.unwrap_or(false),
-    })
+    Ok(Parsed { entries, wheels })
 }
 
 /// The error of a list of `n` entries, outside [`ENTRIES`].

@@ -333,7 +333,8 @@ impl AppError {
             ErrorCode::TooManySolves,
             format!(
                 "the grid asks for {asked} solves (speeds × (steer grid values + steer lines \
-                 + ay levels)); the limit is {limit}"
+                 + ay levels), twice with `wheels`, times the entries of a comparison); the \
+                 limit is {limit}"
             ),
         )
     }

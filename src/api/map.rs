@@ -56,14 +56,15 @@ fn parse(body: serde_json::Value, max_solves: u64) -> Result<Parsed, AppError> {
         // `check` passed, so the car and the grid were resolved; be safe regardless.
         return Err(AppError::internal("request has no car or grid"));
     };
-    check_solve_count(solve_count(&grid), max_solves)?;
+    let wheels = wheels.unwrap_or(false);
+    check_solve_count(grid.solve_count(wheels), max_solves)?;
     Ok(Parsed {
         request: MapRequest {
             setup: car.setup,
             grid,
             longitudinal_acceleration: ax.unwrap_or(0.0),
         },
-        wheels: wheels.unwrap_or(false),
+        wheels,
     })
 }
 
@@ -93,7 +94,7 @@ impl GridParts {
         let steer_lines_deg = match (self.steer_lines_deg, &self.steer_deg) {
             (Some(lines), _) => lines,
             // A steer grid without steer lines: a line at every whole degree of it.
-            (None, Some(range)) => whole_degrees(range.from, range.to),
+            (None, Some(range)) => range.whole_units(),
             (None, None) => defaults.steer_lines_deg,
         };
         let grid = Grid {
@@ -144,25 +145,6 @@ pub(crate) fn check_solve_count(asked: u64, limit: u64) -> Result<(), AppError> 
     } else {
         Ok(())
     }
-}
-
-/// Every whole degree in (from, to]; empty for a range that is not a valid steer range
-/// (which `validate_grid` then reports).
-fn whole_degrees(from: f64, to: f64) -> Vec<f64> {
-    if !(from.is_finite() && to.is_finite() && from < to && to - from <= 360.0) {
-        return Vec::new();
-    }
-    let first = from.floor() as i64 + 1;
-    let last = to.floor() as i64;
-    (first..=last).map(|d| d as f64).collect()
-}
-
-/// Solves a grid asks for: speeds × (steer grid values + steer lines + ay levels).
-/// Call only on a validated grid (the steer range is then bounded).
-pub fn solve_count(grid: &Grid) -> u64 {
-    let per_speed =
-        grid.steer_deg.values().len() + grid.steer_lines_deg.len() + grid.ay_levels.len();
-    (grid.speeds.len() as u64).saturating_mul(per_speed as u64)
 }
 
 /// The body of a computed MAP.
@@ -359,17 +341,4 @@ pub async fn post_map_stream(
         render(&parsed.request, &map, parsed.wheels)
     })
     .await
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn whole_degrees_exclude_from_and_include_to() {
-        assert_eq!(whole_degrees(0.0, 3.0), vec![1.0, 2.0, 3.0]);
-        assert_eq!(whole_degrees(0.5, 2.5), vec![1.0, 2.0]);
-        assert!(whole_degrees(3.0, 1.0).is_empty());
-        assert!(whole_degrees(0.0, f64::INFINITY).is_empty());
-    }
 }
