@@ -3,7 +3,9 @@
 //! The data flows one way: JSON → validated [`setup::SetUp`] → [`model::Vehicle`]
 //! (constants precomputed) → steady-state solves ([`solve`]) → MAP products ([`map`]).
 //!
-//! - [`setup`]: the set-up schema of `model.md` section 2, validation, grids, presets.
+//! - [`setup`]: the set-up schema of `model.md` section 2, grids, presets (types only).
+//! - [`request`]: the transport-neutral request layer: rules (one table per set-up
+//!   type, also written into the OpenAPI schema), validation, JSON Merge Patch.
 //! - [`model`]: tyre, suspension and load transfer, differential, vehicle residual.
 //! - [`analysis`]: closed-form set-up analysis (section 9) and telemetry channels (section 10).
 //! - [`cli`]: the command line's option parsing into request bodies.

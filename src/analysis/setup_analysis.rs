@@ -5,7 +5,7 @@
 //! Roll and load transfer are not re-derived here: they come from the linear map of
 //! section 5, [`RollMap`], and the stiffnesses from [`AxleRollStiffness`].
 //!
-//! The set-up is taken as validated ([`crate::setup::validate()`]): l > 0, m > 0,
+//! The set-up is taken as validated ([`crate::request::validate()`]): l > 0, m > 0,
 //! k_φi^s > 0, t_i > 0. Speeds and the lateral input must be finite.
 
 use serde::Serialize;

@@ -70,7 +70,7 @@ pub struct Car {
 }
 
 /// A body object being taken apart. Each `take_*` removes one member and records its
-/// error, if any; [`Fields::finish`] reports them all at once.
+/// error, if any; [`Fields::check`] reports them all at once.
 #[derive(Debug)]
 pub struct Fields {
     members: Map<String, Value>,
