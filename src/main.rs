@@ -285,7 +285,7 @@ fn analyze(args: &AnalyzeArgs) -> Result<(), String> {
     if let Some(f) = args.lateral_force {
         body["lateral_force"] = f.into();
     }
-    let analysis = gripmap::api::analysis::analyze_json(body).map_err(|e| describe(&e))?;
+    let analysis = gripmap::request::analyze::analyze_json(body).map_err(|e| describe(&e))?;
     let mut json = serde_json::to_vec_pretty(&analysis).map_err(|e| e.to_string())?;
     json.push(b'\n');
     write_out(&None, &json)
@@ -307,12 +307,12 @@ fn kinematics(args: &KinematicsArgs) -> Result<(), String> {
 }
 
 /// An error with every field it names, one per line.
-fn describe(e: &gripmap::api::AppError) -> String {
-    if e.fields.is_empty() {
-        return e.message.clone();
-    }
-    let mut text = format!("{} field(s) wrong:", e.fields.len());
-    for f in &e.fields {
+fn describe(e: &gripmap::request::RequestError) -> String {
+    let gripmap::request::RequestError::Invalid(fields) = e else {
+        return e.to_string();
+    };
+    let mut text = format!("{} field(s) wrong:", fields.len());
+    for f in fields {
         text.push_str(&format!("\n  {}: {}", f.path, f.message));
     }
     text

@@ -6,16 +6,17 @@ use axum::http::header;
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
 
-use super::body::{Fields, JsonBody};
+use super::body::JsonBody;
 use super::error::AppError;
 use super::error::MapErrors;
-use super::map::{
-    GridParts, MapResponse, check_solve_count, default_grid, map_body,
-    take_longitudinal_acceleration,
-};
+use super::map::{MapResponse, map_body};
 use super::openapi::{CompareBody, StreamLine};
 use super::{AppState, JobContext, compute, stream};
 use crate::map::{self, Map, MapRequest, line_count};
+use crate::request::Fields;
+use crate::request::map::{
+    GridParts, check_solve_count, default_grid, take_longitudinal_acceleration,
+};
 
 /// Members a compare request may have.
 pub(crate) const MEMBERS: &[&str] = &[

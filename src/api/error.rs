@@ -312,11 +312,7 @@ impl AppError {
 
     /// 404 `unknown_preset`, naming the known presets.
     pub fn unknown_preset(id: &str) -> Self {
-        let known: Vec<&str> = crate::setup::presets().iter().map(|p| p.id).collect();
-        Self::new(
-            ErrorCode::UnknownPreset,
-            format!("unknown preset `{id}`; known presets: {}", known.join(", ")),
-        )
+        crate::request::RequestError::UnknownPreset(id.to_owned()).into()
     }
 
     /// 413 `body_too_large`, naming the limit.
@@ -365,6 +361,18 @@ impl std::fmt::Display for AppError {
 }
 
 impl std::error::Error for AppError {}
+
+impl From<crate::request::RequestError> for AppError {
+    fn from(e: crate::request::RequestError) -> Self {
+        use crate::request::RequestError as E;
+        match e {
+            E::Invalid(fields) => Self::invalid_input(fields),
+            e @ E::UnknownPreset(_) => Self::new(ErrorCode::UnknownPreset, e.to_string()),
+            E::TooManySolves { asked, limit } => Self::too_many_solves(asked, limit),
+            E::Internal(message) => Self::internal(message),
+        }
+    }
+}
 
 impl IntoResponse for AppError {
     fn into_response(self) -> Response {

@@ -5,147 +5,15 @@ use axum::http::header;
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
 
-use super::body::{Car, Fields, JsonBody};
+use super::body::JsonBody;
 use super::error::AppError;
 use super::error::MapErrors;
 use super::openapi::{MapBody, StreamLine};
 use super::{AppState, compute, stream};
 use crate::map::{self, Map, MapRequest, Point, PointColumns};
-use crate::request::Range;
-use crate::request::validate_grid;
-use crate::setup::{Grid, SetUp, StepRange};
-
-/// Members a map request may have.
-pub(crate) const MEMBERS: &[&str] = &[
-    "setup",
-    "preset",
-    "patch",
-    "speeds",
-    "steer_deg",
-    "steer_lines_deg",
-    "ay_levels",
-    "longitudinal_acceleration",
-    "wheels",
-];
-
-/// Most speeds a request may list, or a `{"from", "to", "step"}` range expand to.
-pub const MAX_SPEEDS: usize = 10_000;
-/// Most constant-steer lines a request may list.
-pub const MAX_STEER_LINES: usize = 1_000;
-/// Most constant-ã_y levels a request may list.
-pub const MAX_AY_LEVELS: usize = 1_000;
-
-/// The pseudo longitudinal acceleration a_x^p accepted, m/s².
-pub const LONGITUDINAL_ACCELERATION: Range = Range::between(-5.0, 5.0, "m/s²");
-
-/// A parsed, validated map request.
-struct Parsed {
-    request: MapRequest,
-    wheels: bool,
-}
-
-fn parse(body: serde_json::Value, max_solves: u64) -> Result<Parsed, AppError> {
-    let mut fields = Fields::new(body, MEMBERS)?;
-    let car = fields.take_car()?;
-    let grid = GridParts::take(&mut fields);
-    let ax = take_longitudinal_acceleration(&mut fields);
-    let wheels: Option<bool> = fields.take("wheels");
-    let grid = grid.resolve(default_grid(car.as_ref()), &mut fields);
-    fields.check()?;
-    let (Some(car), Some(grid)) = (car, grid) else {
-        // `check` passed, so the car and the grid were resolved; be safe regardless.
-        return Err(AppError::internal("request has no car or grid"));
-    };
-    let wheels = wheels.unwrap_or(false);
-    check_solve_count(grid.solve_count(wheels), max_solves)?;
-    Ok(Parsed {
-        request: MapRequest {
-            setup: car.setup,
-            grid,
-            longitudinal_acceleration: ax.unwrap_or(0.0),
-        },
-        wheels,
-    })
-}
-
-/// The optional grid members of a request (`speeds`, `steer_deg`, `steer_lines_deg`,
-/// `ay_levels`), before defaults are filled in.
-pub(crate) struct GridParts {
-    speeds: Option<Vec<f64>>,
-    steer_deg: Option<StepRange>,
-    steer_lines_deg: Option<Vec<f64>>,
-    ay_levels: Option<Vec<f64>>,
-}
-
-impl GridParts {
-    /// Takes the grid members out of `fields`.
-    pub(crate) fn take(fields: &mut Fields) -> Self {
-        Self {
-            speeds: fields.take_values("speeds", MAX_SPEEDS),
-            steer_deg: fields.take_range("steer_deg"),
-            steer_lines_deg: fields.take_list("steer_lines_deg", MAX_STEER_LINES),
-            ay_levels: fields.take_list("ay_levels", MAX_AY_LEVELS),
-        }
-    }
-
-    /// The grid, with what the request left out taken from `defaults`; its
-    /// violations are recorded in `fields` (then `None`).
-    pub(crate) fn resolve(self, defaults: Grid, fields: &mut Fields) -> Option<Grid> {
-        let steer_lines_deg = match (self.steer_lines_deg, &self.steer_deg) {
-            (Some(lines), _) => lines,
-            // A steer grid without steer lines: a line at every whole degree of it.
-            (None, Some(range)) => range.whole_units(),
-            (None, None) => defaults.steer_lines_deg,
-        };
-        let grid = Grid {
-            speeds: self.speeds.unwrap_or(defaults.speeds),
-            steer_deg: self.steer_deg.unwrap_or(defaults.steer_deg),
-            steer_lines_deg,
-            ay_levels: self.ay_levels.unwrap_or(defaults.ay_levels),
-        };
-        match validate_grid(&grid) {
-            Ok(()) => Some(grid),
-            Err(errors) => {
-                fields.absorb("", errors);
-                None
-            }
-        }
-    }
-}
-
-/// The grid defaults of a request's car: its preset's grid, else the `formula` grid
-/// (also when the car itself was wrong, so the grid is still checked).
-pub(crate) fn default_grid(car: Option<&Car>) -> Grid {
-    match car {
-        Some(car) => car.default_grid.clone(),
-        None => crate::setup::preset("formula")
-            .map(|p| p.grid.clone())
-            .unwrap_or_else(|| Grid {
-                speeds: vec![],
-                steer_deg: StepRange {
-                    from: 0.0,
-                    to: 1.0,
-                    step: 1.0,
-                },
-                steer_lines_deg: vec![],
-                ay_levels: vec![],
-            }),
-    }
-}
-
-/// The optional `longitudinal_acceleration` member, m/s², within ±5.
-pub(crate) fn take_longitudinal_acceleration(fields: &mut Fields) -> Option<f64> {
-    fields.take_number("longitudinal_acceleration", &LONGITUDINAL_ACCELERATION)
-}
-
-/// 422 `too_many_solves` when `asked` exceeds `limit`.
-pub(crate) fn check_solve_count(asked: u64, limit: u64) -> Result<(), AppError> {
-    if asked > limit {
-        Err(AppError::too_many_solves(asked, limit))
-    } else {
-        Ok(())
-    }
-}
+use crate::request::RequestError;
+use crate::request::map::parse_map;
+use crate::setup::{Grid, SetUp};
 
 /// The body of a computed MAP.
 #[derive(Serialize, utoipa::ToSchema)]
@@ -295,11 +163,12 @@ pub fn compute_json(
     body: serde_json::Value,
     max_solves: u64,
     progress: &(dyn Fn(usize, usize) + Sync),
-) -> Result<Vec<u8>, AppError> {
-    let parsed = parse(body, max_solves)?;
-    let map =
-        map::compute(&parsed.request, progress, &|| false).map_err(|_| AppError::cancelled())?;
-    render(&parsed.request, &map, parsed.wheels)
+) -> Result<Vec<u8>, RequestError> {
+    let parsed = parse_map(body, max_solves)?;
+    let map = map::compute(&parsed.request, progress, &|| false).map_err(|_| {
+        RequestError::Internal("a computation that cannot be cancelled was".to_owned())
+    })?;
+    render(&parsed.request, &map, parsed.wheels).map_err(|e| RequestError::Internal(e.message))
 }
 
 /// The whole MAP as one JSON body: constant-speed lines (each with its limit and why
@@ -313,7 +182,7 @@ pub async fn post_map(
     State(state): State<AppState>,
     JsonBody(body): JsonBody,
 ) -> Result<Response, AppError> {
-    let parsed = parse(body, state.config.max_solves)?;
+    let parsed = parse_map(body, state.config.max_solves)?;
     let bytes = compute(&state, move |job| {
         let map = map::compute(&parsed.request, &|_, _| {}, &|| job.cancelled())
             .map_err(|_| job.stop_reason())?;
@@ -334,7 +203,7 @@ pub async fn post_map_stream(
     State(state): State<AppState>,
     JsonBody(body): JsonBody,
 ) -> Result<Response, AppError> {
-    let parsed = parse(body, state.config.max_solves)?;
+    let parsed = parse_map(body, state.config.max_solves)?;
     stream::respond(&state, move |job, progress| {
         let map = map::compute(&parsed.request, progress, &|| job.cancelled())
             .map_err(|_| job.stop_reason())?;

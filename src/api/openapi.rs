@@ -9,9 +9,11 @@ use serde::Deserialize;
 use utoipa::{OpenApi, ToSchema};
 
 use super::error::{ErrorBody, ErrorCode, ErrorDetail};
-use super::{analysis, compare, map, solve};
+use super::{compare, solve};
 use crate::request::FieldError;
 use crate::request::Range;
+use crate::request::analyze as analysis;
+use crate::request::map;
 use crate::request::setup_rules::set_bounds;
 use crate::request::validate::{AY_LEVEL, SPEED, STEER_LINE};
 use crate::setup::{SetUp, StepRange};
@@ -410,7 +412,7 @@ mod tests {
     /// The documented bodies are exactly what the parsers accept.
     #[test]
     fn documented_request_bodies_match_the_parsers() {
-        assert_eq!(properties("MapBody"), members(super::super::map::MEMBERS));
+        assert_eq!(properties("MapBody"), members(crate::request::map::MEMBERS));
         assert_eq!(
             properties("SolveBody"),
             members(super::super::solve::MEMBERS)
@@ -425,7 +427,7 @@ mod tests {
         );
         assert_eq!(
             properties("AnalyzeBody"),
-            members(super::super::analysis::ANALYZE_MEMBERS)
+            members(crate::request::analyze::ANALYZE_MEMBERS)
         );
         assert_eq!(
             properties("KinematicsBody"),

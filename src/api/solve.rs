@@ -3,14 +3,15 @@
 use axum::Json;
 use axum::extract::State;
 
-use super::body::{Fields, JsonBody};
+use super::body::JsonBody;
 use super::error::SolveErrors;
 use super::error::{AppError, ErrorCode};
-use super::map::LONGITUDINAL_ACCELERATION;
 use super::openapi::SolveBody;
 use super::{AppState, compute};
 use crate::map::{Point, SinglePointError, Target, solve_point};
+use crate::request::Fields;
 use crate::request::Range;
+use crate::request::map::LONGITUDINAL_ACCELERATION;
 
 /// Members a solve request may have.
 pub(crate) const MEMBERS: &[&str] = &[

@@ -129,7 +129,7 @@ fn structure_error(err: serde_path_to_error::Error<serde_json::Error>) -> SetUpE
 }
 
 /// The error's own message, without serde_json's " at line L column C" suffix.
-fn message_without_position(err: &serde_json::Error) -> String {
+pub(crate) fn message_without_position(err: &serde_json::Error) -> String {
     let full = err.to_string();
     let suffix = format!(" at line {} column {}", err.line(), err.column());
     match full.strip_suffix(&suffix) {
