@@ -13,119 +13,11 @@ use super::map::{MapResponse, map_body};
 use super::openapi::{CompareBody, StreamLine};
 use super::{AppState, JobContext, compute, stream};
 use crate::map::{self, Map, MapRequest, line_count};
-use crate::request::Fields;
-use crate::request::map::{
-    GridParts, check_solve_count, default_grid, take_longitudinal_acceleration,
-};
-
-/// Members a compare request may have.
-pub(crate) const MEMBERS: &[&str] = &[
-    "entries",
-    "speeds",
-    "steer_deg",
-    "steer_lines_deg",
-    "ay_levels",
-    "wheels",
-];
-/// Members of one entry.
-pub(crate) const ENTRY_MEMBERS: &[&str] = &[
-    "label",
-    "setup",
-    "preset",
-    "patch",
-    "longitudinal_acceleration",
-];
-/// Entries a comparison may have: a baseline and up to five others.
-pub const ENTRIES: std::ops::RangeInclusive<usize> = 2..=6;
-/// Longest label, characters.
-pub(crate) const MAX_LABEL: usize = 60;
-
-/// One parsed entry.
-struct Entry {
-    label: String,
-    request: MapRequest,
-}
-
-/// A parsed, validated comparison.
-struct Parsed {
-    entries: Vec<Entry>,
-    wheels: bool,
-}
-
-fn parse(body: serde_json::Value, max_solves: u64) -> Result<Parsed, AppError> {
-    let mut fields = Fields::new(body, MEMBERS)?;
-    // The count is checked before any entry is looked at (a long list is one error).
-    let given = fields.has("entries");
-    if let Some(n) = fields.array_len("entries")
-        && !ENTRIES.contains(&n)
-    {
-        fields.error("entries", entries_message(n));
-        fields.discard("entries");
-    }
-    let mut k = 0;
-    let entries = fields.take_each("entries", ENTRY_MEMBERS, |entry| {
-        let default_label = char::from(b'A' + (k % 26) as u8).to_string();
-        k += 1;
-        let label = match entry.take::<String>("label") {
-            Some(l) if (1..=MAX_LABEL).contains(&l.chars().count()) => Some(l),
-            Some(_) => {
-                entry.error("label", format!("must be 1 to {MAX_LABEL} characters long"));
-                None
-            }
-            None if entry.has("label") => None,
-            None => Some(default_label),
-        };
-        let car = entry.take_car()?;
-        let ax = take_longitudinal_acceleration(entry);
-        Ok(label
-            .zip(car)
-            .map(|(label, car)| (label, car, ax.unwrap_or(0.0))))
-    })?;
-    let grid = GridParts::take(&mut fields);
-    let wheels: Option<bool> = fields.take("wheels");
-    let first_car = entries
-        .as_ref()
-        .and_then(|e| e.first())
-        .map(|(_, car, _)| car);
-    let grid = grid.resolve(default_grid(first_car), &mut fields);
-    if !given {
-        fields.error("entries", "missing: a list of 2 to 6 entries");
-    }
-    fields.check()?;
-    let (entries, Some(grid)) = (entries.unwrap_or_default(), grid) else {
-        return Err(AppError::internal("comparison without a grid"));
-    };
-    let wheels = wheels.unwrap_or(false);
-    let asked = grid
-        .solve_count(wheels)
-        .saturating_mul(entries.len() as u64);
-    check_solve_count(asked, max_solves)?;
-    let entries = entries
-        .into_iter()
-        .map(|(label, car, ax)| Entry {
-            label,
-            request: MapRequest {
-                setup: car.setup,
-                grid: grid.clone(),
-                longitudinal_acceleration: ax,
-            },
-        })
-        .collect();
-    Ok(Parsed { entries, wheels })
-}
-
-/// The error of a list of `n` entries, outside [`ENTRIES`].
-fn entries_message(n: usize) -> String {
-    format!(
-        "must hold {} to {} entries (got {n})",
-        ENTRIES.start(),
-        ENTRIES.end()
-    )
-}
+use crate::request::compare::{ValidatedComparison, parse_compare};
 
 /// The MAPs of every entry, in order, with progress over all their lines.
 fn compute_all(
-    parsed: &Parsed,
+    parsed: &ValidatedComparison,
     job: &JobContext,
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Vec<Map>, AppError> {
@@ -226,7 +118,7 @@ fn minus(a: &[Option<f64>], b: &[Option<f64>]) -> Vec<Option<f64>> {
     a.iter().zip(b).map(|(a, b)| Some((*a)? - (*b)?)).collect()
 }
 
-fn render(parsed: &Parsed, maps: &[Map]) -> Result<Vec<u8>, AppError> {
+fn render(parsed: &ValidatedComparison, maps: &[Map]) -> Result<Vec<u8>, AppError> {
     let base = (&parsed.entries[0], &maps[0]);
     let base_limits = limits(base.1);
     let base_gains = curvature_gains(base.1, &base.0.request);
@@ -276,7 +168,7 @@ pub async fn post_compare(
     State(state): State<AppState>,
     JsonBody(body): JsonBody,
 ) -> Result<Response, AppError> {
-    let parsed = parse(body, state.config.max_solves)?;
+    let parsed = parse_compare(body, state.config.max_solves)?;
     let bytes = compute(&state, move |job| {
         let maps = compute_all(&parsed, job, &|_, _| {})?;
         render(&parsed, &maps)
@@ -295,7 +187,7 @@ pub async fn post_compare_stream(
     State(state): State<AppState>,
     JsonBody(body): JsonBody,
 ) -> Result<Response, AppError> {
-    let parsed = parse(body, state.config.max_solves)?;
+    let parsed = parse_compare(body, state.config.max_solves)?;
     stream::respond(&state, move |job, progress| {
         let maps = compute_all(&parsed, job, progress)?;
         render(&parsed, &maps)

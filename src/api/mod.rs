@@ -165,8 +165,8 @@ async fn limits(State(state): State<AppState>) -> Json<Limits> {
         max_body_bytes: config.max_body_bytes,
         max_upload_bytes: config.max_upload_bytes,
         compare_entries: CountRange {
-            min: *compare::ENTRIES.start(),
-            max: *compare::ENTRIES.end(),
+            min: *crate::request::compare::ENTRIES.start(),
+            max: *crate::request::compare::ENTRIES.end(),
         },
     })
 }

@@ -9,12 +9,13 @@ use serde::Deserialize;
 use utoipa::{OpenApi, ToSchema};
 
 use super::error::{ErrorBody, ErrorCode, ErrorDetail};
-use super::{compare, solve};
 use crate::request::FieldError;
 use crate::request::Range;
 use crate::request::analyze as analysis;
+use crate::request::compare;
 use crate::request::map;
 use crate::request::setup_rules::set_bounds;
+use crate::request::solve;
 use crate::request::validate::{AY_LEVEL, SPEED, STEER_LINE};
 use crate::setup::{SetUp, StepRange};
 
@@ -415,15 +416,15 @@ mod tests {
         assert_eq!(properties("MapBody"), members(crate::request::map::MEMBERS));
         assert_eq!(
             properties("SolveBody"),
-            members(super::super::solve::MEMBERS)
+            members(crate::request::solve::MEMBERS)
         );
         assert_eq!(
             properties("CompareBody"),
-            members(super::super::compare::MEMBERS)
+            members(crate::request::compare::MEMBERS)
         );
         assert_eq!(
             properties("CompareEntry"),
-            members(super::super::compare::ENTRY_MEMBERS)
+            members(crate::request::compare::ENTRY_MEMBERS)
         );
         assert_eq!(
             properties("AnalyzeBody"),

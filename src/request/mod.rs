@@ -12,6 +12,7 @@
 //!   errors.
 
 pub mod analyze;
+pub mod compare;
 pub mod error;
 pub mod fields;
 pub mod map;
@@ -19,6 +20,7 @@ pub mod parse;
 pub mod patch;
 pub mod rules;
 pub mod setup_rules;
+pub mod solve;
 pub mod validate;
 
 pub use error::RequestError;
