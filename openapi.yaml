@@ -684,6 +684,8 @@ components:
         Body of `POST /v1/setup/analyze`: a car, optional speeds and optionally one of a
         lateral acceleration and a lateral force (at G, split between the axles as the
         static weight is, N_X = 0).
+      required:
+      - patch
       properties:
         lateral_acceleration:
           type:
@@ -691,12 +693,23 @@ components:
           - 'null'
           format: double
           description: Lateral acceleration a_y, m/s² (Y = m a_y).
+          maximum: 100
+          minimum: -100
         lateral_force:
           type:
           - number
           - 'null'
           format: double
           description: Lateral force Y at G, N.
+          maximum: 1000000
+          minimum: -1000000
+        patch:
+          type: object
+          description: |-
+            With `preset` only: a JSON Merge Patch (RFC 7396) of the preset's set-up, e.g.
+            `{"rear": {"roll_stiffness": 120000}}`; `null` removes a member (its default
+            applies), and an object that changes `driveline.differential.type` replaces the
+            differential whole.
         preset:
           type:
           - string
@@ -714,7 +727,10 @@ components:
           items:
             type: number
             format: double
+            maximum: 540
+            minimum: 0
           description: Speeds for the aerodynamic loads, m/s.
+          maxItems: 1000
         speeds_kmh:
           type:
           - array
@@ -722,7 +738,10 @@ components:
           items:
             type: number
             format: double
+            maximum: 540
+            minimum: 0
           description: The same in km/h (merged with `speeds`).
+          maxItems: 1000
       additionalProperties: false
     Axle:
       type: object
@@ -1095,12 +1114,17 @@ components:
           items:
             type: number
             format: double
+            maximum: 100
+            exclusiveMinimum: 0
           description: Levels of the constant-lateral-acceleration lines, m/s².
+          maxItems: 1000
         entries:
           type: array
           items:
             $ref: '#/components/schemas/CompareEntry'
           description: The cars compared, the baseline first.
+          maxItems: 6
+          minItems: 2
         speeds:
           oneOf:
           - $ref: '#/components/schemas/Speeds'
@@ -1118,7 +1142,10 @@ components:
           items:
             type: number
             format: double
+            maximum: 45
+            minimum: 0
           description: Road-wheel steer of the constant-steer lines, deg.
+          maxItems: 1000
         wheels:
           type:
           - boolean
@@ -1128,18 +1155,31 @@ components:
     CompareEntry:
       type: object
       description: 'One entry of a comparison: a car and its condition.'
+      required:
+      - patch
       properties:
         label:
           type:
           - string
           - 'null'
           description: Label, 1–60 characters; default `A`, `B`, … by position.
+          maxLength: 60
+          minLength: 1
         longitudinal_acceleration:
           type:
           - number
           - 'null'
           format: double
           description: Pseudo longitudinal acceleration a_x^p of this entry, m/s², −5…5; default 0.
+          maximum: 5
+          minimum: -5
+        patch:
+          type: object
+          description: |-
+            With `preset` only: a JSON Merge Patch (RFC 7396) of the preset's set-up, e.g.
+            `{"rear": {"roll_stiffness": 120000}}`; `null` removes a member (its default
+            applies), and an object that changes `driveline.differential.type` replaces the
+            differential whole.
         preset:
           type:
           - string
@@ -1782,8 +1822,10 @@ components:
     MapBody:
       type: object
       description: |-
-        Body of `POST /v1/map`. Give exactly one of `setup` and `preset`; every grid member
+        Body of `POST /v1/map`. Give exactly one of `setup` and `preset` (the preset optionally with a `patch`); every grid member
         defaults to the preset's grid (the `formula` grid for a custom set-up).
+      required:
+      - patch
       properties:
         ay_levels:
           type:
@@ -1792,7 +1834,10 @@ components:
           items:
             type: number
             format: double
+            maximum: 100
+            exclusiveMinimum: 0
           description: Levels of the constant-lateral-acceleration lines, m/s², each in (0, 100].
+          maxItems: 1000
         longitudinal_acceleration:
           type:
           - number
@@ -1801,6 +1846,15 @@ components:
           description: |-
             Pseudo longitudinal acceleration a_x^p, m/s², −5…5 (+0.5 power-on, −0.5
             power-off); default 0.
+          maximum: 5
+          minimum: -5
+        patch:
+          type: object
+          description: |-
+            With `preset` only: a JSON Merge Patch (RFC 7396) of the preset's set-up, e.g.
+            `{"rear": {"roll_stiffness": 120000}}`; `null` removes a member (its default
+            applies), and an object that changes `driveline.differential.type` replaces the
+            differential whole.
         preset:
           type:
           - string
@@ -1828,9 +1882,12 @@ components:
           items:
             type: number
             format: double
+            maximum: 45
+            minimum: 0
           description: |-
             Road-wheel steer of the constant-steer lines, deg; default every whole degree
             of the steer range.
+          maxItems: 1000
         wheels:
           type:
           - boolean
@@ -2431,6 +2488,7 @@ components:
       type: object
       description: 'Body of `POST /v1/solve`: a car, a speed, and exactly one of `delta_deg` and `ay`.'
       required:
+      - patch
       - u
       properties:
         ay:
@@ -2439,18 +2497,31 @@ components:
           - 'null'
           format: double
           description: 'Lateral acceleration ã_y = u r, m/s², 0 < |ay| ≤ 100 (negative: a right turn).'
+          maximum: 100
+          minimum: -100
         delta_deg:
           type:
           - number
           - 'null'
           format: double
           description: 'Road-wheel steer δ, deg, −45…45 (negative: a right turn).'
+          maximum: 45
+          minimum: -45
         longitudinal_acceleration:
           type:
           - number
           - 'null'
           format: double
           description: Pseudo longitudinal acceleration a_x^p, m/s², −5…5; default 0.
+          maximum: 5
+          minimum: -5
+        patch:
+          type: object
+          description: |-
+            With `preset` only: a JSON Merge Patch (RFC 7396) of the preset's set-up, e.g.
+            `{"rear": {"roll_stiffness": 120000}}`; `null` removes a member (its default
+            applies), and an object that changes `driveline.differential.type` replaces the
+            differential whole.
         preset:
           type:
           - string
@@ -2465,6 +2536,8 @@ components:
           type: number
           format: double
           description: Forward speed, m/s, in (0, 150].
+          maximum: 150
+          exclusiveMinimum: 0
       additionalProperties: false
     SpeedLineOut:
       type: object
@@ -2539,7 +2612,11 @@ components:
         items:
           type: number
           format: double
+          maximum: 150
+          exclusiveMinimum: 0
         description: Speeds in m/s, strictly increasing, each in (0, 150].
+        maxItems: 10000
+        minItems: 1
       - $ref: '#/components/schemas/StepRange'
         description: '`from`, `from + step`, … up to `to`, m/s.'
       description: 'Forward speeds, m/s: a list, or evenly spaced values.'

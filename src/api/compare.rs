@@ -7,120 +7,18 @@ use axum::http::header;
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
 
-use super::body::{Fields, JsonBody};
+use super::body::JsonBody;
 use super::error::AppError;
 use super::error::MapErrors;
-use super::map::{
-    GridParts, MapResponse, check_solve_count, default_grid, map_body, solve_count,
-    take_longitudinal_acceleration,
-};
+use super::map::{MapResponse, map_body};
 use super::openapi::{CompareBody, StreamLine};
 use super::{AppState, JobContext, Solves, compute, stream};
 use crate::map::{self, Map, MapRequest, line_count};
-
-/// Members a compare request may have.
-pub(crate) const MEMBERS: &[&str] = &[
-    "entries",
-    "speeds",
-    "steer_deg",
-    "steer_lines_deg",
-    "ay_levels",
-    "wheels",
-];
-/// Members of one entry.
-pub(crate) const ENTRY_MEMBERS: &[&str] =
-    &["label", "setup", "preset", "longitudinal_acceleration"];
-/// Entries a comparison may have: a baseline and up to five others.
-pub const ENTRIES: std::ops::RangeInclusive<usize> = 2..=6;
-/// Longest label, characters.
-const MAX_LABEL: usize = 60;
-
-/// One parsed entry.
-struct Entry {
-    label: String,
-    request: MapRequest,
-}
-
-/// A parsed, validated comparison.
-struct Parsed {
-    entries: Vec<Entry>,
-    wheels: bool,
-}
-
-fn parse(body: serde_json::Value, max_solves: u64) -> Result<Parsed, AppError> {
-    let mut fields = Fields::new(body, MEMBERS)?;
-    // The count is checked before any entry is looked at (a long list is one error).
-    let given = fields.has("entries");
-    if let Some(n) = fields.array_len("entries")
-        && !ENTRIES.contains(&n)
-    {
-        fields.error("entries", entries_message(n));
-        fields.discard("entries");
-    }
-    let mut k = 0;
-    let entries = fields.take_each("entries", ENTRY_MEMBERS, |entry| {
-        let default_label = char::from(b'A' + (k % 26) as u8).to_string();
-        k += 1;
-        let label = match entry.take::<String>("label") {
-            Some(l) if (1..=MAX_LABEL).contains(&l.chars().count()) => Some(l),
-            Some(_) => {
-                entry.error("label", format!("must be 1 to {MAX_LABEL} characters long"));
-                None
-            }
-            None if entry.has("label") => None,
-            None => Some(default_label),
-        };
-        let car = entry.take_car()?;
-        let ax = take_longitudinal_acceleration(entry);
-        Ok(label
-            .zip(car)
-            .map(|(label, car)| (label, car, ax.unwrap_or(0.0))))
-    })?;
-    let grid = GridParts::take(&mut fields);
-    let wheels: Option<bool> = fields.take("wheels");
-    let first_car = entries
-        .as_ref()
-        .and_then(|e| e.first())
-        .map(|(_, car, _)| car);
-    let grid = grid.resolve(default_grid(first_car), &mut fields);
-    if !given {
-        fields.error("entries", "missing: a list of 2 to 6 entries");
-    }
-    fields.check()?;
-    let (entries, Some(grid)) = (entries.unwrap_or_default(), grid) else {
-        return Err(AppError::internal("comparison without a grid"));
-    };
-    let asked = solve_count(&grid).saturating_mul(entries.len() as u64);
-    check_solve_count(asked, max_solves)?;
-    let entries = entries
-        .into_iter()
-        .map(|(label, car, ax)| Entry {
-            label,
-            request: MapRequest {
-                setup: car.setup,
-                grid: grid.clone(),
-                longitudinal_acceleration: ax,
-            },
-        })
-        .collect();
-    Ok(Parsed {
-        entries,
-        wheels: wheels.unwrap_or(false),
-    })
-}
-
-/// The error of a list of `n` entries, outside [`ENTRIES`].
-fn entries_message(n: usize) -> String {
-    format!(
-        "must hold {} to {} entries (got {n})",
-        ENTRIES.start(),
-        ENTRIES.end()
-    )
-}
+use crate::request::compare::{ValidatedComparison, parse_compare};
 
 /// The MAPs of every entry, in order, with progress over all their lines.
 fn compute_all(
-    parsed: &Parsed,
+    parsed: &ValidatedComparison,
     job: &JobContext,
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Vec<Map>, AppError> {
@@ -221,14 +119,14 @@ fn minus(a: &[Option<f64>], b: &[Option<f64>]) -> Vec<Option<f64>> {
     a.iter().zip(b).map(|(a, b)| Some((*a)? - (*b)?)).collect()
 }
 
-fn render(parsed: &Parsed, maps: &[Map]) -> Result<Vec<u8>, AppError> {
+fn render(parsed: &ValidatedComparison, maps: &[Map]) -> Result<Vec<u8>, AppError> {
     serde_json::to_vec(&body(parsed, maps))
         .map_err(|e| AppError::internal(format!("serialising the comparison: {e}")))
 }
 
 /// The comparison as a stream's result.
 fn render_into(
-    parsed: &Parsed,
+    parsed: &ValidatedComparison,
     maps: &[Map],
     out: &mut stream::ResultWriter,
 ) -> Result<(), AppError> {
@@ -236,7 +134,7 @@ fn render_into(
 }
 
 /// The body of `/v1/compare`.
-fn body<'a>(parsed: &'a Parsed, maps: &'a [Map]) -> CompareResponse<'a> {
+fn body<'a>(parsed: &'a ValidatedComparison, maps: &'a [Map]) -> CompareResponse<'a> {
     let base = (&parsed.entries[0], &maps[0]);
     let base_limits = limits(base.1);
     let base_gains = curvature_gains(base.1, &base.0.request);
@@ -284,7 +182,7 @@ pub async fn post_compare(
     State(state): State<AppState>,
     JsonBody(body): JsonBody,
 ) -> Result<Response, AppError> {
-    let parsed = parse(body, state.config.max_solves)?;
+    let parsed = parse_compare(body, state.config.max_solves)?;
     let solves = Solves(planned_solves(&parsed));
     let bytes = compute(&state, move |job| {
         let maps = compute_all(&parsed, job, &|_, _| {})?;
@@ -309,7 +207,7 @@ pub async fn post_compare_stream(
     State(state): State<AppState>,
     JsonBody(body): JsonBody,
 ) -> Result<Response, AppError> {
-    let parsed = parse(body, state.config.max_solves)?;
+    let parsed = parse_compare(body, state.config.max_solves)?;
     let solves = planned_solves(&parsed);
     stream::respond(&state, solves, move |job, progress, out| {
         let maps = compute_all(&parsed, job, progress)?;
@@ -319,10 +217,10 @@ pub async fn post_compare_stream(
 }
 
 /// The solves every entry's grid asks for, for the request log.
-fn planned_solves(parsed: &Parsed) -> u64 {
+fn planned_solves(parsed: &ValidatedComparison) -> u64 {
     parsed
         .entries
         .iter()
-        .map(|e| super::map::solve_count(&e.request.grid))
+        .map(|e| e.request.grid.solve_count(false))
         .sum()
 }
