@@ -1,6 +1,7 @@
 //! The page's files on a real socket: the index, the JavaScript modules, the vendored
-//! Plotly (precompressed when the client accepts gzip), caching and 404s.
+//! Plotly (brotli or gzip as the client prefers), caching, 304s, 404s and 405s.
 
+use std::io::Read;
 use std::path::{Path, PathBuf};
 
 use gripmap::api::{Config, app};
@@ -55,36 +56,39 @@ async fn index_is_the_page() {
     let response = reqwest::get(format!("{base}/")).await.unwrap();
     assert_eq!(response.status().as_u16(), 200);
     assert!(header(&response, CONTENT_TYPE).starts_with("text/html"));
+    assert_eq!(header(&response, CACHE_CONTROL), "no-cache");
     let text = response.text().await.unwrap();
     assert!(text.contains("<title>gripmap"), "{text}");
     assert!(text.contains(r#"<script type="module" src="/static/js/main.js">"#));
-    // The page asks for Plotly with its version, which makes a year of caching safe.
-    let version = std::fs::read_to_string(static_dir().join("vendor/PLOTLY_VERSION")).unwrap();
-    let tag = format!("/static/vendor/plotly.min.js?v={}", version.trim());
-    assert!(text.contains(&tag), "index.html must load {tag}");
+    // The page asks for Plotly with its version, which makes a year of caching safe:
+    // index.html preloads the basic bundle, figures/plotly.js runs both.
+    let version = std::fs::read_to_string(static_dir().join("vendor/plotly-version.txt")).unwrap();
+    let basic = format!("/static/vendor/plotly-basic.min.js?v={}", version.trim());
+    assert!(text.contains(&basic), "index.html must preload {basic}");
+    let loader = std::fs::read_to_string(static_dir().join("js/figures/plotly.js")).unwrap();
+    for url in [
+        basic,
+        format!("/static/vendor/plotly-gl3d.min.js?v={}", version.trim()),
+    ] {
+        assert!(loader.contains(&url), "figures/plotly.js must load {url}");
+    }
 }
 
 #[tokio::test]
-async fn every_static_file_is_embedded_and_served_with_its_type() {
+async fn every_static_file_is_served_as_on_disk_with_its_type_and_caching() {
     let base = start().await;
-    let files: Vec<String> = static_files()
-        .into_iter()
-        .filter(|f| !f.ends_with(".gz"))
-        .collect();
+    let files = static_files();
     assert!(files.len() > 10, "{files:?}");
     for file in &files {
         let response = reqwest::get(format!("{base}/static/{file}")).await.unwrap();
-        assert_eq!(
-            response.status().as_u16(),
-            200,
-            "{file} is not served: add it to FILES in src/api/assets.rs"
-        );
+        assert_eq!(response.status().as_u16(), 200, "{file} is not served");
         let content_type = header(&response, CONTENT_TYPE);
         let expected = match file.rsplit_once('.').map(|(_, e)| e) {
             Some("js") => "text/javascript",
             Some("css") => "text/css",
             Some("html") => "text/html",
-            _ => "text/plain",
+            Some("txt") => "text/plain",
+            other => panic!("{file}: add the type of .{other:?} files to this test"),
         };
         assert!(content_type.starts_with(expected), "{file}: {content_type}");
         let cache = header(&response, CACHE_CONTROL);
@@ -93,11 +97,12 @@ async fn every_static_file_is_embedded_and_served_with_its_type() {
         } else {
             assert_eq!(cache, "no-cache", "{file}");
         }
+        // No Accept-Encoding: the file itself.
+        assert_eq!(header(&response, CONTENT_ENCODING), "", "{file}");
         let body = response.bytes().await.unwrap();
         let on_disk = std::fs::read(static_dir().join(file)).unwrap();
-        assert_eq!(
-            body.len(),
-            on_disk.len(),
+        assert!(
+            body[..] == on_disk[..],
             "{file} differs from the file on disk"
         );
     }
@@ -132,41 +137,62 @@ async fn every_module_import_is_served() {
     }
 }
 
-#[tokio::test]
-async fn plotly_is_sent_gzip_encoded_when_accepted_and_plain_otherwise() {
-    let base = start().await;
-    let url = format!("{base}/static/vendor/plotly.min.js?v=1");
-    let client = reqwest::Client::new();
-    let plain = std::fs::read(static_dir().join("vendor/plotly.min.js")).unwrap();
-    let gz = std::fs::read(static_dir().join("vendor/plotly.min.js.gz")).unwrap();
-    assert!(gz.len() * 2 < plain.len(), "the .gz copy is not compressed");
-
-    let response = client
-        .get(&url)
-        .header(ACCEPT_ENCODING, "gzip, deflate, br")
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(response.status().as_u16(), 200);
-    assert_eq!(header(&response, CONTENT_ENCODING), "gzip");
-    assert!(header(&response, CONTENT_TYPE).starts_with("text/javascript"));
+/// The body of `url` asked for with `accept` (an `Accept-Encoding`), decoded, and the
+/// `Content-Encoding` it came in.
+async fn fetch_encoded(url: &str, accept: Option<&str>) -> (String, Vec<u8>) {
+    let mut request = reqwest::Client::new().get(url);
+    if let Some(value) = accept {
+        request = request.header(ACCEPT_ENCODING, value);
+    }
+    let response = request.send().await.unwrap();
+    assert_eq!(response.status().as_u16(), 200, "{url} {accept:?}");
     assert!(header(&response, "vary".parse().unwrap()).contains("accept-encoding"));
+    let encoding = header(&response, CONTENT_ENCODING);
     let body = response.bytes().await.unwrap();
-    // The precompressed file itself: the compression layer did not encode it again.
-    assert_eq!(&body[..2], &[0x1f, 0x8b]);
-    assert_eq!(body.len(), gz.len());
-    assert!(body[..] == gz[..]);
-
-    for accept in [None, Some("identity"), Some("gzip;q=0")] {
-        let mut request = client.get(&url);
-        if let Some(value) = accept {
-            request = request.header(ACCEPT_ENCODING, value);
+    let mut decoded = Vec::new();
+    match encoding.as_str() {
+        "br" => {
+            brotli::BrotliDecompress(&mut &body[..], &mut decoded).unwrap();
         }
-        let response = request.send().await.unwrap();
-        assert_eq!(header(&response, CONTENT_ENCODING), "", "{accept:?}");
-        let body = response.bytes().await.unwrap();
-        assert_eq!(body.len(), plain.len(), "{accept:?}");
-        assert!(body.starts_with(b"/**\n* plotly.js v"), "{accept:?}");
+        "gzip" => {
+            flate2::read::GzDecoder::new(&body[..])
+                .read_to_end(&mut decoded)
+                .unwrap();
+        }
+        "" => decoded = body.to_vec(),
+        other => panic!("unexpected encoding {other}"),
+    }
+    if !encoding.is_empty() {
+        assert!(
+            body.len() * 3 < decoded.len(),
+            "{encoding}: hardly compressed"
+        );
+    }
+    (encoding, decoded)
+}
+
+#[tokio::test]
+async fn plotly_is_sent_compressed_as_the_client_prefers() {
+    let base = start().await;
+    for bundle in ["plotly-basic.min.js", "plotly-gl3d.min.js"] {
+        let url = format!("{base}/static/vendor/{bundle}?v=1");
+        let plain = std::fs::read(static_dir().join("vendor").join(bundle)).unwrap();
+        for (accept, expected) in [
+            (Some("gzip, deflate, br"), "br"),
+            (Some("gzip;q=1.0, br;q=0.5"), "gzip"),
+            (Some("gzip, deflate"), "gzip"),
+            (Some("identity"), ""),
+            (Some("gzip;q=0"), ""),
+            (None, ""),
+        ] {
+            let (encoding, body) = fetch_encoded(&url, accept).await;
+            assert_eq!(encoding, expected, "{bundle} {accept:?}");
+            assert!(body == plain, "{bundle} {accept:?}: not the file");
+            assert!(
+                body.starts_with(b"/**\n* plotly.js ("),
+                "{bundle} {accept:?}"
+            );
+        }
     }
 }
 
@@ -200,7 +226,7 @@ async fn unknown_static_paths_are_json_404s() {
     for path in [
         "/static/nope.js",
         "/static/js/missing.js",
-        "/static/vendor/plotly.min.js.gz",
+        "/static/vendor/plotly.min.js",
         "/static/../Cargo.toml",
         "/static/%2e%2e/Cargo.toml",
         "/static/",
@@ -210,4 +236,17 @@ async fn unknown_static_paths_are_json_404s() {
         let body: serde_json::Value = response.json().await.unwrap();
         assert_eq!(body["error"]["code"], "not_found", "{path}");
     }
+}
+
+#[tokio::test]
+async fn files_are_read_only() {
+    let base = start().await;
+    let response = reqwest::Client::new()
+        .post(format!("{base}/static/js/main.js"))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(response.status().as_u16(), 405);
+    let body: serde_json::Value = response.json().await.unwrap();
+    assert_eq!(body["error"]["code"], "method_not_allowed");
 }
