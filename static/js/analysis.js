@@ -1,7 +1,7 @@
 // The set-up analysis tab: model.md section 9 for the selected set-up, from
 // POST /v1/setup/analyze, as tables with units.
 
-import { ApiError, postJSON } from './api.js';
+import { ApiError, Latest, isAbort, postJSON } from './api.js';
 import * as U from './units.js';
 import { showFieldErrors } from './errors.js';
 
@@ -16,6 +16,7 @@ export class Analysis {
     this.timer = 0;
     this.dirty = true;
     this.generation = 0;
+    this.latest = new Latest();
     $('analysis-form').addEventListener('submit', (ev) => {
       ev.preventDefault();
       this.run();
@@ -63,7 +64,7 @@ export class Analysis {
     $('analysis-status').textContent = 'Computing…';
     document.body.dataset.analysis = 'computing';
     try {
-      const result = await postJSON('/v1/setup/analyze', body);
+      const result = await this.latest.run((signal) => postJSON('/v1/setup/analyze', body, signal));
       if (generation !== this.generation) return;
       showFieldErrors(form, []);
       $('analysis-errors').replaceChildren();
@@ -71,7 +72,7 @@ export class Analysis {
       $('analysis-status').textContent = '';
       document.body.dataset.analysis = 'ready';
     } catch (err) {
-      if (generation !== this.generation) return;
+      if (generation !== this.generation || isAbort(err)) return;
       const fields = err instanceof ApiError && err.fields.length ? err.fields : [{ path: '', message: err.message }];
       const rest = showFieldErrors(form, fields);
       $('analysis-errors').replaceChildren(

@@ -35,6 +35,42 @@ async function request(path, options) {
   return response.json();
 }
 
+/**
+ * One request of a kind at a time: `run(request)` aborts the one before (it then
+ * rejects with an AbortError, which `isAbort` tells) and calls `request(signal)`.
+ */
+export class Latest {
+  constructor() {
+    this.controller = null;
+  }
+
+  run(request) {
+    this.abort();
+    const controller = new AbortController();
+    this.controller = controller;
+    return request(controller.signal).finally(() => {
+      if (this.controller === controller) this.controller = null;
+    });
+  }
+
+  abort() {
+    if (this.controller) this.controller.abort();
+  }
+}
+
+/** Whether `err` is the rejection of an aborted request. */
+export const isAbort = (err) => err != null && err.name === 'AbortError';
+
+/** POST a CSV body, answer the JSON response. */
+export function postCSV(path, text, signal) {
+  return request(path, {
+    method: 'POST',
+    headers: { 'content-type': 'text/csv', accept: 'application/json' },
+    body: text,
+    signal,
+  });
+}
+
 /** GET a JSON document. */
 export function getJSON(path, signal) {
   return request(path, { headers: { accept: 'application/json' }, signal });

@@ -5,6 +5,12 @@
 export const ENTRY_DASHES = ['solid', 'dash', 'dot', 'dashdot'];
 export const entryDash = (k) => ENTRY_DASHES[k % ENTRY_DASHES.length];
 
+/** Colour and marker of the k-th set-up where a figure tells set-ups apart by them (Limits). */
+export const ENTRY_COLORS = ['#1f6feb', '#d9480f', '#2f9e44', '#ae3ec9', '#f08c00', '#0c8599', '#c2255c', '#5c940d'];
+export const ENTRY_SYMBOLS = ['circle', 'square', 'diamond', 'triangle-up', 'triangle-down', 'pentagon', 'hexagon', 'star-square'];
+export const entryColor = (k) => ENTRY_COLORS[k % ENTRY_COLORS.length];
+export const entrySymbol = (k) => ENTRY_SYMBOLS[k % ENTRY_SYMBOLS.length];
+
 /** SVG stroke-dasharray matching ENTRY_DASHES, for the page's own keys. */
 export const ENTRY_DASHARRAY = ['', '6 4', '1.5 3', '6 3 1.5 3'];
 

@@ -2,8 +2,8 @@
 // speed, each set-up's limit ã_y and curvature gain ρ/δ against the baseline's.
 
 import * as U from './units.js';
+import { esc } from './html.js';
 
-const esc = (s) => String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' })[c]);
 
 function signed(x, digits) {
   if (x == null || !Number.isFinite(x)) return '<td class="none">–</td>';

@@ -2,15 +2,62 @@
 // the preset it started from and its condition. The first is the baseline.
 
 import { ENTRY_DASHARRAY } from './colors.js';
-import { presets } from './state.js';
+import { flatten, presets } from './state.js';
+import { compact } from './units.js';
+import { esc } from './html.js';
 
-const esc = (s) => String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' })[c]);
 
 /** Power condition in words. */
 export function condition(ax) {
   if (ax > 0) return `power-on +${ax}`;
   if (ax < 0) return `power-off ${ax}`;
   return 'steady';
+}
+
+/** Short names of set-up paths, in the form's units: [name, scale of the value]. */
+const SHORT = {
+  mass: ['mass', 1],
+  front_weight_fraction: ['front weight %', 100],
+  'aero.front_downforce_area': ['front S·Cz', 1],
+  'aero.rear_downforce_area': ['rear S·Cz', 1],
+  'aero.drag_area': ['S·Cx', 1],
+  'front.roll_stiffness': ['front roll', 1e-3],
+  'rear.roll_stiffness': ['rear roll', 1e-3],
+  'front.static_camber_deg': ['front camber', 1],
+  'rear.static_camber_deg': ['rear camber', 1],
+  'front.static_toe_deg': ['front toe', 1],
+  'rear.static_toe_deg': ['rear toe', 1],
+  'front.tire.friction': ['front μ', 1],
+  'rear.tire.friction': ['rear μ', 1],
+  'steering.ratio': ['steering ratio', 1],
+};
+
+/** What `setup` changes from `baseline`, in words: "rear roll 200", "LSD". */
+export function differences(baseline, setup) {
+  const a = flatten(baseline);
+  const b = flatten(setup);
+  const out = [];
+  const diffType = b['driveline.differential.type'];
+  if (diffType !== a['driveline.differential.type']) out.push({ limited_slip: 'LSD', locked: 'locked diff', open: 'open diff' }[diffType] || `diff ${diffType}`);
+  for (const path of new Set([...Object.keys(a), ...Object.keys(b)])) {
+    if (path === 'driveline.differential.type' || JSON.stringify(a[path]) === JSON.stringify(b[path])) continue;
+    const [name, scale] = SHORT[path] || [path.split('.').slice(-2).join(' ').replace(/_/g, ' '), 1];
+    const v = b[path];
+    out.push(typeof v === 'number' ? `${name} ${compact(v * scale)}` : v === undefined ? `no ${name}` : `${name} ${v}`);
+  }
+  return out;
+}
+
+/** The chip's second line: preset, condition, and what differs from the baseline. */
+function subLine(state, e, k) {
+  const base = presets.get(e.base)?.id ?? 'custom';
+  const parts = [base, condition(e.ax)];
+  if (k > 0) {
+    const d = differences(state.entries[0].setup, e.setup);
+    if (d.length) parts.push(d.length > 2 ? `${d.slice(0, 2).join(', ')} +${d.length - 2}` : d.join(', '));
+    else if (e.ax === state.entries[0].ax) parts.push('same as baseline');
+  }
+  return parts.join(' · ');
 }
 
 function sample(k) {
@@ -32,8 +79,7 @@ export function renderEntries(container, state, { onSelect, onRemove, errors = n
       chip.classList.toggle('has-error', errors.has(k));
       chip.dataset.index = String(k);
       chip.tabIndex = 0;
-      const base = presets.get(e.base)?.id ?? 'custom';
-      chip.innerHTML = `${sample(k)}<span class="name">${esc(e.label)}</span><span class="sub">${esc(base)} · ${condition(e.ax)}</span>`;
+      chip.innerHTML = `${sample(k)}<span class="name">${esc(e.label)}</span><span class="sub">${esc(subLine(state, e, k))}</span>`;
       chip.title = k === 0 ? 'Baseline' : `Compared with ${state.entries[0].label}`;
       if (k > 0) {
         const remove = document.createElement('button');

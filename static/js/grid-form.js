@@ -1,25 +1,36 @@
 // The grid of a MAP: speeds, the steer range of the constant-speed lines, the steer
-// lines and the ã_y levels. Lists are typed as `from:step:to` or as values separated
-// by commas; the inputs are in the API's units (m/s, deg, m/s²).
+// lines and the ã_y levels. Lists are typed as `from:to:step` (the order of the CLI
+// and of the API's `{from, to, step}`) or as values separated by commas; the inputs
+// are in the API's units (m/s, deg, m/s²). A field that cannot be read keeps its
+// error, and blocks Compute, until it is corrected: it never falls back silently on
+// the value it had.
 
 import { G, compact, fmt } from './units.js';
+import { fieldMessage } from './field-words.js';
 
-/** `"20:2:80"` → {from, step, to}; `"1, 2, 5"` → [1, 2, 5]; throws on anything else. */
+/** Refuses a range whose step is not positive or whose `to` is below its `from`. */
+export function checkRange({ from, to, step }) {
+  if (!(step > 0)) throw new Error(`the step must be above 0 (got ${step})`);
+  if (to < from) throw new Error(`write from:to:step with to ≥ from (got from ${from}, to ${to})`);
+}
+
+/** `"20:80:2"` → {from, to, step}; `"1, 2, 5"` → [1, 2, 5]; throws on anything else. */
 export function parseList(text) {
   const t = text.trim();
   if (t.includes(':')) {
     const raw = t.split(':').map((p) => p.trim());
     const parts = raw.map(Number);
-    if (parts.length !== 3 || raw.some((p) => p === '') || !parts.every(Number.isFinite)) throw new Error('write from:step:to, e.g. 20:2:80');
-    const [from, step, to] = parts;
-    return { from, step, to };
+    if (parts.length !== 3 || raw.some((p) => p === '') || !parts.every(Number.isFinite)) throw new Error('write from:to:step, e.g. 20:80:2');
+    const [from, to, step] = parts;
+    checkRange({ from, to, step });
+    return { from, to, step };
   }
   const values = t.split(/[\s,;]+/).filter(Boolean).map(Number);
-  if (!values.length || values.some((v) => !Number.isFinite(v))) throw new Error('write from:step:to or numbers separated by commas');
+  if (!values.length || values.some((v) => !Number.isFinite(v))) throw new Error('write from:to:step or numbers separated by commas');
   return values;
 }
 
-/** The values of a {from, step, to} range (at most `max`), rounded to 1e-9. */
+/** The values of a {from, to, step} range (at most `max`), rounded to 1e-9. */
 export function expand({ from, step, to }, max = 1000) {
   if (!(step > 0) || to < from) return [];
   const out = [];
@@ -31,13 +42,13 @@ export function expand({ from, step, to }, max = 1000) {
   return out;
 }
 
-/** A list as text: `from:step:to` when evenly spaced, else comma-separated. */
+/** A list as text: `from:to:step` when evenly spaced, else comma-separated. */
 export function formatList(v) {
-  if (!Array.isArray(v)) return `${compact(v.from)}:${compact(v.step)}:${compact(v.to)}`;
+  if (!Array.isArray(v)) return `${compact(v.from)}:${compact(v.to)}:${compact(v.step)}`;
   if (v.length >= 3) {
     const step = v[1] - v[0];
     const even = step > 0 && v.every((x, k) => k === 0 || Math.abs(x - v[k - 1] - step) < 1e-9);
-    if (even) return `${compact(v[0])}:${compact(step)}:${compact(v[v.length - 1])}`;
+    if (even) return `${compact(v[0])}:${compact(v[v.length - 1])}:${compact(step)}`;
   }
   return v.map(compact).join(', ');
 }
@@ -58,6 +69,8 @@ export class GridForm {
     this.getGrid = getGrid;
     this.onChange = onChange;
     this.rows = new Map();
+    /** Row key → the message of its input that cannot be read. */
+    this.local = new Map();
     this.render();
   }
 
@@ -87,8 +100,8 @@ export class GridForm {
         input.type = 'text';
         input.id = `g-${r.key}`;
         input.name = r.key;
-        input.placeholder = 'from:step:to';
-        input.title = 'from:step:to, or values separated by commas';
+        input.placeholder = 'from:to:step';
+        input.title = 'from:to:step (e.g. 20:80:2), or values separated by commas';
         input.dataset.paths = r.key;
         input.addEventListener('change', () => this.editList(r, input, el));
         el.append(input);
@@ -105,30 +118,60 @@ export class GridForm {
     try {
       v = parseList(input.value);
     } catch (e) {
-      this.setError(el, e.message);
+      this.invalid(r, el, e.message);
       return;
     }
     // The API takes a {from, to, step} range only for speeds; expand the others.
     this.getGrid()[r.key] = Array.isArray(v) || r.keepRange ? v : expand(v);
-    this.clearError(el);
-    this.onChange();
+    this.valid(r, el);
   }
 
   editRange(r, el) {
     const [from, to, step] = [...el.querySelectorAll('input')].map((i) => i.valueAsNumber);
     if (![from, to, step].every(Number.isFinite)) {
-      this.setError(el, 'enter three numbers');
+      this.invalid(r, el, 'enter three numbers: from, to, step');
+      return;
+    }
+    try {
+      checkRange({ from, to, step });
+    } catch (e) {
+      this.invalid(r, el, e.message);
       return;
     }
     this.getGrid()[r.key] = { from, to, step };
+    this.valid(r, el);
+  }
+
+  invalid(r, el, message) {
+    this.local.set(r.key, `${r.label}: ${message}`);
+    this.clearError(el);
+    this.setError(el, message);
+    this.onChange();
+  }
+
+  valid(r, el) {
+    this.local.delete(r.key);
     this.clearError(el);
     this.onChange();
   }
 
+  /** Messages of the inputs that cannot be read (Compute waits for them). */
+  problems() {
+    return [...this.local.values()];
+  }
+
+  /** Forgets the inputs that could not be read (the grid was replaced as a whole). */
+  reset() {
+    this.local.clear();
+    for (const el of this.rows.values()) this.clearError(el);
+  }
+
+  /** Shows the grid's values, except in inputs that cannot be read (they keep the text typed). */
   fill() {
     const g = this.getGrid();
     for (const r of ROWS) {
       const el = this.rows.get(r.key);
+      if (this.local.has(r.key)) continue;
       const v = g[r.key];
       if (r.kind === 'range') {
         const inputs = el.querySelectorAll('input');
@@ -178,12 +221,16 @@ export class GridForm {
 
   /** Shows grid errors (paths of the request body); answers those it cannot place. */
   showErrors(errors) {
-    for (const el of this.rows.values()) this.clearError(el);
+    for (const [key, el] of this.rows) {
+      this.clearError(el);
+      const local = this.local.get(key);
+      if (local) this.setError(el, local.slice(local.indexOf(': ') + 2));
+    }
     const elsewhere = [];
     for (const err of errors) {
       const key = /^[a-z_]+/.exec(err.path)?.[0];
       const el = this.rows.get(key);
-      if (el) this.setError(el, `${err.path} ${err.message}`);
+      if (el) this.setError(el, fieldMessage(err));
       else elsewhere.push(err);
     }
     return elsewhere;

@@ -2,7 +2,7 @@
 // their fields, and the steady-state panel. The first visit computes the `formula`
 // preset on its default grid at once.
 
-import { ApiError, postJSON, postStream } from './api.js';
+import { ApiError, Latest, isAbort, postJSON, postStream } from './api.js';
 import * as S from './state.js';
 import * as U from './units.js';
 import { SetupForm } from './setup-form.js';
@@ -17,13 +17,19 @@ import { Telemetry } from './telemetry.js';
 import { distribute, noErrors } from './errors.js';
 import { theme } from './colors.js';
 import * as F from './figures/common.js';
+import { esc } from './html.js';
+import { plotly2d } from './figures/plotly.js';
+import { limits, loadLimits, roomFor } from './limits.js';
+import { fieldMessage } from './field-words.js';
 
 const $ = (id) => document.getElementById(id);
 
 let state = null;
-let computing = null; // {controller}
+let computing = null; // the compute() call whose result is awaited
+const mapping = new Latest(); // its request
 let lastRequest = null; // JSON of the request of the result shown
 let errors = noErrors();
+let axProblem = null; // the custom a_x input cannot be read
 
 const active = () => state.entries[state.active];
 
@@ -42,7 +48,7 @@ const gridForm = new GridForm($('grid-fields'), {
     changed({ grid: true });
   },
 });
-const panel = new Panel($('panel'));
+const panel = new Panel($('panel'), { onClose: () => view.setMark(null) });
 const view = new View({ onPoint: solvePoint });
 
 // ---------- status ----------
@@ -63,6 +69,7 @@ function setBusy(busy) {
 
 function fillEntry() {
   const e = active();
+  axProblem = null;
   $('entry-label').value = e.label;
   $('preset').value = S.presets.has(e.base) ? e.base : '';
   const known = ['0', '0.5', '-0.5'];
@@ -79,9 +86,8 @@ function fillEntry() {
 function fillEntries() {
   const withErrors = new Set([...errors.entries.keys()].filter((k) => errors.entries.get(k).length));
   renderEntries($('entries'), state, { onSelect: selectEntry, onRemove: removeEntry, errors: withErrors });
-  const full = state.entries.length >= S.MAX_ENTRIES;
-  $('entry-add').disabled = full;
-  $('entry-power-pair').disabled = full;
+  $('entry-add').disabled = !roomFor(state.entries.length, 1);
+  $('entry-power-pair').disabled = !roomFor(state.entries.length, 2);
   $('entries-hint').textContent = state.entries.length > 1 ? `${state.entries[0].label} is the baseline` : 'add a set-up to compare';
 }
 
@@ -118,7 +124,8 @@ function changed({ form = false, json = false, grid = false, entries = false } =
   if (form || json) setupForm.fill();
   if (json) jsonEditor.fill();
   if (grid) fillGrid();
-  if (entries) fillEntries();
+  // The chips say what differs from the baseline.
+  if (entries || form || json) fillEntries();
   saveSoon();
   markStale();
   if (form || json) setupChanged();
@@ -137,13 +144,25 @@ function requestBody() {
   };
 }
 
+/** Marks the compute button and dims the figures while they do not show the form. */
 function markStale() {
-  const stale = lastRequest !== JSON.stringify(requestBody());
-  $('compute').classList.toggle('stale', stale && view.result != null);
+  const stale = view.result != null && lastRequest !== JSON.stringify(requestBody().body);
+  $('compute').classList.toggle('stale', stale);
+  $('figures').classList.toggle('outdated', stale);
+  $('outdated').hidden = !stale;
+}
+
+/** What keeps Compute from running: the inputs that cannot be read, in the form's words. */
+function inputProblems() {
+  const list = [...setupForm.problems(), ...gridForm.problems()];
+  if (axProblem) list.push(`Condition: ${axProblem}`);
+  if (jsonEditor.invalid) list.push('Full set-up (JSON): the JSON cannot be read');
+  return list;
 }
 
 function selectEntry(k) {
   state.active = k;
+  setupForm.reset();
   fillEntries();
   fillEntry();
   saveSoon();
@@ -151,6 +170,7 @@ function selectEntry(k) {
 
 function removeEntry(k) {
   state.entries.splice(k, 1);
+  setupForm.reset();
   const moved = new Map();
   for (const [j, list] of errors.entries) if (j !== k) moved.set(j > k ? j - 1 : j, list);
   errors.entries = moved;
@@ -162,9 +182,11 @@ function removeEntry(k) {
 }
 
 function addEntry(copy) {
-  if (state.entries.length >= S.MAX_ENTRIES) return null;
-  state.entries.push(copy);
-  state.active = state.entries.length - 1;
+  if (!roomFor(state.entries.length, 1)) return null;
+  // Next to the selected set-up.
+  state.active += 1;
+  state.entries.splice(state.active, 0, copy);
+  setupForm.reset();
   fillEntries();
   fillEntry();
   saveSoon();
@@ -172,7 +194,16 @@ function addEntry(copy) {
   return copy;
 }
 
+/** Opens or closes the form's drawer (tablet and phone widths). */
+function drawer(open) {
+  document.body.classList.toggle('drawer-open', open);
+  $('drawer-toggle').setAttribute('aria-expanded', String(open));
+}
+const narrow = () => window.matchMedia('(max-width: 1100px)').matches;
+
 function bindControls() {
+  $('drawer-toggle').addEventListener('click', () => drawer(!document.body.classList.contains('drawer-open')));
+  $('drawer-close').addEventListener('click', () => drawer(false));
   $('controls-form').addEventListener('submit', (ev) => {
     ev.preventDefault();
     compute();
@@ -182,10 +213,27 @@ function bindControls() {
     addEntry({ ...S.clone(e), label: S.nextLabel(state.entries) });
   });
   $('entry-power-pair').addEventListener('click', () => {
+    // A power-on and a power-off copy of the selected set-up, next to it; the
+    // selected one stays as it is. Copies already there are not made again.
     const e = active();
-    e.ax = 0.5;
-    if (S.LABELS.includes(e.label)) e.label = 'power-on';
-    addEntry({ ...S.clone(e), ax: -0.5, label: 'power-off' });
+    const base = e.label.replace(/ power-(on|off)$/, '');
+    const copies = [
+      { label: `${base} power-on`, ax: 0.5 },
+      { label: `${base} power-off`, ax: -0.5 },
+    ].filter((c) => !state.entries.some((x) => x.label === c.label));
+    if (!copies.length) {
+      setStatus(`${base} power-on and power-off are already compared.`);
+      return;
+    }
+    if (!roomFor(state.entries.length, copies.length)) {
+      setStatus(`A comparison holds at most ${limits.maxEntries} set-ups.`, 'error');
+      return;
+    }
+    const from = state.active;
+    for (const c of copies) addEntry({ ...S.clone(e), ...c });
+    state.active = from;
+    fillEntries();
+    fillEntry();
   });
   $('entry-label').addEventListener('change', () => {
     active().label = $('entry-label').value.trim() || S.nextLabel(state.entries);
@@ -196,7 +244,11 @@ function bindControls() {
     const e = active();
     e.base = id;
     e.setup = S.clone(S.presets.get(id).setup);
-    if (state.active === 0 && !state.gridCustom) state.grid = S.clone(S.presets.get(id).grid);
+    setupForm.reset();
+    if (state.active === 0 && !state.gridCustom) {
+      state.grid = S.clone(S.presets.get(id).grid);
+      gridForm.reset();
+    }
     fillEntries();
     fillEntry();
     changed({ grid: true });
@@ -204,17 +256,24 @@ function bindControls() {
   $('power').addEventListener('change', () => {
     const v = $('power').value;
     $('power-custom').hidden = v !== 'custom';
-    if (v !== 'custom') active().ax = Number(v);
+    if (v !== 'custom') {
+      active().ax = Number(v);
+      axProblem = null;
+      showAxProblem();
+    }
     changed({ entries: true });
   });
   $('power-custom').addEventListener('change', () => {
     const v = $('power-custom').valueAsNumber;
-    if (Number.isFinite(v)) active().ax = v;
+    axProblem = Number.isFinite(v) ? null : 'enter a longitudinal acceleration in m/s²';
+    if (!axProblem) active().ax = v;
+    showAxProblem();
     changed({ entries: true });
   });
   $('grid-reset').addEventListener('click', () => {
     state.grid = S.clone(S.presets.get(state.entries[0].base).grid);
     state.gridCustom = false;
+    gridForm.reset();
     gridForm.showErrors([]);
     changed({ grid: true });
   });
@@ -231,7 +290,7 @@ function bindControls() {
     });
   }
   $('compute').addEventListener('click', compute);
-  $('cancel').addEventListener('click', () => computing && computing.controller.abort());
+  $('cancel').addEventListener('click', () => mapping.abort());
   $('download-json').addEventListener('click', () => view.result && downloadJSON(view.result.raw));
   $('download-csv').addEventListener('click', () => view.result && downloadCSV(view.result.entries));
   $('share-link').addEventListener('click', async () => {
@@ -260,8 +319,14 @@ function showEntryErrors() {
   if (elsewhere.length) $('json-block').open = true;
   const row = document.querySelector('[data-field="longitudinal_acceleration"]');
   const ax = list.filter((e) => e.path === 'longitudinal_acceleration');
-  row.classList.toggle('has-error', ax.length > 0);
-  row.querySelector('.field-error').textContent = ax.map((e) => e.message).join('; ');
+  const messages = [...(axProblem ? [axProblem] : []), ...ax.map(fieldMessage)];
+  row.classList.toggle('has-error', messages.length > 0);
+  row.querySelector('.field-error').textContent = messages.join('; ');
+}
+
+function showAxProblem() {
+  showEntryErrors();
+  $('power-custom').toggleAttribute('aria-invalid', axProblem != null);
 }
 
 function showErrors() {
@@ -270,12 +335,13 @@ function showErrors() {
   const others = [...errors.other, ...gridLeft];
   for (const [k, list] of errors.entries) {
     if (k >= state.entries.length) others.push(...list);
-    for (const e of list) if (!e.path.startsWith('setup') && e.path !== 'longitudinal_acceleration') others.push({ path: `${state.entries[k]?.label ?? k}: ${e.path}`, message: e.message });
+    for (const e of list) if (!e.path.startsWith('setup') && e.path !== 'longitudinal_acceleration') others.push({ ...e, label: state.entries[k]?.label ?? String(k) });
   }
   $('other-errors').replaceChildren(
     ...others.map((e) => {
       const li = document.createElement('li');
-      li.textContent = e.path ? `${e.path}: ${e.message}` : e.message;
+      const text = e.path ? fieldMessage(e) : e.message;
+      li.textContent = e.label ? `${e.label}: ${text}` : text;
       return li;
     }),
   );
@@ -290,15 +356,17 @@ function clearErrors() {
 // ---------- computing ----------
 
 async function compute() {
-  if (jsonEditor.invalid) {
-    setStatus('Fix the set-up JSON first.', 'error');
-    $('json-block').open = true;
+  const problems = inputProblems();
+  if (problems.length) {
+    // Never computes something else than the form shows.
+    setStatus(`Not computed: ${problems.join('; ')}.`, 'error');
+    if (jsonEditor.invalid) $('json-block').open = true;
+    document.body.dataset.status = 'error';
     return;
   }
-  if (computing) computing.controller.abort();
-  const controller = new AbortController();
-  const job = { controller };
+  const job = {};
   computing = job;
+  if (narrow()) drawer(false); // the figures are what the user wants to see now
   const { path, body } = requestBody();
   const snapshot = JSON.stringify(body);
   const entries = S.clone(state.entries);
@@ -308,14 +376,20 @@ async function compute() {
   setStatus(entries.length > 1 ? `Computing ${entries.length} MAPs…` : 'Computing the MAP…');
   const started = performance.now();
   try {
-    const raw = await postStream(path, body, {
-      signal: controller.signal,
-      onProgress: (done, total) => {
-        $('progress').max = total;
-        $('progress').value = done;
-        setStatus(`Computing: ${done} of ${total} lines…`);
-      },
-    });
+    // A MAP still computing is aborted (the server then stops it).
+    const pending = mapping.run((signal) =>
+      postStream(path, body, {
+        signal,
+        onProgress: (done, total) => {
+          $('progress').max = total;
+          $('progress').value = done;
+          setStatus(`Computing: ${done} of ${total} lines…`);
+        },
+      }),
+    );
+    // The first time: Plotly compiles while the server computes.
+    plotly2d().catch(() => {});
+    const raw = await pending;
     if (computing !== job) return;
     setStatus('Drawing…');
     lastRequest = snapshot;
@@ -329,7 +403,7 @@ async function compute() {
     document.body.dataset.status = 'ready';
   } catch (err) {
     if (computing !== job) return;
-    if (err.name === 'AbortError') {
+    if (isAbort(err)) {
       setStatus('Cancelled.');
       document.body.dataset.status = 'cancelled';
     } else if (err instanceof ApiError) {
@@ -351,15 +425,20 @@ async function compute() {
   }
 }
 
+const solving = new Latest();
+
 /** A click on a MAP point: solve it again with its wheels, show it in the panel. */
 async function solvePoint(u, delta, entryIndex) {
   const e = view.result.entries[entryIndex] || view.result.entries[0];
   const setup = e.map.provenance.setup;
   panel.loading(e.label, u, delta);
   try {
-    const point = await postJSON('/v1/solve', { setup, u, delta_deg: delta, longitudinal_acceleration: e.ax });
+    const body = { setup, u, delta_deg: delta, longitudinal_acceleration: e.ax };
+    const point = await solving.run((signal) => postJSON('/v1/solve', body, signal));
     panel.show(e.label, point, setup, e.ax);
+    view.setMark({ u, delta_deg: delta, ...point });
   } catch (err) {
+    if (isAbort(err)) return; // another point was clicked
     panel.error(e.label, err.message);
   }
 }
@@ -370,8 +449,11 @@ const currentTab = () => $('figures').dataset.tab;
 function showTab(tab) {
   $('figures').dataset.tab = tab;
   for (const b of document.querySelectorAll('.tabs button')) b.setAttribute('aria-selected', String(b.dataset.tab === tab));
+  // The steady-state panel explains a MAP point: it does not stay over another tab.
+  panel.close();
+  if (tab === 'map') view.shown();
   // Plotly sizes its figures on the window's resize event (those drawn while hidden too).
-  requestAnimationFrame(() => window.dispatchEvent(new Event('resize')));
+  else requestAnimationFrame(() => window.dispatchEvent(new Event('resize')));
   if (tab === 'analysis') analysis.shown();
   if (tab === 'telemetry') telemetry.shown();
 }
@@ -393,18 +475,18 @@ async function start() {
   document.body.dataset.status = 'loading';
   bindControls();
   try {
-    await S.loadPresets();
+    await Promise.all([S.loadPresets(), loadLimits()]);
   } catch (err) {
     setStatus(`Cannot load the presets: ${err.message}`, 'error');
     document.body.dataset.status = 'error';
     return;
   }
-  $('preset').innerHTML = S.presetList.map((p) => `<option value="${p.id}" title="${p.description}">${p.name}</option>`).join('');
+  $('preset').innerHTML = S.presetList.map((p) => `<option value="${esc(p.id)}" title="${esc(p.description)}">${esc(p.name)}</option>`).join('');
   state = S.restore() || S.defaultState();
   U.setUnits(state.units);
   fillAll();
   S.save(state);
-  window.gripmap = { get state() { return state; }, get result() { return view.result; } };
+  window.gripmap = { get state() { return state; }, get result() { return view.result; }, view };
   await compute();
 }
 

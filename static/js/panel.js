@@ -2,6 +2,7 @@
 // tyre receives from the road drawn on a top view of the car (as figures 7.19–7.22).
 
 import * as U from './units.js';
+import { esc } from './html.js';
 
 const WHEELS = [
   ['fl', 'front left'],
@@ -10,11 +11,11 @@ const WHEELS = [
   ['rr', 'rear right'],
 ];
 
-const esc = (s) => String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' })[c]);
 
 export class Panel {
-  constructor(root) {
+  constructor(root, { onClose = () => {} } = {}) {
     this.root = root;
+    this.onClose = onClose;
     this.title = root.querySelector('#panel-title');
     this.body = root.querySelector('#panel-body');
     root.querySelector('#panel-close').addEventListener('click', () => this.close());
@@ -24,17 +25,26 @@ export class Panel {
   }
 
   close() {
-    this.root.hidden = true;
+    this.setOpen(false);
+  }
+
+  /** Shows or hides the panel; the figures make room for it (their width changes). */
+  setOpen(open) {
+    if (this.root.hidden === !open) return;
+    this.root.hidden = !open;
+    document.body.classList.toggle('panel-open', open);
+    window.dispatchEvent(new Event('resize'));
+    if (!open) this.onClose();
   }
 
   loading(label, u, delta) {
-    this.root.hidden = false;
+    this.setOpen(true);
     this.title.textContent = `Steady state · ${label}`;
     this.body.innerHTML = `<p class="loading">Solving u = ${esc(U.fmtSpeed(u))}, δ = ${U.fmt(delta, 2)}°…</p>`;
   }
 
   error(label, message) {
-    this.root.hidden = false;
+    this.setOpen(true);
     this.title.textContent = `Steady state · ${label}`;
     this.body.innerHTML = `<p class="warn">${esc(message)}</p>`;
   }
@@ -47,7 +57,7 @@ export class Panel {
   /** Shows a solved point of the set-up `setup`. */
   show(label, point, setup, ax) {
     this.last = [label, point, setup, ax];
-    this.root.hidden = false;
+    this.setOpen(true);
     this.title.textContent = `Steady state · ${label}`;
     const p = point;
     const rows = [

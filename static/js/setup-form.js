@@ -3,6 +3,7 @@
 // input names the set-up paths it writes, so API errors land at the right input.
 
 import { compact, fmt } from './units.js';
+import { fieldMessage } from './field-words.js';
 
 const num = (x) => (typeof x === 'number' ? x : null);
 const round = (x) => Number.parseFloat(x.toPrecision(10));
@@ -135,6 +136,8 @@ export class SetupForm {
     this.onChange = onChange;
     this.inputs = new Map(); // field id -> {field, input, row}
     this.rows = [];
+    /** Field id → the message of its input that cannot be read (Compute waits for it). */
+    this.local = new Map();
     this.render();
   }
 
@@ -216,20 +219,44 @@ export class SetupForm {
   /** An input changed: write it to the set-up. */
   edit(f, input) {
     const v = input.valueAsNumber;
-    const row = this.inputs.get(f.id).row;
-    if (!Number.isFinite(v)) {
-      this.setError(row, [input], 'enter a number');
-      return;
-    }
-    f.set(this.getSetup(), v);
+    const { row } = this.inputs.get(f.id);
     this.clearError(row);
+    if (!Number.isFinite(v)) {
+      this.local.set(f.id, input.value.trim() === '' ? 'enter a number (the field is empty)' : `"${input.value}" is not a number`);
+    } else {
+      this.local.delete(f.id);
+      f.set(this.getSetup(), v);
+    }
+    this.showLocal(row);
     this.onChange();
+  }
+
+  /** Shows the unreadable inputs' messages of `row` (of every row without one). */
+  showLocal(only = null) {
+    for (const [id, message] of this.local) {
+      const { input, row } = this.inputs.get(id);
+      if (!only || only === row) this.setError(row, [input], message);
+    }
+  }
+
+  /** Messages of the inputs that cannot be read, with their labels. */
+  problems() {
+    return [...this.local].map(([id, message]) => {
+      const { input, row } = this.inputs.get(id);
+      return `${input.getAttribute('aria-label') || row.querySelector('label').textContent}: ${message}`;
+    });
+  }
+
+  /** Forgets the inputs that could not be read (another set-up is shown). */
+  reset() {
+    this.local.clear();
   }
 
   /** Shows the values of the current set-up. */
   fill() {
     const s = this.getSetup();
     for (const { field: f, input } of this.inputs.values()) {
+      if (this.local.has(f.id)) continue; // keeps the text typed, and its error
       let v = null;
       try {
         v = f.get(s);
@@ -267,6 +294,7 @@ export class SetupForm {
    */
   showErrors(errors) {
     for (const { el } of this.rows) this.clearError(el);
+    this.showLocal();
     const elsewhere = [];
     for (const err of errors) {
       const hits = [...this.container.querySelectorAll('[data-paths]')].filter((input) =>
@@ -276,7 +304,7 @@ export class SetupForm {
         elsewhere.push(err);
         continue;
       }
-      for (const input of hits) this.setError(input.closest('.row'), [input], `${err.path} ${err.message}`);
+      for (const input of hits) this.setError(input.closest('.row'), [input], fieldMessage(err));
     }
     return elsewhere;
   }

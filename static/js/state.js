@@ -5,8 +5,8 @@
 import { getJSON } from './api.js';
 
 const STORAGE_KEY = 'gripmap.state.v1';
-export const MAX_ENTRIES = 4;
-export const LABELS = ['A', 'B', 'C', 'D'];
+/** The k-th label: A, B, C, … */
+export const letter = (k) => (k < 26 ? String.fromCharCode(65 + k) : `E${k + 1}`);
 
 /** Preset details by id, loaded once: {id, name, description, setup, grid}. */
 export const presets = new Map();
@@ -38,9 +38,9 @@ export function defaultState() {
   };
 }
 
-/** The next free label (A, B, C, D). */
+/** The next free label (A, B, C, …). */
 export function nextLabel(entries) {
-  return LABELS.find((l) => !entries.some((e) => e.label === l)) || `E${entries.length + 1}`;
+  for (let k = 0; ; k++) if (!entries.some((e) => e.label === letter(k))) return letter(k);
 }
 
 // ---------- set-up differences ----------
@@ -132,11 +132,11 @@ export function serialise(state) {
 /** The state of a serialised form; throws on anything malformed. */
 export function deserialise(raw) {
   if (!raw || raw.v !== 1 || !Array.isArray(raw.e) || raw.e.length < 1) throw new Error('not a gripmap state');
-  const entries = raw.e.slice(0, MAX_ENTRIES).map((item, k) => {
+  const entries = raw.e.map((item, k) => {
     const base = presets.get(item.b);
     const setup = item.s ? item.s : applyDiff(base ? base.setup : {}, { d: item.d, r: item.r });
     return {
-      label: String(item.l || LABELS[k]),
+      label: String(item.l || letter(k)),
       base: base ? item.b : presetList[0].id,
       setup,
       ax: Number.isFinite(item.ax) ? item.ax : 0,

@@ -3,10 +3,12 @@
 
 import * as F from './figures/common.js';
 import { theme } from './colors.js';
-import { ApiError } from './api.js';
+import { ApiError, Latest, isAbort, postCSV } from './api.js';
 import * as U from './units.js';
 import { showFieldErrors } from './errors.js';
 import { downloadChannelsCSV, sampleLogCsv } from './export.js';
+import { esc } from './html.js';
+import { plotly2d } from './figures/plotly.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -55,10 +57,12 @@ export class Telemetry {
     this.edited = new Set();
     this.selected = new Set(DEFAULT_CHANNELS);
     this.generation = 0;
+    this.latest = new Latest();
     const box = $('tele-channels');
     for (const [key, label, unit] of CHANNELS) {
       const l = document.createElement('label');
-      l.innerHTML = `<input type="checkbox" value="${key}"${this.selected.has(key) ? ' checked' : ''}> ${label} <span class="hint">(${unit})</span>`;
+      // `label` is this module's own markup (subscripts); the rest is escaped.
+      l.innerHTML = `<input type="checkbox" value="${esc(key)}"${this.selected.has(key) ? ' checked' : ''}> ${label} <span class="hint">(${esc(unit)})</span>`;
       box.append(l);
     }
     box.addEventListener('change', (ev) => {
@@ -128,13 +132,7 @@ export class Telemetry {
     status.textContent = `Computing the channels of ${this.name}…`;
     document.body.dataset.telemetry = 'computing';
     try {
-      const response = await fetch(`/v1/kinematics?${this.query()}`, {
-        method: 'POST',
-        headers: { 'content-type': 'text/csv', accept: 'application/json' },
-        body: this.text,
-      });
-      if (!response.ok) throw await ApiError.from(response);
-      const channels = await response.json();
+      const channels = await this.latest.run((signal) => postCSV(`/v1/kinematics?${this.query()}`, this.text, signal));
       if (generation !== this.generation) return;
       this.channels = channels;
       showFieldErrors($('tele-form'), []);
@@ -143,13 +141,15 @@ export class Telemetry {
       const span = n ? channels.t[n - 1] - channels.t[0] : 0;
       status.textContent = `${this.name}: ${n.toLocaleString('en')} samples over ${U.fmt(span, 2)} s.`;
       $('tele-download').disabled = false;
-      this.draw();
+      await this.draw();
       document.body.dataset.telemetry = 'ready';
     } catch (err) {
-      if (generation !== this.generation) return;
+      if (generation !== this.generation || isAbort(err)) return;
       const fields = err instanceof ApiError && err.fields.length ? err.fields : [];
       const rest = showFieldErrors($('tele-form'), fields);
       const lines = fields.length ? rest.map((f) => (f.path ? `${f.path}: ${f.message}` : f.message)) : [err.message];
+      // The plots of an earlier log would pass for this one's.
+      await this.clear();
       error.textContent = `${this.name} was not read. ${lines.join(' · ')}`;
       error.hidden = lines.length === 0;
       status.textContent = '';
@@ -157,16 +157,31 @@ export class Telemetry {
     }
   }
 
-  draw() {
+  /** Forgets the channels shown: empty plots, no marks, nothing to download. */
+  async clear() {
+    this.channels = null;
+    this.marks = [];
+    $('tele-download').disabled = true;
+    $('tele-clear').disabled = true;
+    $('tele-marks').replaceChildren();
+    const Plotly = await plotly2d();
+    for (const id of ['fig-tele-time', 'fig-tele-xy']) {
+      const el = $(id);
+      Plotly.purge(el); // also its click handler: bound again on the next draw
+      delete el.dataset.teleBound;
+      el.classList.add('empty');
+    }
+  }
+
+  async draw() {
     const c = this.channels;
     if (!c || !this.ctx.shown()) return;
-    this.drawTime();
-    this.drawXY();
+    await Promise.all([this.drawTime(), this.drawXY()]);
     this.table();
     $('tele-clear').disabled = this.marks.length === 0;
   }
 
-  drawTime() {
+  async drawTime() {
     const c = this.channels;
     const t = theme();
     const chosen = CHANNELS.filter(([key]) => this.selected.has(key));
@@ -204,11 +219,11 @@ export class Telemetry {
       });
     });
     lay.xaxis = F.axis('t (s)', { anchor: chosen.length > 1 ? `y${chosen.length}` : 'y' });
-    F.draw(el, 'telemetry-time', traces, lay);
+    await F.draw(el, 'telemetry-time', traces, lay);
     this.bindClick(el);
   }
 
-  drawXY() {
+  async drawXY() {
     const c = this.channels;
     const t = theme();
     const el = this.plot('fig-tele-xy');
@@ -242,7 +257,7 @@ export class Telemetry {
       xaxis: F.axis('X (m)'),
       yaxis: F.axis('Y (m)', { scaleanchor: 'x', scaleratio: 1 }),
     });
-    F.draw(el, 'telemetry-trajectory', traces, lay);
+    await F.draw(el, 'telemetry-trajectory', traces, lay);
     this.bindClick(el);
   }
 

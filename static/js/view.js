@@ -1,18 +1,21 @@
-// Draws a computed result: the six figures (one after the other, yielding between
-// them so the page stays responsive), the summary line, the line key and the table
-// of differences.
+// Draws a computed result: the six figures, the summary line, the line key and the
+// table of differences. Only the figures on screen are drawn at once (one after the
+// other, yielding between them so the page stays responsive); the others are drawn
+// when they scroll into view (or when `drawAll` asks for them: downloads, tests).
 
 import * as U from './units.js';
 import { ENTRY_DASHARRAY, SpeedScale, theme } from './colors.js';
 import { renderDifferences } from './compare.js';
 import { condition } from './entries.js';
 import { onPointClick } from './figures/common.js';
+import { plotly2d, plotly3d } from './figures/plotly.js';
 import * as rhoDelta from './figures/rho-delta.js';
 import * as betaRho from './figures/beta-rho.js';
 import * as surface from './figures/surface.js';
 import * as handling from './figures/handling.js';
 import * as yaw from './figures/yaw.js';
 import * as limits from './figures/limits.js';
+import { esc } from './html.js';
 
 /** The figures: element id, module, whether clicking a point opens the panel. */
 export const FIGURES = [
@@ -25,7 +28,16 @@ export const FIGURES = [
 ];
 
 const nextFrame = () => new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
-const esc = (s) => String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' })[c]);
+
+/** Pixels beyond the window within which a figure counts as on screen. */
+const MARGIN = 120;
+
+/** Whether `el` is displayed and within (or near) the window. */
+export function onScreen(el) {
+  const r = el.getBoundingClientRect();
+  if (r.width === 0 && r.height === 0) return false; // display: none (another tab)
+  return r.bottom > -MARGIN && r.top < window.innerHeight + MARGIN && r.right > 0 && r.left < window.innerWidth;
+}
 
 /**
  * A result of /v1/map or /v1/compare as entries `{label, ax, map, index}` and the
@@ -54,28 +66,103 @@ export class View {
     this.result = null;
     this.surfaceEntry = 0;
     this.generation = 0;
+    /** Ids of the figures not yet drawn with the current result, units and theme. */
+    this.stale = new Set();
+    /** `performance.now()` when the last draw finished the figures on screen. */
+    this.drawnAt = 0;
+    this.queue = Promise.resolve();
     this.surfaceSelect = document.getElementById('surface-entry');
     this.surfaceSelect.addEventListener('change', () => {
       this.surfaceEntry = Number(this.surfaceSelect.value);
-      if (this.result) this.drawOne('fig-surface', surface);
+      if (this.result) this.redraw(['fig-surface']);
     });
+    this.observer = new IntersectionObserver((seen) => {
+      // The 3-D Plotly is fetched once its figure is (nearly) on screen, even before
+      // there is a result: it then loads while the MAP is computed.
+      if (seen.some((s) => s.isIntersecting && s.target.id === 'fig-surface')) plotly3d().catch(() => {});
+      const ids = seen.filter((s) => s.isIntersecting && this.stale.has(s.target.id)).map((s) => s.target.id);
+      if (ids.length) this.drawQueued(ids, this.generation);
+    }, { rootMargin: `${MARGIN}px` });
+    for (const [id] of FIGURES) this.observer.observe(document.getElementById(id));
   }
 
   context() {
-    return { entries: this.result.entries, scale: this.scale, surfaceEntry: this.surfaceEntry };
+    const m = this.mark;
+    const revision = [this.serial, U.units().speed, U.units().acc, theme().dark, m ? `${m.u}|${m.delta_deg}` : ''].join('|');
+    return { entries: this.result.entries, scale: this.scale, surfaceEntry: this.surfaceEntry, mark: m, revision };
   }
 
-  async drawOne(id, module) {
-    const el = document.getElementById(id);
-    await module.render(el, this.context());
+  /** Marks a solved point (`/v1/solve`'s answer) on every MAP figure; null clears the mark. */
+  setMark(point) {
+    if (!this.result || (point == null && this.mark == null)) return;
+    this.mark = point;
+    this.redraw(FIGURES.filter(([, , clickable]) => clickable).map(([id]) => id));
+  }
+
+  /** Draws the figures `ids` (those still stale) one after the other, unless a newer draw began. */
+  drawQueued(ids, generation) {
+    const run = async () => {
+      for (const [id, module, clickable] of FIGURES) {
+        if (!ids.includes(id) || !this.stale.has(id)) continue;
+        await nextFrame();
+        if (generation !== this.generation) return false; // a newer draw took over
+        const el = document.getElementById(id);
+        this.stale.delete(id);
+        const started = performance.now();
+        await module.render(el, this.context());
+        // What each draw cost, for the browser test's report.
+        performance.measure(`draw ${id}`, { start: started, end: performance.now() });
+        if (clickable) onPointClick(el, (u, delta, entry) => this.onPoint(u, delta, entry));
+      }
+      return generation === this.generation;
+    };
+    const done = this.queue.then(run);
+    this.queue = done.catch(() => false);
+    return done;
+  }
+
+  /** Marks `ids` stale and draws those on screen; resolves false if a newer draw took over. */
+  async redraw(ids = FIGURES.map(([id]) => id)) {
+    const generation = ++this.generation;
+    for (const id of ids) this.stale.add(id);
+    const visible = ids.filter((id) => onScreen(document.getElementById(id)));
+    const drawn = await this.drawQueued(visible, generation);
+    if (drawn) this.drawnAt = performance.now();
+    return drawn;
+  }
+
+  /**
+   * The MAP tab is shown again: fits the figures on screen to their (maybe changed)
+   * size and draws the stale ones; `drawnAt` when done.
+   */
+  async shown() {
+    const started = this.generation;
+    const visible = FIGURES.map(([id]) => id).filter((id) => onScreen(document.getElementById(id)));
+    await nextFrame();
+    // Only those whose size changed while hidden (a resize lays the figure out again).
+    const resized = (el) => {
+      const r = el.getBoundingClientRect();
+      const fl = el._fullLayout;
+      return !fl || Math.abs(fl.width - r.width) > 1 || Math.abs(fl.height - r.height) > 1;
+    };
+    const drawn = visible.filter((id) => !this.stale.has(id)).map((id) => document.getElementById(id)).filter(resized);
+    await Promise.all(drawn.map((el) => (el.id === 'fig-surface' ? plotly3d() : plotly2d()).then((P) => P.Plots.resize(el)).catch(() => {})));
+    const ok = await this.drawQueued(visible, this.generation);
+    if (ok && started === this.generation) this.drawnAt = performance.now();
+  }
+
+  /** Draws every stale figure, on screen or not (before a download of figures, in tests). */
+  drawAll() {
+    return this.drawQueued([...this.stale], this.generation);
   }
 
   /** Draws `result` (or redraws the current one, after a change of units or theme). */
   async draw(result = this.result) {
     if (!result) return;
-    const generation = ++this.generation;
     if (result !== this.result) {
       this.result = result;
+      this.serial = (this.serial || 0) + 1;
+      this.mark = null;
       this.surfaceEntry = Math.min(this.surfaceEntry, result.entries.length - 1);
     }
     this.scale = new SpeedScale(speedsOf(result));
@@ -83,13 +170,7 @@ export class View {
     this.key();
     this.table();
     this.surfaceOptions();
-    for (const [id, module, clickable] of FIGURES) {
-      await nextFrame();
-      if (generation !== this.generation) return false; // a newer draw took over
-      await this.drawOne(id, module);
-      if (clickable) onPointClick(document.getElementById(id), (u, delta, entry) => this.onPoint(u, delta, entry));
-    }
-    return true;
+    return this.redraw();
   }
 
   summary() {

@@ -3,23 +3,92 @@
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFileSync, readdirSync } from 'node:fs';
 
 import { expand, formatList, parseList } from '../../static/js/grid-form.js';
 import { applyDiff, diff, flatten } from '../../static/js/state.js';
 import { distribute } from '../../static/js/errors.js';
 import { channelsCsv, linesCsv, sampleLogCsv } from '../../static/js/export.js';
 import { fmt } from '../../static/js/units.js';
+import { RESOLUTION, thin } from '../../static/js/figures/common.js';
+import { fieldMessage, shortPath } from '../../static/js/field-words.js';
+import { differences } from '../../static/js/entries.js';
+import { applyLimits, limits, roomFor } from '../../static/js/limits.js';
 
-test('grid lists: from:step:to ranges and comma lists', () => {
-  assert.deepEqual(parseList('20:2:80'), { from: 20, step: 2, to: 80 });
+test('grid lists: from:to:step ranges and comma lists', () => {
+  assert.deepEqual(parseList('20:80:2'), { from: 20, to: 80, step: 2 });
   assert.deepEqual(parseList('1, 2.5 4'), [1, 2.5, 4]);
-  assert.throws(() => parseList('20::80'));
+  assert.throws(() => parseList('20::80'), /from:to:step/);
+  assert.throws(() => parseList('20:x:80'), /from:to:step/);
   assert.throws(() => parseList('a, b'));
-  assert.deepEqual(expand({ from: 0.1, step: 0.1, to: 0.5 }), [0.1, 0.2, 0.3, 0.4, 0.5]);
-  assert.deepEqual(expand({ from: 2, step: 0, to: 4 }), []);
-  assert.equal(formatList([2, 4, 6, 8]), '2:2:8');
+  // The wrong way round, and no step: refused, naming the expected order.
+  assert.throws(() => parseList('80:20:2'), /to ≥ from/);
+  assert.throws(() => parseList('20:80:0'), /step must be above 0/);
+  assert.deepEqual(parseList('20:20:1'), { from: 20, to: 20, step: 1 });
+  assert.deepEqual(expand({ from: 0.1, to: 0.5, step: 0.1 }), [0.1, 0.2, 0.3, 0.4, 0.5]);
+  assert.deepEqual(expand({ from: 2, to: 4, step: 0 }), []);
+  assert.equal(formatList([2, 4, 6, 8]), '2:8:2');
   assert.equal(formatList([1, 2, 5]), '1, 2, 5');
-  assert.equal(formatList({ from: 20, step: 2, to: 80 }), '20:2:80');
+  assert.equal(formatList({ from: 20, to: 80, step: 2 }), '20:80:2');
+  // What is shown reads back as what it shows.
+  assert.deepEqual(expand(parseList(formatList([10, 15, 20, 25]))), [10, 15, 20, 25]);
+});
+
+test('lines are thinned to screen resolution, keeping their ends, gaps and shape', () => {
+  const n = 20001;
+  const xs = Array.from({ length: n }, (_, k) => k / (n - 1));
+  const ys = xs.map((x) => Math.sin(6 * x));
+  const keep = thin(xs, ys, 1, 2);
+  assert.ok(keep.length < n / 2 && keep.length > 100, `${keep.length} points kept`);
+  assert.equal(keep[0], 0);
+  assert.equal(keep[keep.length - 1], n - 1);
+  assert.ok(keep.every((k, i) => i === 0 || k > keep[i - 1]), 'in order');
+  // No two neighbouring kept points are further apart than a few resolution steps.
+  for (let i = 1; i < keep.length; i++) {
+    const [a, b] = [keep[i - 1], keep[i]];
+    assert.ok(Math.abs(xs[b] - xs[a]) <= 2 / RESOLUTION + 1 / n && Math.abs(ys[b] - ys[a]) <= 4 / RESOLUTION + 1e-3, `gap between ${a} and ${b}`);
+  }
+  // A gap (null) survives with the points either side of it.
+  const gx = [0, 0.1, null, 0.3, 0.4];
+  assert.deepEqual(thin(gx, [0, 0, 0, 0, 0], 1, 1), [0, 1, 2, 3, 4]);
+  // Short lines are left alone.
+  assert.deepEqual(thin([0, 1], [0, 1], 1, 1), [0, 1]);
+});
+
+test('field errors in the form\'s words and units', () => {
+  assert.equal(
+    fieldMessage({ path: 'setup.front_weight_fraction', message: 'must be in [0.2, 0.8] (got 1.2)', min: 0.2, max: 0.8, got: 1.2, unit: '' }),
+    'Weight on front axle must be 20–80 % (got 120 %)',
+  );
+  assert.equal(
+    fieldMessage({ path: 'entries[1].setup.rear.roll_stiffness', message: 'x', min_exclusive: 0, got: -5000, unit: 'N m/rad' }),
+    'Rear roll stiffness must be above 0 kN·m/rad (got -5 kN·m/rad)',
+  );
+  assert.equal(fieldMessage({ path: 'setup.mass', message: 'must be at least 50', min: 50, got: 10, unit: 'kg' }), 'Mass, with driver must be at least 50 kg (got 10 kg)');
+  // No bounds: the server's message, after the form's label.
+  assert.equal(fieldMessage({ path: 'speeds', message: 'must not be empty' }), 'Speeds: must not be empty');
+  // A path the form does not know keeps its path and the server's unit.
+  assert.equal(fieldMessage({ path: 'setup.wheelbase', message: 'x', min: 1, max: 5, got: 9, unit: 'm' }), 'wheelbase must be 1–5 m (got 9 m)');
+  assert.equal(shortPath('entries[2].setup.front.tire.friction'), 'front.tire.friction');
+});
+
+test('the set-up chips say what differs from the baseline', () => {
+  const base = { mass: 700, rear: { roll_stiffness: 150000 }, driveline: { differential: { type: 'open' } } };
+  const other = { mass: 700, rear: { roll_stiffness: 200000 }, driveline: { differential: { type: 'limited_slip', efficiency: 0.4 } } };
+  const d = differences(base, other);
+  assert.ok(d.includes('rear roll 200'), JSON.stringify(d));
+  assert.ok(d.includes('LSD'), JSON.stringify(d));
+  assert.deepEqual(differences(base, base), []);
+});
+
+test('the page takes its limits from the server, and knows none without it', () => {
+  applyLimits({ max_solves: 250000, max_body_bytes: 1, max_upload_bytes: 2, compare_entries: { min: 1, max: 6 } });
+  assert.equal(limits.maxEntries, 6);
+  assert.equal(limits.maxSolves, 250000);
+  assert.ok(roomFor(4, 2) && !roomFor(5, 2));
+  applyLimits({});
+  assert.equal(limits.maxEntries, null);
+  assert.ok(roomFor(100, 2));
 });
 
 test('a set-up is saved as its differences from the preset', () => {
@@ -76,4 +145,14 @@ test('telemetry: channels as CSV (empty cells for null) and the synthetic sample
   assert.ok(Math.min(...u) > 19 && Math.max(...u) < 41, 'u between 20 and 40 m/s');
   assert.ok(rows.every((r) => Math.abs(r[5] - r[1] * r[3]) < 1), 'a_y ≈ u r');
   assert.ok(rows.every((r) => Math.abs(r[2]) < 1.5), 'small slip angle');
+});
+
+test('index.html preloads every module of the page (they then load at once, not import by import)', () => {
+  const root = new URL('../../static/', import.meta.url);
+  const html = readFileSync(new URL('index.html', root), 'utf8');
+  for (const dir of ['js', 'js/figures']) {
+    for (const file of readdirSync(new URL(`${dir}/`, root)).filter((f) => f.endsWith('.js') && f !== 'main.js')) {
+      assert.ok(html.includes(`<link rel="modulepreload" href="/static/${dir}/${file}">`), `index.html does not preload ${dir}/${file}`);
+    }
+  }
 });

@@ -16,6 +16,14 @@ const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
 const STEP_TIMEOUT = 45_000;
 mkdirSync(ARTIFACTS, { recursive: true });
 
+/** The Content-Security-Policy the service sends (the hardening branch); added here to the page's response so a violation (a console error) fails the test. */
+const CSP = "default-src 'self'; script-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:; connect-src 'self'; worker-src 'self' blob:; object-src 'none'; base-uri 'none'; form-action 'self'; frame-ancestors 'none'";
+/** First screen drawn (median of 3): the goal, and where the test fails. */
+const FIRST_DRAW_GOAL_MS = 1500;
+const FIRST_DRAW_FAIL_MS = 3000;
+/** Click to the last visible figure redrawn, for units and tabs. */
+const REDRAW_GOAL_MS = 300;
+
 const results = [];
 const problems = []; // console errors, page errors, failed requests
 let expected = []; // patterns of console errors a step provokes on purpose
@@ -43,12 +51,29 @@ const browser = await chromium.launch({
   // What works on these machines (the closed network refuses background traffic).
   args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
 });
-const context = await browser.newContext({ viewport: { width: 1366, height: 768 }, colorScheme: 'light' });
+/** A fresh browser context (no cache, no storage) whose page responses carry the CSP. */
+async function newContext(options) {
+  const ctx = await browser.newContext({ colorScheme: 'light', ...options });
+  await ctx.route((url) => url.pathname === '/', async (route) => {
+    const response = await route.fetch();
+    await route.fulfill({ response, headers: { ...response.headers(), 'content-security-policy': CSP } });
+  });
+  return ctx;
+}
+
+const context = await newContext({ viewport: { width: 1366, height: 768 } });
 const page = await context.newPage();
 page.setDefaultTimeout(STEP_TIMEOUT);
 
+/**
+ * `GET /v1/limits` arrives with the request-layer branch; until then a 404 for it is
+ * expected (the page then enforces no limit of its own).
+ */
+const limitsMissing = (url) => /\/v1\/limits$/.test(url || '');
+
 page.on('console', (m) => {
-  if (m.type() !== 'error') return;
+  if (m.type() !== 'error' && !/Content.Security.Policy/i.test(m.text())) return;
+  if (limitsMissing(m.location()?.url)) return;
   const text = m.text();
   if (expected.some((re) => re.test(text))) return;
   problems.push(`console error: ${text}`);
@@ -59,6 +84,7 @@ page.on('requestfailed', (r) => {
   if (!/ERR_ABORTED/.test(r.failure()?.errorText || '')) problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`);
 });
 page.on('response', (r) => {
+  if (r.status() === 404 && limitsMissing(r.url())) return;
   if (r.status() >= 400 && !(r.status() === 422 && expected.length)) problems.push(`HTTP ${r.status()} for ${r.url()}`);
 });
 
@@ -66,11 +92,15 @@ async function shot(name, options = {}) {
   await page.screenshot({ path: join(ARTIFACTS, `${name}.png`), ...options });
 }
 
+/** Draws the figures not drawn yet (those off screen are drawn when they scroll into view). */
+const drawAll = (p = page) => p.evaluate(() => window.gripmap.view.drawAll());
+
 /** A screenshot of every figure at once: the figures scroll inside the page, so grow the window. */
 async function tall(name) {
   const height = await page.evaluate(() => document.getElementById('figures').scrollHeight + 60);
   await page.setViewportSize({ width: 1366, height: Math.min(height, 4000) });
   await page.waitForTimeout(400); // Plotly resizes on the window's resize event
+  await drawAll();
   await shot(name);
   await page.setViewportSize({ width: 1366, height: 768 });
   await page.waitForTimeout(300);
@@ -89,7 +119,8 @@ async function compute() {
 }
 
 /** What each figure holds: traces by role, and how many carry real numbers. */
-function figureSummary() {
+async function figureSummary() {
+  await drawAll();
   return page.evaluate(() => {
     const ids = ['fig-rho-delta', 'fig-beta-rho', 'fig-surface', 'fig-limits', 'fig-handling', 'fig-yaw'];
     const out = {};
@@ -126,6 +157,48 @@ async function setInput(selector, value) {
 
 const t0 = Date.now();
 
+/**
+ * In the page: `performance.now()` once every MAP figure within the window holds
+ * data and is drawn (at least `atLeast` of them), else false.
+ */
+function firstScreenDrawn(atLeast) {
+  const ids = ['fig-rho-delta', 'fig-beta-rho', 'fig-surface', 'fig-limits', 'fig-handling', 'fig-yaw'];
+  // Shown: at least half of the figure within the window.
+  const shown = ids.map((id) => document.getElementById(id)).filter((el) => {
+    const r = el.getBoundingClientRect();
+    return r.height > 0 && Math.min(r.bottom, window.innerHeight) - Math.max(r.top, 0) >= r.height / 2;
+  });
+  const real = (t) => t.meta?.role !== 'colorbar' && Array.isArray(t.x) && t.x.some((v) => Number.isFinite(v));
+  const drawn = shown.every((el) => el.data && el.data.some(real) && el.querySelector('.main-svg'));
+  return shown.length >= atLeast && drawn ? performance.now() : false;
+}
+
+await step(`first screen drawn in a fresh browser at 1600×1000: median of 3 ≤ ${FIRST_DRAW_GOAL_MS} ms (fails beyond ${FIRST_DRAW_FAIL_MS} ms)`, async () => {
+  const times = [];
+  let figures = 0;
+  for (let run = 0; run < 3; run++) {
+    const ctx = await newContext({ viewport: { width: 1600, height: 1000 } });
+    const p = await ctx.newPage();
+    const errors = [];
+    p.on('console', (m) => (m.type() === 'error' || /Content.Security.Policy/i.test(m.text())) && !limitsMissing(m.location()?.url) && errors.push(m.text()));
+    p.on('pageerror', (e) => errors.push(e.message));
+    await p.goto(`${BASE}/`);
+    const ms = await (await p.waitForFunction(firstScreenDrawn, 4, { timeout: STEP_TIMEOUT, polling: 'raf' })).jsonValue();
+    figures = await p.evaluate(() => ['fig-rho-delta', 'fig-beta-rho', 'fig-surface', 'fig-limits', 'fig-handling', 'fig-yaw'].filter((id) => {
+      const r = document.getElementById(id).getBoundingClientRect();
+      return r.height > 0 && Math.min(r.bottom, window.innerHeight) - Math.max(r.top, 0) >= r.height / 2;
+    }));
+    times.push(Math.round(ms));
+    await p.waitForFunction(() => document.body.dataset.status === 'ready', null, { timeout: STEP_TIMEOUT });
+    if (run === 0) await p.screenshot({ path: join(ARTIFACTS, '00-first-screen-1600.png') });
+    await ctx.close();
+    check(errors.length === 0, `errors in run ${run + 1}: ${errors.join('; ')}`);
+  }
+  const median = [...times].sort((a, b) => a - b)[1];
+  console.log(`     first screen (${figures.join(', ')}) drawn in ${times.join(', ')} ms: median ${median} ms (goal ${FIRST_DRAW_GOAL_MS} ms)`);
+  check(median <= FIRST_DRAW_FAIL_MS, `median ${median} ms is beyond ${FIRST_DRAW_FAIL_MS} ms`);
+});
+
 await step('first visit draws the formula MAP with no click', async () => {
   await page.goto(`${BASE}/`);
   check((await settled()) === 'ready', `status ${await page.textContent('#status')}`);
@@ -141,7 +214,13 @@ await step('every figure has traces with real data', async () => {
   const nSpeed = lines.constant_speed.length;
   check(nSpeed > 10 && lines.constant_steer.length > 5 && lines.constant_ay.length > 5, 'the formula MAP has too few lines');
   const r = figs['fig-rho-delta'].roles;
-  check(r.constant_speed === nSpeed && r.constant_ay === lines.constant_ay.length && r.limits === 1, `ρ–δ roles ${JSON.stringify(r)}`);
+  check(r.constant_speed === nSpeed && r.constant_ay === 1 && r.limits === 1, `ρ–δ roles ${JSON.stringify(r)}`);
+  // The ã_y levels share one trace, each level apart by a null point.
+  const levels = await page.evaluate(() => {
+    const t = document.getElementById('fig-rho-delta').data.find((d) => d.meta?.role === 'constant_ay');
+    return { levels: t.meta.levels.length, gaps: t.x.filter((v) => v === null).length };
+  });
+  check(levels.levels === lines.constant_ay.length && levels.gaps === levels.levels - 1, `ã_y levels ${JSON.stringify(levels)}`);
   const b = figs['fig-beta-rho'].roles;
   check(b.constant_speed === nSpeed && b.constant_steer === lines.constant_steer.length && b.constant_ay > 0, `β–ρ roles ${JSON.stringify(b)}`);
   const s = figs['fig-surface'];
@@ -184,6 +263,11 @@ await step('clicking a MAP point shows that steady state per wheel', async () =>
   const sub = await page.textContent('#panel .sub');
   check(sub.includes(`u = ${target.u.toFixed(1)}`), `panel is for ${sub}, expected u = ${target.u}`);
   check((await page.locator('#panel svg.car line.force').count()) >= 3, 'force arrows on the top view');
+  // The point is marked on every MAP figure (those off screen once drawn).
+  await page.waitForTimeout(100);
+  await drawAll();
+  const marked = await page.evaluate(() => ['fig-rho-delta', 'fig-beta-rho', 'fig-limits', 'fig-handling'].map((id) => (document.getElementById(id).data || []).filter((t) => t.meta?.role === 'mark').length));
+  check(marked.every((n) => n >= 1), `marks per figure ${JSON.stringify(marked)}`);
   await shot('02-point-panel');
   await page.click('#panel-close');
 });
@@ -195,7 +279,7 @@ await step('a validation error is shown at the mass field', async () => {
   const row = page.locator('.row:has(input[name="mass"])');
   check(/has-error/.test(await row.getAttribute('class')), 'the mass row is not marked');
   const message = await row.locator('.field-error').textContent();
-  check(/mass/.test(message) && /50/.test(message), `mass error says: ${message}`);
+  check(/mass/i.test(message) && /50/.test(message), `mass error says: ${message}`);
   check((await page.getAttribute('input[name="mass"]', 'aria-invalid')) === 'true', 'mass input not marked invalid');
   const listed = await page.$$eval('#json-errors li', (li) => li.map((x) => x.textContent));
   check(listed.some((t) => t.startsWith('mass')), `JSON editor errors: ${JSON.stringify(listed)}`);
@@ -203,6 +287,41 @@ await step('a validation error is shown at the mass field', async () => {
   await shot('03-validation-error');
   expected = [];
   await setInput('input[name="mass"]', 702);
+});
+
+await step('an unreadable field blocks Compute, keeps its error; edits mark the figures out of date', async () => {
+  const maps = () => page.evaluate(() => performance.getEntriesByType('resource').filter((e) => /\/v1\/(map|compare)/.test(e.name)).length);
+  const drag = await page.inputValue('input[name="drag_area"]');
+  const speeds = await page.inputValue('#g-speeds');
+  check(/^[\d.]+:[\d.]+:[\d.]+$/.test(speeds) || speeds.includes(','), `speeds shown as ${speeds}`);
+  const before = await maps();
+  // An emptied field.
+  await setInput('input[name="drag_area"]', '');
+  check((await compute()) === 'error', 'computed with an empty drag area');
+  const row = page.locator('.row:has(input[name="drag_area"])');
+  check(/has-error/.test(await row.getAttribute('class')), 'the drag area row is not marked');
+  check(/number/.test(await row.locator('.field-error').textContent()), 'no message at the drag area');
+  check(/Drag area/.test(await page.textContent('#status')), `status ${await page.textContent('#status')}`);
+  // A range that cannot be read, then one the wrong way round.
+  await setInput('#g-speeds', '20:x:80');
+  check((await compute()) === 'error', 'computed with speeds 20:x:80');
+  const speedRow = page.locator('#grid-fields .row:has(#g-speeds)');
+  check(/from:to:step/.test(await speedRow.locator('.field-error').textContent()), 'no syntax message at the speeds');
+  await setInput('#g-speeds', '80:20:2');
+  check((await compute()) === 'error', 'computed with speeds 80:20:2');
+  check(/to ≥ from/.test(await speedRow.locator('.field-error').textContent()), `speeds error ${await speedRow.locator('.field-error').textContent()}`);
+  // Another edit elsewhere leaves both errors and the typed text in place.
+  await setInput('input[name="mass"]', 703);
+  check((await page.inputValue('input[name="drag_area"]')) === '' && (await page.inputValue('#g-speeds')) === '80:20:2', 'the typed text was replaced');
+  check(/has-error/.test(await row.getAttribute('class')) && /has-error/.test(await speedRow.getAttribute('class')), 'an error vanished');
+  check((await maps()) === before, 'a MAP was requested with unreadable fields');
+  check(await page.isVisible('#outdated'), 'the figures are not marked out of date after an edit');
+  await shot('03b-unreadable-fields');
+  await setInput('input[name="drag_area"]', drag);
+  await setInput('#g-speeds', speeds);
+  await setInput('input[name="mass"]', 702);
+  check((await compute()) === 'ready', `status ${await page.textContent('#status')}`);
+  check(!(await page.isVisible('#outdated')) && !(await page.$eval('#figures', (el) => el.classList.contains('outdated'))), 'still marked out of date');
 });
 
 await step('the JSON editor edits the set-up and lists errors of fields the form lacks', async () => {
@@ -245,6 +364,11 @@ await step('comparison: copy A, move the aero balance forward, overlay and diffe
   }
   const n = await page.evaluate(() => window.gripmap.result.entries[0].map.lines.constant_speed.length);
   check(figs['fig-rho-delta'].roles.constant_speed === 2 * n, 'ρ–δ: both entries\' speed lines');
+  // On the Limits chart each set-up has its own colour and marker, and its own physical-grip marker.
+  const lim = await page.evaluate(() => document.getElementById('fig-limits').data.filter((t) => ['limits', 'physical_grip'].includes(t.meta?.role)).map((t) => [t.meta.role, String(t.marker.color), String(t.marker.symbol).replace(/-open$/, '')]));
+  const own = (role) => lim.filter((l) => l[0] === role);
+  check(own('limits').length === 2 && new Set(own('limits').map((l) => l[1])).size === 2 && new Set(own('limits').map((l) => l[2])).size === 2, `limits markers ${JSON.stringify(lim)}`);
+  check(own('physical_grip').length === 2 && new Set(own('physical_grip').map((l) => l[1])).size === 2, `physical-grip markers ${JSON.stringify(lim)}`);
   check(await page.isVisible('#card-compare'), 'difference table hidden');
   const rows = await page.$$eval('#compare-table tbody tr', (r) => r.map((x) => [...x.cells].map((c) => c.textContent.trim())));
   check(rows.length === n, `difference table has ${rows.length} rows, expected ${n}`);
@@ -268,9 +392,33 @@ await step('downloads: the result as JSON and the lines as CSV', async () => {
   check(lines.length > 1000 && lines.some((l) => l.startsWith('B,')), `CSV has ${lines.length} lines`);
 });
 
-await step('units toggle to km/h and g', async () => {
-  await page.click('.seg[data-unit="speed"] button[data-value="kmh"]');
-  await page.click('.seg[data-unit="acc"] button[data-value="g"]');
+/** In the page: clicks `selector` and answers the ms until the figures on screen are redrawn, and how many MAPs were requested meanwhile. */
+function timedRedraw(selector) {
+  return page.evaluate(async (sel) => {
+    const maps = () => performance.getEntriesByType('resource').filter((e) => /\/v1\/(map|compare)/.test(e.name)).length;
+    const before = maps();
+    const t0 = performance.now();
+    document.querySelector(sel).click();
+    while (!(window.gripmap.view.drawnAt > t0)) await new Promise((r) => requestAnimationFrame(r));
+    return { ms: Math.round(window.gripmap.view.drawnAt - t0), requests: maps() - before };
+  }, selector);
+}
+
+async function checkRedraw(what, selector) {
+  const { ms, requests } = await timedRedraw(selector);
+  console.log(`     ${what}: figures on screen redrawn in ${ms} ms (goal ${REDRAW_GOAL_MS} ms)`);
+  check(requests === 0, `${what} recomputed (${requests} requests)`);
+  // Timings on a shared machine are noisy: fail only far beyond the goal.
+  check(ms <= 5 * REDRAW_GOAL_MS, `${what} took ${ms} ms`);
+}
+
+await step(`units toggle to km/h and g, and tabs, redraw without recomputing (goal ${REDRAW_GOAL_MS} ms)`, async () => {
+  await page.locator('#figures').evaluate((el) => el.scrollTo(0, 0));
+  await checkRedraw('speed in km/h', '.seg[data-unit="speed"] button[data-value="kmh"]');
+  await checkRedraw('ã_y in g', '.seg[data-unit="acc"] button[data-value="g"]');
+  await page.click('#tab-analysis-button');
+  await checkRedraw('back to the MAP tab', '.tabs button[data-tab="map"]');
+  await drawAll(); // the figures off screen too
   await page.waitForFunction(() => {
     const axes = document.getElementById('fig-limits')._fullLayout;
     const yaw = document.getElementById('fig-yaw')._fullLayout;
@@ -296,7 +444,7 @@ await step('a reload restores the comparison from the URL', async () => {
   check(url.includes('#s='), `no state in ${url}`);
   const fresh = await context.newPage();
   fresh.on('pageerror', (e) => problems.push(`page error (reload): ${e.message}`));
-  fresh.on('console', (m) => m.type() === 'error' && problems.push(`console error (reload): ${m.text()}`));
+  fresh.on('console', (m) => m.type() === 'error' && !limitsMissing(m.location()?.url) && problems.push(`console error (reload): ${m.text()}`));
   await fresh.goto(url);
   await fresh.waitForFunction(() => document.body.dataset.status === 'ready', null, { timeout: STEP_TIMEOUT });
   const entries = await fresh.evaluate(() => window.gripmap.state.entries.map((e) => [e.label, e.setup.aero.front_downforce_area]));
@@ -328,12 +476,18 @@ await step('cancel stops a computation', async () => {
 await step('power-on versus power-off of one car', async () => {
   while ((await page.locator('.entry .remove').count()) > 0) await page.locator('.entry .remove').first().click();
   await page.click('.entry');
+  const label = await page.evaluate(() => window.gripmap.state.entries[0].label);
   await page.click('#entry-power-pair');
+  // Copies next to the selected set-up, which stays; a second press adds nothing.
+  const want = JSON.stringify([[label, 0], [`${label} power-on`, 0.5], [`${label} power-off`, -0.5]]);
   const entries = await page.evaluate(() => window.gripmap.state.entries.map((e) => [e.label, e.ax]));
-  check(JSON.stringify(entries) === JSON.stringify([['power-on', 0.5], ['power-off', -0.5]]), `entries ${JSON.stringify(entries)}`);
+  check(JSON.stringify(entries) === want, `entries ${JSON.stringify(entries)}, expected ${want}`);
+  await page.click('#entry-power-pair');
+  const again = await page.evaluate(() => window.gripmap.state.entries.map((e) => [e.label, e.ax]));
+  check(JSON.stringify(again) === want, `after a second press: ${JSON.stringify(again)}`);
   check((await compute()) === 'ready', `status ${await page.textContent('#status')}`);
   const ax = await page.evaluate(() => window.gripmap.result.entries.map((e) => e.ax));
-  check(JSON.stringify(ax) === '[0.5,-0.5]', `result entries ax ${ax}`);
+  check(JSON.stringify(ax) === '[0,0.5,-0.5]', `result entries ax ${ax}`);
   const rows = await page.locator('#compare-table tbody tr').count();
   check(rows > 10, `difference table rows ${rows}`);
   await shot('07-power-on-off');
@@ -422,6 +576,10 @@ await step('telemetry: a bad cell is named by column and row', async () => {
   await page.waitForFunction(() => document.body.dataset.telemetry === 'error');
   const message = await page.textContent('#tele-error');
   check(/column `u`/.test(message) && /row 13/.test(message) && /u\[12\]/.test(message), `error says: ${message}`);
+  // The plots of the log before are gone: they would pass for this one's.
+  const left = await page.evaluate(() => ['fig-tele-time', 'fig-tele-xy'].map((id) => (document.getElementById(id).data || []).length));
+  check(left.every((n) => n === 0), `plots left after a failed upload: ${JSON.stringify(left)}`);
+  check(await page.isDisabled('#tele-download'), 'the old channels can still be downloaded');
   expected = [];
   await page.click('#tele-sample');
   await page.waitForFunction(() => document.body.dataset.telemetry === 'ready');
@@ -431,6 +589,64 @@ await step('telemetry: a bad cell is named by column and row', async () => {
   await shot('10-telemetry-sample-dark');
   await page.emulateMedia({ colorScheme: 'light' });
   await page.click('.tabs button[data-tab="map"]');
+});
+
+/** Clicks the slowest speed's limit marker on the ρ–δ MAP; waits for the panel's wheel table. */
+async function clickLimitMarker() {
+  await page.locator('#fig-rho-delta').scrollIntoViewIfNeeded();
+  await drawAll();
+  const target = await page.evaluate(() => {
+    const el = document.getElementById('fig-rho-delta');
+    const t = el.data.find((d) => d.meta?.role === 'limits');
+    const fl = el._fullLayout;
+    const box = el.querySelector('.nsewdrag').getBoundingClientRect();
+    return { x: box.left + fl.xaxis.l2p(t.x[0]), y: box.top + fl.yaxis.l2p(t.y[0]) };
+  });
+  await page.mouse.move(target.x - 3, target.y - 3);
+  await page.mouse.move(target.x, target.y);
+  await page.mouse.click(target.x, target.y);
+  await page.waitForSelector('#panel:not([hidden]) table.wheels');
+}
+
+await step('layout at 1600×1000, 1024×768 and 390×844: nothing scrolls sideways, drawer, panel beside or below', async () => {
+  for (const [width, height] of [[1600, 1000], [1024, 768], [390, 844]]) {
+    await page.setViewportSize({ width, height });
+    await page.waitForTimeout(300);
+    await drawAll();
+    await page.locator('#figures').evaluate((el) => el.scrollTo(0, 0));
+    const sideways = await page.evaluate(() => [document.documentElement, document.body, document.getElementById('figures')].filter((el) => el.scrollWidth > el.clientWidth).map((el) => `${el.id || el.tagName}: ${el.scrollWidth} > ${el.clientWidth}`));
+    check(sideways.length === 0, `${width}×${height} scrolls sideways: ${sideways.join(', ')}`);
+    const figures = await page.$eval('#figures', (el) => el.getBoundingClientRect().width);
+    if (width <= 1100) {
+      check(!(await page.isVisible('#controls')) && (await page.isVisible('#drawer-toggle')), `${width}: the form is not in a drawer`);
+      check(figures >= width - 2, `${width}: the figures take ${figures} px of ${width}`);
+      await shot(`11-layout-${width}x${height}`);
+      await page.click('#drawer-toggle');
+      await page.waitForFunction(() => document.getElementById('controls').getBoundingClientRect().left >= 0);
+      check(await page.isVisible('#compute'), `${width}: Compute not in the open drawer`);
+      await shot(`11-layout-${width}x${height}-drawer`);
+      await page.click('#drawer-close');
+      await page.waitForFunction(() => getComputedStyle(document.getElementById('controls')).visibility === 'hidden');
+    } else {
+      check(await page.isVisible('#controls'), `${width}: the form is hidden`);
+      await shot(`11-layout-${width}x${height}`);
+    }
+    await clickLimitMarker();
+    await page.waitForTimeout(300);
+    const [fig, panel, close] = await page.evaluate(() => ['figures', 'panel', 'panel-close'].map((id) => document.getElementById(id).getBoundingClientRect().toJSON()));
+    check(close.width > 0 && close.top >= panel.top && close.bottom <= height, `${width}: the panel's close button is not visible`);
+    if (width < 700) {
+      check(Math.abs(panel.bottom - height) < 2 && panel.left <= 1 && panel.top > height * 0.3, `${width}: the panel is no bottom sheet: ${JSON.stringify(panel)}`);
+    } else {
+      check(fig.right <= panel.left + 1, `${width}: the panel covers the figures (${fig.right} > ${panel.left})`);
+    }
+    await shot(`11-layout-${width}x${height}-panel`);
+    // A change of tab closes the panel.
+    await page.click('#tab-analysis-button');
+    check(!(await page.isVisible('#panel')), `${width}: the panel stays over another tab`);
+    await page.click('.tabs button[data-tab="map"]');
+  }
+  await page.setViewportSize({ width: 1366, height: 768 });
 });
 
 await step('no console errors, page errors or failed requests', async () => {

@@ -2,33 +2,9 @@
 // and from constant-steer tests (right); the two are sections of one surface.
 
 import * as U from '../units.js';
-import { steerColorscale, theme } from '../colors.js';
-import { axis, draw, drawOrder, layout, speedColorbar } from './common.js';
-import { speedLines } from './rho-delta.js';
-import { steerLines } from './beta-rho.js';
+import { axis, draw, drawOrder, layout, markTrace, right, speedColorbar, speedLines, steerColorbar, steerLines, withAccX } from './common.js';
 
-/** Moves a trace onto the second subplot. */
-export const right = (t) => ({ ...t, xaxis: 'x2', yaxis: 'y2' });
-
-/** Puts the display ã_y on x (the API gives it in m/s²). */
-export const withAccX = (t) => ({ ...t, x: t.x.map(U.acc) });
-
-/** An invisible trace carrying the colour bar of the steer lines. */
-export function steerColorbar(entries, x) {
-  const deltas = entries[0].map.lines.constant_steer.map((l) => l.delta_deg);
-  if (!deltas.length) return null;
-  const t = theme();
-  return {
-    type: 'scatter', mode: 'markers', x: [null], y: [null], xaxis: 'x2', yaxis: 'y2', hoverinfo: 'skip',
-    meta: { role: 'colorbar' },
-    marker: {
-      color: [Math.min(...deltas), Math.max(...deltas)], colorscale: steerColorscale(), showscale: true, size: 0.001,
-      colorbar: { title: { text: 'δ (deg)', side: 'top', font: { size: 11 } }, thickness: 9, x, xpad: 4, outlinewidth: 0, tickfont: { size: 10, color: t.muted } },
-    },
-  };
-}
-
-export function render(el, { entries, scale }) {
+export function render(el, { entries, scale, mark, revision }) {
   const traces = [];
   const hover = 'δ − lρ = %{y:.3f}°';
   for (const e of drawOrder(entries)) {
@@ -38,6 +14,7 @@ export function render(el, { entries, scale }) {
   traces.push(speedColorbar(scale, { x: 0.455 }));
   const bar = steerColorbar(entries, 1.01);
   if (bar) traces.push(bar);
+  if (mark) traces.push(markTrace(U.acc(mark.ay), mark.handling_deg), markTrace(U.acc(mark.ay), mark.handling_deg, { xaxis: 'x2', yaxis: 'y2' }));
   const acc = `lateral acceleration ã<sub>y</sub> (${U.accLabel()})`;
   const lay = layout({
     xaxis: axis(acc, { domain: [0, 0.44], rangemode: 'tozero' }),
@@ -49,5 +26,5 @@ export function render(el, { entries, scale }) {
       { text: 'constant-steer tests', xref: 'x2 domain', yref: 'y2 domain', x: 0.02, y: 0.98, showarrow: false, xanchor: 'left', font: { size: 11 } },
     ],
   });
-  return draw(el, 'handling-curves', traces, lay);
+  return draw(el, 'handling-curves', traces, lay, revision);
 }

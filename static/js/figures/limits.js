@@ -3,11 +3,17 @@
 // physical-grip read-off: the ã_y every speed reaches, and the car without downforce.
 
 import * as U from '../units.js';
-import { theme } from '../colors.js';
-import { axis, draw, drawOrder, layout, lineStyle, speedColorbar } from './common.js';
+import { entryColor, entrySymbol, theme } from '../colors.js';
+import { axis, draw, drawOrder, layout, lineStyle, markTrace, speedColorbar } from './common.js';
 
-function limitTrace(e, scale, t) {
+/**
+ * The limits of one set-up: coloured by speed when it is alone; in a comparison each
+ * set-up has its own colour and marker (open: a lower bound).
+ */
+function limitTrace(e, scale, t, compare) {
   const lines = e.map.lines.constant_speed.filter((l) => l.limit);
+  const color = compare ? entryColor(e.index) : lines.map((l) => scale.color(l.u));
+  const shape = compare ? entrySymbol(e.index) : 'circle';
   return {
     type: 'scatter',
     mode: 'lines+markers',
@@ -15,12 +21,12 @@ function limitTrace(e, scale, t) {
     x: lines.map((l) => U.speed(l.u)),
     y: lines.map((l) => U.acc(l.limit.ay)),
     customdata: lines.map((l) => [U.speed(l.u), U.acc(l.limit.ay), l.u, l.limit.delta_deg, e.index, l.end, l.limit_is_bound ? ' (lower bound)' : '']),
-    line: lineStyle(e.index, t.muted, 1.3),
+    line: lineStyle(e.index, compare ? entryColor(e.index) : t.muted, 1.3),
     marker: {
       size: 7,
-      color: lines.map((l) => scale.color(l.u)),
-      symbol: lines.map((l) => (l.limit_is_bound ? 'circle-open' : 'circle')),
-      line: { width: 1.3, color: lines.map((l) => scale.color(l.u)) },
+      color,
+      symbol: lines.map((l) => (l.limit_is_bound ? `${shape}-open` : shape)),
+      line: { width: 1.3, color },
     },
     hovertemplate:
       `u = %{x:.${U.speedDigits()}f} ${U.speedLabel()}<br>limit ã<sub>y</sub> = %{y:.${U.accDigits()}f} ${U.accLabel()}%{customdata[6]}` +
@@ -29,14 +35,15 @@ function limitTrace(e, scale, t) {
   };
 }
 
-function gripMarks(e, t, annotate) {
+function gripMarks(e, t, annotate, compare) {
+  const own = compare ? entryColor(e.index) : t.accent;
   const g = e.map.physical_grip || {};
   const traces = [];
   const annotations = [];
   const shapes = [];
   if (g.reached_by_all) {
     const y = U.acc(g.reached_by_all.ay);
-    shapes.push({ type: 'line', xref: 'paper', x0: 0, x1: 1, y0: y, y1: y, line: { color: t.accent, width: 1, dash: e.index ? 'dot' : 'dash' } });
+    shapes.push({ type: 'line', xref: 'paper', x0: 0, x1: 1, y0: y, y1: y, line: { color: own, width: 1, dash: e.index ? 'dot' : 'dash' } });
     if (annotate) {
       annotations.push({
         xref: 'paper', x: 1, y, xanchor: 'right', yanchor: 'bottom', showarrow: false, font: { size: 11, color: t.accent },
@@ -49,7 +56,7 @@ function gripMarks(e, t, annotate) {
     traces.push({
       type: 'scatter', mode: 'markers', name: `no downforce ${e.label}`,
       x: [U.speed(nd.u)], y: [U.acc(nd.ay)],
-      marker: { symbol: 'star', size: 12, color: t.accent, line: { width: 1, color: t.bg } },
+      marker: { symbol: 'star', size: 12, color: own, line: { width: 1, color: t.bg } },
       hovertemplate: `physical grip (both downforce areas zero)<br>u = %{x:.${U.speedDigits()}f} ${U.speedLabel()}<br>ã<sub>y</sub> = %{y:.${U.accDigits()}f} ${U.accLabel()} = ${U.fmt(nd.ay_g, 3)} g${nd.is_bound ? ' (at least)' : ''}<extra>${e.label}</extra>`,
       meta: { role: 'physical_grip', entry: e.index },
     });
@@ -64,24 +71,26 @@ function gripMarks(e, t, annotate) {
   return { traces, annotations, shapes };
 }
 
-export function render(el, { entries, scale }) {
+export function render(el, { entries, scale, mark, revision }) {
   const t = theme();
   const traces = [];
   const annotations = [];
   const shapes = [];
+  const compare = entries.length > 1;
   for (const e of drawOrder(entries)) {
-    traces.push(limitTrace(e, scale, t));
-    const marks = gripMarks(e, t, e.index === 0);
+    traces.push(limitTrace(e, scale, t, compare));
+    const marks = gripMarks(e, t, e.index === 0, compare);
     traces.push(...marks.traces);
     annotations.push(...marks.annotations);
     shapes.push(...marks.shapes);
   }
   traces.push(speedColorbar(scale));
+  if (mark) traces.push(markTrace(U.speed(mark.u), U.acc(mark.ay)));
   const lay = layout({
     xaxis: axis(`forward speed u (${U.speedLabel()})`),
     yaxis: axis(`limit lateral acceleration ã<sub>y</sub> (${U.accLabel()})`, { rangemode: 'tozero' }),
     annotations,
     shapes,
   });
-  return draw(el, 'limits', traces, lay);
+  return draw(el, 'limits', traces, lay, revision);
 }

@@ -4,6 +4,7 @@
 import * as U from '../units.js';
 import { isDark, steerColor, theme } from '../colors.js';
 import { config, layout } from './common.js';
+import { plotly3d } from './plotly.js';
 
 function axis3d(title) {
   const t = theme();
@@ -31,7 +32,7 @@ function curve(points, color, width, name, role, extra) {
   };
 }
 
-export function render(el, { entries, scale, surfaceEntry = 0 }) {
+export async function render(el, { entries, scale, surfaceEntry = 0 }) {
   const e = entries[Math.min(surfaceEntry, entries.length - 1)];
   const s = e.map.handling_surface;
   const dark = isDark();
@@ -76,6 +77,7 @@ export function render(el, { entries, scale, surfaceEntry = 0 }) {
       aspectratio: { x: 1.25, y: 1, z: 0.75 },
     },
   });
+  const Plotly = await plotly3d();
   el.classList.remove('empty');
-  return window.Plotly.react(el, traces, lay, config('handling-surface'));
+  return Plotly.react(el, traces, lay, config('handling-surface'));
 }

@@ -2,11 +2,9 @@
 // (left) and versus steer δ (right). Zero throughout with an open differential.
 
 import * as U from '../units.js';
-import { axis, draw, drawOrder, layout, speedColorbar } from './common.js';
-import { speedLines } from './rho-delta.js';
-import { right, withAccX } from './handling.js';
+import { axis, draw, drawOrder, layout, markTrace, right, speedColorbar, speedLines, withAccX } from './common.js';
 
-export function render(el, { entries, scale }) {
+export function render(el, { entries, scale, mark, revision }) {
   const traces = [];
   const hover = 'N<sub>d</sub> = %{y:.1f} N·m';
   for (const e of drawOrder(entries)) {
@@ -14,6 +12,7 @@ export function render(el, { entries, scale }) {
     traces.push(...speedLines(e, scale, 'delta_deg', 'n_d', hover).map(right));
   }
   traces.push(speedColorbar(scale));
+  if (mark && Number.isFinite(mark.n_d)) traces.push(markTrace(U.acc(mark.ay), mark.n_d), markTrace(mark.delta_deg, mark.n_d, { xaxis: 'x2', yaxis: 'y2' }));
   const open = entries.every((e) => (e.map.provenance?.setup?.driveline?.differential?.type ?? 'open') === 'open');
   // With an open differential N_d is numerically zero: do not zoom into the noise.
   const largest = Math.max(0, ...traces.flatMap((t) => (t.meta?.role === 'colorbar' ? [] : t.y.map((v) => Math.abs(v ?? 0)))));
@@ -27,5 +26,5 @@ export function render(el, { entries, scale }) {
       ? [{ text: 'open differential: N<sub>d</sub> = 0', xref: 'paper', yref: 'paper', x: 0.5, y: 0.98, showarrow: false, font: { size: 11 } }]
       : [],
   });
-  return draw(el, 'yaw-moment', traces, lay);
+  return draw(el, 'yaw-moment', traces, lay, revision);
 }
