@@ -5,41 +5,9 @@
 //! round trip instead of one field at a time. Paths are JSON paths relative to the
 //! checked object (`front.tire.friction`, `speeds[3]`).
 
-use std::fmt;
-
-use super::grid::{Grid, StepRange};
-use super::schema::{Aero, Axle, Differential, Driveline, SetUp, Steering, TireParams};
-
-/// One violated rule: where, and what is wrong.
-#[derive(Clone, Debug, PartialEq, serde::Serialize, utoipa::ToSchema)]
-pub struct FieldError {
-    /// JSON path of the offending value, dot-separated with `[k]` for array elements
-    /// (`front.tire.friction`, `speeds[3]`); empty for the object itself.
-    pub path: String,
-    /// What the value must be, with the value received, e.g.
-    /// `must be between 50 and 5000 kg (got 20)`.
-    pub message: String,
-}
-
-impl FieldError {
-    /// A violation at `path` (see [`FieldError::path`]).
-    pub fn new(path: impl Into<String>, message: impl Into<String>) -> Self {
-        Self {
-            path: path.into(),
-            message: message.into(),
-        }
-    }
-}
-
-impl fmt::Display for FieldError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.path.is_empty() {
-            f.write_str(&self.message)
-        } else {
-            write!(f, "{}: {}", self.path, self.message)
-        }
-    }
-}
+use super::rules::{Bound, FieldError, Range, join, num};
+use super::setup_rules::{FieldRule, ROLL_CENTER_HEIGHT, Ruled};
+use crate::setup::{Axle, Grid, SetUp, StepRange, TireParams};
 
 /// Checks every rule of model.md section 2 (set-up) and section 4 (tyre) plus the
 /// physical-consistency rules, and returns all violations, in field order.
@@ -50,20 +18,13 @@ impl fmt::Display for FieldError {
 pub fn validate(setup: &SetUp) -> Result<(), Vec<FieldError>> {
     let mut report = Report::default();
     check_name(&mut report, &setup.name);
-    report.number("mass", setup.mass, MASS);
-    report.number("yaw_inertia", setup.yaw_inertia, YAW_INERTIA);
-    report.number("cg_height", setup.cg_height, CG_HEIGHT);
-    report.number("wheelbase", setup.wheelbase, WHEELBASE);
-    report.number(
-        "front_weight_fraction",
-        setup.front_weight_fraction,
-        FRONT_WEIGHT_FRACTION,
-    );
+    report.rules("", setup);
     check_axle(&mut report, "front", &setup.front, setup.cg_height);
     check_axle(&mut report, "rear", &setup.rear, setup.cg_height);
-    check_steering(&mut report, &setup.steering);
-    check_aero(&mut report, &setup.aero);
-    check_driveline(&mut report, &setup.driveline);
+    report.rules("steering", &setup.steering);
+    report.rules("aero", &setup.aero);
+    report.rules("driveline", &setup.driveline);
+    report.rules("driveline.differential", &setup.driveline.differential);
     report.finish()
 }
 
@@ -86,53 +47,7 @@ pub fn validate_grid(grid: &Grid) -> Result<(), Vec<FieldError>> {
 }
 
 // ---------------------------------------------------------------------------------
-// Ranges (model.md section 2 and the tyre table of section 4).
-
-const MASS: Range = Range::between(50.0, 5000.0, "kg");
-const YAW_INERTIA: Range = Range::above(0.0, "kg m²");
-const CG_HEIGHT: Range = Range::between(0.05, 2.0, "m");
-const WHEELBASE: Range = Range::between(0.5, 6.0, "m");
-const FRONT_WEIGHT_FRACTION: Range = Range::between(0.2, 0.8, "");
-
-const TRACK: Range = Range::between(0.5, 3.0, "m");
-/// The upper bound, the centre-of-mass height, is the consistency rule
-/// [`check_roll_center_below_cg`].
-const ROLL_CENTER_HEIGHT: Range = Range::at_least(-0.3, "m");
-const ROLL_STIFFNESS: Range = Range::above(0.0, "N m/rad");
-const TIRE_RADIAL_STIFFNESS: Range = Range::above(0.0, "N/m");
-const STATIC_CAMBER: Range = Range::between(-10.0, 10.0, "deg");
-const STATIC_TOE: Range = Range::between(-5.0, 5.0, "deg");
-const ROLL_STEER: Range = Range::between(-1.0, 1.0, "rad/rad");
-
-const NOMINAL_LOAD: Range = Range::above(0.0, "N");
-const FRICTION: Range = Range::between(0.1, 3.0, "");
-const FRICTION_LOAD_EXPONENT: Range = Range::between(-1.0, 0.5, "");
-const SLIP_STIFFNESS: Range = Range::above(0.0, "N");
-const STIFFNESS_PEAK_LOAD_RATIO: Range = Range::between(0.5, 20.0, "");
-const SHAPE_FACTOR: Range = Range::between(1.0, 2.0, "");
-/// E < 1 keeps the Magic Formula's argument increasing in the slip.
-const CURVATURE_FACTOR: Range = Range {
-    lo: Bound::Inclusive(-10.0),
-    hi: Bound::Exclusive(1.0),
-    unit: "",
-};
-const CAMBER_SLIP_RATIO: Range = Range::between(0.0, 1.0, "1/rad");
-const CAMBER_GRIP_LOSS: Range = Range::between(0.0, 30.0, "1/rad²");
-
-const STEERING_RATIO: Range = Range::between(0.02, 1.0, "");
-const ACKERMANN: Range = Range::between(-2.0, 2.0, "");
-
-const AIR_DENSITY: Range = Range::between(0.5, 1.5, "kg/m³");
-const AREA: Range = Range::at_least(0.0, "m²");
-
-const ROLLING_RADIUS: Range = Range::between(0.1, 1.0, "m");
-/// η_h = 0 would make the torque bias ratio 1/η_h infinite.
-const EFFICIENCY: Range = Range {
-    lo: Bound::Exclusive(0.0),
-    hi: Bound::Inclusive(1.0),
-    unit: "",
-};
-const SHARPNESS: Range = Range::above(0.0, "s");
+// Grid ranges, and the set-up rules a range table cannot state.
 
 const NAME_CHARS: std::ops::RangeInclusive<usize> = 1..=200;
 
@@ -179,26 +94,19 @@ fn check_name(report: &mut Report, name: &str) {
 }
 
 fn check_axle(report: &mut Report, axle_path: &str, axle: &Axle, cg_height: f64) {
+    report.rules(axle_path, axle);
     let path = |field: &str| format!("{axle_path}.{field}");
-    report.number(&path("track"), axle.track, TRACK);
-    let rc_path = path("roll_center_height");
-    if report.number(&rc_path, axle.roll_center_height, ROLL_CENTER_HEIGHT) {
-        check_roll_center_below_cg(report, &rc_path, axle.roll_center_height, cg_height);
-    }
-    report.number(&path("roll_stiffness"), axle.roll_stiffness, ROLL_STIFFNESS);
-    if let Some(p) = axle.tire_radial_stiffness {
-        report.number(&path("tire_radial_stiffness"), p, TIRE_RADIAL_STIFFNESS);
+    if ROLL_CENTER_HEIGHT.contains(axle.roll_center_height) {
+        check_roll_center_below_cg(
+            report,
+            &path("roll_center_height"),
+            axle.roll_center_height,
+            cg_height,
+        );
     }
     if let Some(c) = axle.camber_arm {
         check_camber_arm(report, &path("camber_arm"), c);
     }
-    report.number(
-        &path("static_camber_deg"),
-        axle.static_camber_deg,
-        STATIC_CAMBER,
-    );
-    report.number(&path("static_toe_deg"), axle.static_toe_deg, STATIC_TOE);
-    report.number(&path("roll_steer"), axle.roll_steer, ROLL_STEER);
     check_tire(report, &path("tire"), &axle.tire);
 }
 
@@ -233,34 +141,12 @@ fn check_camber_arm(report: &mut Report, path: &str, c: f64) {
 }
 
 fn check_tire(report: &mut Report, tire_path: &str, tire: &TireParams) {
-    let path = |field: &str| format!("{tire_path}.{field}");
-    report.number(&path("nominal_load"), tire.nominal_load, NOMINAL_LOAD);
-    report.number(&path("friction"), tire.friction, FRICTION);
-    report.number(
-        &path("friction_load_exponent"),
-        tire.friction_load_exponent,
-        FRICTION_LOAD_EXPONENT,
+    report.rules(tire_path, tire);
+    check_camber_grip_keeps_force(
+        report,
+        &format!("{tire_path}.camber_grip_loss"),
+        tire.camber_grip_loss,
     );
-    report.number(&path("slip_stiffness"), tire.slip_stiffness, SLIP_STIFFNESS);
-    report.number(
-        &path("stiffness_peak_load_ratio"),
-        tire.stiffness_peak_load_ratio,
-        STIFFNESS_PEAK_LOAD_RATIO,
-    );
-    report.number(&path("shape_factor"), tire.shape_factor, SHAPE_FACTOR);
-    report.number(
-        &path("curvature_factor"),
-        tire.curvature_factor,
-        CURVATURE_FACTOR,
-    );
-    report.number(
-        &path("camber_slip_ratio"),
-        tire.camber_slip_ratio,
-        CAMBER_SLIP_RATIO,
-    );
-    let grip_path = path("camber_grip_loss");
-    report.number(&grip_path, tire.camber_grip_loss, CAMBER_GRIP_LOSS);
-    check_camber_grip_keeps_force(report, &grip_path, tire.camber_grip_loss);
 }
 
 /// Consistency: the peak force factor `1 − μ_γ γ²` of section 4 must stay above zero
@@ -282,34 +168,6 @@ fn check_camber_grip_keeps_force(report: &mut Report, path: &str, mu_gamma: f64)
                 num(mu_gamma)
             ),
         );
-    }
-}
-
-fn check_steering(report: &mut Report, steering: &Steering) {
-    report.number("steering.ratio", steering.ratio, STEERING_RATIO);
-    report.number("steering.ackermann", steering.ackermann, ACKERMANN);
-}
-
-fn check_aero(report: &mut Report, aero: &Aero) {
-    report.number("aero.air_density", aero.air_density, AIR_DENSITY);
-    report.number("aero.front_downforce_area", aero.front_downforce_area, AREA);
-    report.number("aero.rear_downforce_area", aero.rear_downforce_area, AREA);
-    report.number("aero.drag_area", aero.drag_area, AREA);
-}
-
-fn check_driveline(report: &mut Report, driveline: &Driveline) {
-    report.number(
-        "driveline.rolling_radius",
-        driveline.rolling_radius,
-        ROLLING_RADIUS,
-    );
-    if let Differential::LimitedSlip {
-        efficiency,
-        sharpness,
-    } = driveline.differential
-    {
-        report.number("driveline.differential.efficiency", efficiency, EFFICIENCY);
-        report.number("driveline.differential.sharpness", sharpness, SHARPNESS);
     }
 }
 
@@ -375,88 +233,6 @@ fn check_steer_range(report: &mut Report, range: &StepRange) {
 // ---------------------------------------------------------------------------------
 // Machinery: ranges and the error collector.
 
-/// One end of a [`Range`].
-#[derive(Clone, Copy, Debug)]
-enum Bound {
-    Unbounded,
-    Inclusive(f64),
-    Exclusive(f64),
-}
-
-/// The allowed values of one number, with its unit for messages ("" when
-/// dimensionless).
-#[derive(Clone, Copy, Debug)]
-struct Range {
-    lo: Bound,
-    hi: Bound,
-    unit: &'static str,
-}
-
-impl Range {
-    /// `lo ≤ x ≤ hi`.
-    const fn between(lo: f64, hi: f64, unit: &'static str) -> Self {
-        Self {
-            lo: Bound::Inclusive(lo),
-            hi: Bound::Inclusive(hi),
-            unit,
-        }
-    }
-
-    /// `x > lo`.
-    const fn above(lo: f64, unit: &'static str) -> Self {
-        Self {
-            lo: Bound::Exclusive(lo),
-            hi: Bound::Unbounded,
-            unit,
-        }
-    }
-
-    /// `x ≥ lo`.
-    const fn at_least(lo: f64, unit: &'static str) -> Self {
-        Self {
-            lo: Bound::Inclusive(lo),
-            hi: Bound::Unbounded,
-            unit,
-        }
-    }
-
-    /// Whether a finite `x` lies in the range.
-    fn contains(&self, x: f64) -> bool {
-        let lo_ok = match self.lo {
-            Bound::Unbounded => true,
-            Bound::Inclusive(lo) => x >= lo,
-            Bound::Exclusive(lo) => x > lo,
-        };
-        let hi_ok = match self.hi {
-            Bound::Unbounded => true,
-            Bound::Inclusive(hi) => x <= hi,
-            Bound::Exclusive(hi) => x < hi,
-        };
-        lo_ok && hi_ok
-    }
-
-    /// The range in words, e.g. "between 50 and 5000 kg", "greater than 0 N".
-    fn describe(&self) -> String {
-        use Bound::{Exclusive as Ex, Inclusive as In, Unbounded as Un};
-        let words = match (self.lo, self.hi) {
-            (In(lo), In(hi)) => format!("between {} and {}", num(lo), num(hi)),
-            (Ex(lo), In(hi)) => format!("greater than {} and at most {}", num(lo), num(hi)),
-            (In(lo), Ex(hi)) => format!("at least {} and less than {}", num(lo), num(hi)),
-            (Ex(lo), Ex(hi)) => format!("strictly between {} and {}", num(lo), num(hi)),
-            (In(lo), Un) => format!("at least {}", num(lo)),
-            (Ex(lo), Un) => format!("greater than {}", num(lo)),
-            (Un, In(hi)) => format!("at most {}", num(hi)),
-            (Un, Ex(hi)) => format!("less than {}", num(hi)),
-            (Un, Un) => "a number".to_owned(),
-        };
-        if self.unit.is_empty() {
-            words
-        } else {
-            format!("{words} {}", self.unit)
-        }
-    }
-}
-
 /// Collects violations; never stops at the first.
 #[derive(Default)]
 struct Report {
@@ -471,22 +247,21 @@ impl Report {
     /// Checks that `value` is finite and in `range`; returns whether it is, so that
     /// rules depending on this value can be skipped instead of piling up messages.
     fn number(&mut self, path: &str, value: f64, range: Range) -> bool {
-        if !value.is_finite() {
-            let message = format!(
-                "must be finite and {} (got {})",
-                range.describe(),
-                num(value)
-            );
-            self.push(path, message);
-            false
-        } else if !range.contains(value) {
-            self.push(
-                path,
-                format!("must be {} (got {})", range.describe(), num(value)),
-            );
-            false
-        } else {
-            true
+        match range.check(path, value) {
+            Ok(_) => true,
+            Err(error) => {
+                self.errors.push(error);
+                false
+            }
+        }
+    }
+
+    /// Checks every rule of `T`'s table on `value`, paths under `prefix`.
+    fn rules<T: Ruled>(&mut self, prefix: &str, value: &T) {
+        for FieldRule { name, range, get } in T::RULES {
+            if let Some(x) = get(value) {
+                self.number(&join(prefix, name), x, *range);
+            }
         }
     }
 
@@ -499,20 +274,10 @@ impl Report {
     }
 }
 
-/// A number as a user would write it: `20`, `0.05`, and `1e300` rather than 301
-/// digits (f64's `Display` never uses an exponent).
-fn num(x: f64) -> String {
-    let magnitude = x.abs();
-    if !x.is_finite() || x == 0.0 || (1e-4..1e16).contains(&magnitude) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::setup::{Aero, Differential, Driveline, Steering};
 
     // ----- helpers ---------------------------------------------------------------
 
@@ -634,12 +399,20 @@ mod tests {
     fn message_states_range_and_value() {
         let mut setup = base();
         setup.mass = 20.0;
+        let errors = errors_of(&setup);
+        assert_eq!(errors.len(), 1, "{errors:?}");
+        let e = &errors[0];
         assert_eq!(
-            errors_of(&setup),
-            [FieldError::new(
-                "mass",
-                "must be between 50 and 5000 kg (got 20)"
-            )]
+            (e.path.as_str(), e.message.as_str()),
+            ("mass", "must be between 50 and 5000 kg (got 20)")
+        );
+        assert_eq!(
+            (e.min, e.max, e.got, e.unit),
+            (Some(50.0), Some(5000.0), Some(20.0), Some("kg"))
+        );
+        assert_eq!(
+            (e.min_exclusive, e.max_exclusive),
+            (Some(false), Some(false))
         );
     }
 
@@ -647,21 +420,18 @@ mod tests {
     fn message_of_non_finite_value_says_finite() {
         let mut setup = base();
         setup.front.tire.slip_stiffness = f64::INFINITY;
+        let errors = errors_of(&setup);
+        let messages: Vec<(&str, &str)> = errors
+            .iter()
+            .map(|e| (e.path.as_str(), e.message.as_str()))
+            .collect();
         assert_eq!(
-            errors_of(&setup),
-            [FieldError::new(
+            messages,
+            [(
                 "front.tire.slip_stiffness",
-                "must be finite and greater than 0 N (got inf)"
+                "must be finite and greater than 0 and at most 10000000 N (got inf)"
             )]
         );
-    }
-
-    #[test]
-    fn huge_values_are_printed_with_an_exponent() {
-        assert_eq!(num(1e300), "1e300");
-        assert_eq!(num(0.05), "0.05");
-        assert_eq!(num(-3.5), "-3.5");
-        assert_eq!(num(f64::NAN), "NaN");
     }
 
     // ----- top level ---------------------------------------------------------------
@@ -693,12 +463,12 @@ mod tests {
     }
 
     #[test]
-    fn yaw_inertia_positive() {
+    fn yaw_inertia_positive_up_to_1e5() {
         check(
             "yaw_inertia",
             |s, v| s.yaw_inertia = v,
-            &[up(0.0)],
-            &[0.0, -1.0],
+            &[up(0.0), 1e5],
+            &[0.0, -1.0, up(1e5)],
         );
     }
 
@@ -809,8 +579,8 @@ mod tests {
         check(
             "front.roll_stiffness",
             |s, v| s.front.roll_stiffness = v,
-            &[up(0.0)],
-            &[0.0],
+            &[up(0.0), 1e8],
+            &[0.0, up(1e8)],
         );
         check(
             "rear.roll_stiffness",
@@ -825,8 +595,8 @@ mod tests {
         check(
             "front.tire_radial_stiffness",
             |s, v| s.front.tire_radial_stiffness = Some(v),
-            &[up(0.0)],
-            &[0.0, -1.0],
+            &[up(0.0), 1e9],
+            &[0.0, -1.0, up(1e9)],
         );
         check(
             "rear.tire_radial_stiffness",
@@ -914,8 +684,8 @@ mod tests {
         check(
             "front.tire.nominal_load",
             |s, v| s.front.tire.nominal_load = v,
-            &[up(0.0)],
-            &[0.0],
+            &[up(0.0), 1e5],
+            &[0.0, up(1e5)],
         );
         check(
             "rear.tire.nominal_load",
@@ -962,8 +732,8 @@ mod tests {
         check(
             "front.tire.slip_stiffness",
             |s, v| s.front.tire.slip_stiffness = v,
-            &[up(0.0)],
-            &[0.0],
+            &[up(0.0), 1e7],
+            &[0.0, up(1e7)],
         );
         check(
             "rear.tire.slip_stiffness",
@@ -1132,24 +902,24 @@ mod tests {
     }
 
     #[test]
-    fn aero_areas_non_negative() {
+    fn aero_areas_0_to_10() {
         check(
             "aero.front_downforce_area",
             |s, v| s.aero.front_downforce_area = v,
-            &[0.0],
-            &[down(0.0)],
+            &[0.0, 1e1],
+            &[down(0.0), up(1e1)],
         );
         check(
             "aero.rear_downforce_area",
             |s, v| s.aero.rear_downforce_area = v,
-            &[0.0],
-            &[down(0.0)],
+            &[0.0, 10.0],
+            &[down(0.0), up(10.0)],
         );
         check(
             "aero.drag_area",
             |s, v| s.aero.drag_area = v,
-            &[0.0],
-            &[down(0.0)],
+            &[0.0, 10.0],
+            &[down(0.0), up(10.0)],
         );
     }
 
@@ -1178,8 +948,8 @@ mod tests {
         check(
             "driveline.differential.sharpness",
             |s, v| set_diff(s, None, Some(v)),
-            &[up(0.0)],
-            &[0.0],
+            &[up(0.0), 1e6],
+            &[0.0, up(1e6)],
         );
     }
 
