@@ -19,7 +19,7 @@ use axum::response::IntoResponse;
 use axum::response::Response;
 use memory_serve::CacheControl;
 
-use super::error::AppError;
+use super::error::{AppError, ErrorCode};
 
 /// Where the vendored files are, inside `static/`.
 const VENDOR: &str = "/vendor/";
@@ -70,8 +70,7 @@ async fn not_found(OriginalUri(uri): OriginalUri) -> AppError {
 /// A file with another method than GET or HEAD: 405 `method_not_allowed`.
 async fn method_not_allowed(method: Method, OriginalUri(uri): OriginalUri) -> AppError {
     AppError::new(
-        StatusCode::METHOD_NOT_ALLOWED,
-        "method_not_allowed",
+        ErrorCode::MethodNotAllowed,
         format!(
             "{method} is not allowed on {}; files are read with GET",
             uri.path()

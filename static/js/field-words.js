@@ -1,7 +1,7 @@
 // Errors in the form's words and units: "Weight on front axle must be 20–80 % (got
 // 120 %)" instead of `front_weight_fraction … (got 1.2)`, built from the fields of a
-// 422 (`{path, message, min?, max?, min_exclusive?, max_exclusive?, got?, unit?}`,
-// values in the API's units). The JSON editor keeps the paths and the raw messages.
+// 422 (`{path, message, min?, max?, min_exclusive?, max_exclusive?, got?, unit?}`:
+// bounds and value in the API's units, the two flags true when a bound is excluded). The JSON editor keeps the paths and the raw messages.
 
 import { compact } from './units.js';
 
@@ -45,15 +45,16 @@ export function fieldMessage(f) {
   const [label, unit, scale] = known || [shortPath(f.path) || 'the request', f.unit || '', 1];
   const u = unit ? (unit === '°' ? unit : ` ${unit}`) : '';
   const v = (x) => `${compact(x * scale)}${u}`;
-  const lo = f.min ?? f.min_exclusive;
-  const hi = f.max ?? f.max_exclusive;
+  // `min`/`max` are the bounds (absent when unbounded); `min_exclusive`/`max_exclusive` say whether each is excluded.
+  const lo = Number.isFinite(f.min) ? f.min : null;
+  const hi = Number.isFinite(f.max) ? f.max : null;
   if (lo == null && hi == null) return `${label}: ${f.message}`;
   let rule;
-  if (lo != null && hi != null && f.min_exclusive == null && f.max_exclusive == null) rule = `must be ${compact(lo * scale)}–${v(hi)}`;
+  if (lo != null && hi != null && !f.min_exclusive && !f.max_exclusive) rule = `must be ${compact(lo * scale)}–${v(hi)}`;
   else {
     const parts = [];
-    if (lo != null) parts.push(`${f.min_exclusive != null ? 'above' : 'at least'} ${v(lo)}`);
-    if (hi != null) parts.push(`${f.max_exclusive != null ? 'below' : 'at most'} ${v(hi)}`);
+    if (lo != null) parts.push(`${f.min_exclusive ? 'above' : 'at least'} ${v(lo)}`);
+    if (hi != null) parts.push(`${f.max_exclusive ? 'below' : 'at most'} ${v(hi)}`);
     rule = `must be ${parts.join(' and ')}`;
   }
   const got = Number.isFinite(f.got) ? ` (got ${v(f.got)})` : '';

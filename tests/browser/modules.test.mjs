@@ -57,14 +57,15 @@ test('lines are thinned to screen resolution, keeping their ends, gaps and shape
 
 test('field errors in the form\'s words and units', () => {
   assert.equal(
-    fieldMessage({ path: 'setup.front_weight_fraction', message: 'must be in [0.2, 0.8] (got 1.2)', min: 0.2, max: 0.8, got: 1.2, unit: '' }),
+    fieldMessage({ path: 'setup.front_weight_fraction', message: 'must be in [0.2, 0.8] (got 1.2)', min: 0.2, max: 0.8, min_exclusive: false, max_exclusive: false, got: 1.2, unit: '' }),
     'Weight on front axle must be 20–80 % (got 120 %)',
   );
   assert.equal(
-    fieldMessage({ path: 'entries[1].setup.rear.roll_stiffness', message: 'x', min_exclusive: 0, got: -5000, unit: 'N m/rad' }),
+    fieldMessage({ path: 'entries[1].setup.rear.roll_stiffness', message: 'x', min: 0, min_exclusive: true, got: -5000, unit: 'N m/rad' }),
     'Rear roll stiffness must be above 0 kN·m/rad (got -5 kN·m/rad)',
   );
-  assert.equal(fieldMessage({ path: 'setup.mass', message: 'must be at least 50', min: 50, got: 10, unit: 'kg' }), 'Mass, with driver must be at least 50 kg (got 10 kg)');
+  assert.equal(fieldMessage({ path: 'setup.mass', message: 'must be at least 50', min: 50, min_exclusive: false, got: 10, unit: 'kg' }), 'Mass, with driver must be at least 50 kg (got 10 kg)');
+  assert.equal(fieldMessage({ path: 'speeds[0]', message: 'x', min: 0, max: 150, min_exclusive: true, max_exclusive: false, got: 200, unit: 'm/s' }), 'Speeds must be above 0 m/s and at most 150 m/s (got 200 m/s)');
   // No bounds: the server's message, after the form's label.
   assert.equal(fieldMessage({ path: 'speeds', message: 'must not be empty' }), 'Speeds: must not be empty');
   // A path the form does not know keeps its path and the server's unit.

@@ -65,15 +65,8 @@ const context = await newContext({ viewport: { width: 1366, height: 768 } });
 const page = await context.newPage();
 page.setDefaultTimeout(STEP_TIMEOUT);
 
-/**
- * `GET /v1/limits` arrives with the request-layer branch; until then a 404 for it is
- * expected (the page then enforces no limit of its own).
- */
-const limitsMissing = (url) => /\/v1\/limits$/.test(url || '');
-
 page.on('console', (m) => {
   if (m.type() !== 'error' && !/Content.Security.Policy/i.test(m.text())) return;
-  if (limitsMissing(m.location()?.url)) return;
   const text = m.text();
   if (expected.some((re) => re.test(text))) return;
   problems.push(`console error: ${text}`);
@@ -84,7 +77,6 @@ page.on('requestfailed', (r) => {
   if (!/ERR_ABORTED/.test(r.failure()?.errorText || '')) problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`);
 });
 page.on('response', (r) => {
-  if (r.status() === 404 && limitsMissing(r.url())) return;
   if (r.status() >= 400 && !(r.status() === 422 && expected.length)) problems.push(`HTTP ${r.status()} for ${r.url()}`);
 });
 
@@ -180,7 +172,7 @@ await step(`first screen drawn in a fresh browser at 1600×1000: median of 3 ≤
     const ctx = await newContext({ viewport: { width: 1600, height: 1000 } });
     const p = await ctx.newPage();
     const errors = [];
-    p.on('console', (m) => (m.type() === 'error' || /Content.Security.Policy/i.test(m.text())) && !limitsMissing(m.location()?.url) && errors.push(m.text()));
+    p.on('console', (m) => (m.type() === 'error' || /Content.Security.Policy/i.test(m.text())) && errors.push(m.text()));
     p.on('pageerror', (e) => errors.push(e.message));
     await p.goto(`${BASE}/`);
     const ms = await (await p.waitForFunction(firstScreenDrawn, 4, { timeout: STEP_TIMEOUT, polling: 'raf' })).jsonValue();
@@ -279,14 +271,23 @@ await step('a validation error is shown at the mass field', async () => {
   const row = page.locator('.row:has(input[name="mass"])');
   check(/has-error/.test(await row.getAttribute('class')), 'the mass row is not marked');
   const message = await row.locator('.field-error').textContent();
-  check(/mass/i.test(message) && /50/.test(message), `mass error says: ${message}`);
+  // In the form's words and units, from the field error's min/max/got/unit.
+  check(/^Mass, with driver must be .*50.* kg \(got 10 kg\)$/.test(message), `mass error says: ${message}`);
   check((await page.getAttribute('input[name="mass"]', 'aria-invalid')) === 'true', 'mass input not marked invalid');
   const listed = await page.$$eval('#json-errors li', (li) => li.map((x) => x.textContent));
   check(listed.some((t) => t.startsWith('mass')), `JSON editor errors: ${JSON.stringify(listed)}`);
   await page.locator('input[name="mass"]').scrollIntoViewIfNeeded();
   await shot('03-validation-error');
-  expected = [];
   await setInput('input[name="mass"]', 702);
+  // A fraction shown in %: the bounds and the value in % too.
+  await setInput('input[name="front_weight_fraction"]', 120);
+  check((await compute()) === 'error', 'computing 120 % on the front axle should fail');
+  const weight = await page.locator('.row:has(input[name="front_weight_fraction"]) .field-error').textContent();
+  check(/^Weight on front axle must be [\d.]+–[\d.]+ % \(got 120 %\)$/.test(weight), `front weight error says: ${weight}`);
+  const raw = await page.$$eval('#json-errors li', (li) => li.map((x) => x.textContent));
+  check(raw.some((t) => t.startsWith('front_weight_fraction')), `the JSON editor keeps the path: ${JSON.stringify(raw)}`);
+  expected = [];
+  await setInput('input[name="front_weight_fraction"]', 45);
 });
 
 await step('an unreadable field blocks Compute, keeps its error; edits mark the figures out of date', async () => {
@@ -444,7 +445,7 @@ await step('a reload restores the comparison from the URL', async () => {
   check(url.includes('#s='), `no state in ${url}`);
   const fresh = await context.newPage();
   fresh.on('pageerror', (e) => problems.push(`page error (reload): ${e.message}`));
-  fresh.on('console', (m) => m.type() === 'error' && !limitsMissing(m.location()?.url) && problems.push(`console error (reload): ${m.text()}`));
+  fresh.on('console', (m) => m.type() === 'error' && problems.push(`console error (reload): ${m.text()}`));
   await fresh.goto(url);
   await fresh.waitForFunction(() => document.body.dataset.status === 'ready', null, { timeout: STEP_TIMEOUT });
   const entries = await fresh.evaluate(() => window.gripmap.state.entries.map((e) => [e.label, e.setup.aero.front_downforce_area]));
