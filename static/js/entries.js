@@ -40,7 +40,8 @@ export function differences(baseline, setup) {
   const diffType = b['driveline.differential.type'];
   if (diffType !== a['driveline.differential.type']) out.push({ limited_slip: 'LSD', locked: 'locked diff', open: 'open diff' }[diffType] || `diff ${diffType}`);
   for (const path of new Set([...Object.keys(a), ...Object.keys(b)])) {
-    if (path === 'driveline.differential.type' || JSON.stringify(a[path]) === JSON.stringify(b[path])) continue;
+    // The set-up's own name and description are no difference of the car.
+    if (['driveline.differential.type', 'name', 'description'].includes(path) || JSON.stringify(a[path]) === JSON.stringify(b[path])) continue;
     const [name, scale] = SHORT[path] || [path.split('.').slice(-2).join(' ').replace(/_/g, ' '), 1];
     const v = b[path];
     out.push(typeof v === 'number' ? `${name} ${compact(v * scale)}` : v === undefined ? `no ${name}` : `${name} ${v}`);

@@ -80,6 +80,7 @@ test('the set-up chips say what differs from the baseline', () => {
   assert.ok(d.includes('rear roll 200'), JSON.stringify(d));
   assert.ok(d.includes('LSD'), JSON.stringify(d));
   assert.deepEqual(differences(base, base), []);
+  assert.deepEqual(differences({ ...base, name: 'GP2' }, { ...base, name: 'Formula' }), [], 'the name is no difference');
 });
 
 test('the page takes its limits from the server, and knows none without it', () => {
