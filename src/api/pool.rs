@@ -163,6 +163,18 @@ impl ComputePool {
         }
     }
 
+    /// Whether a new job would be refused now: every slot taken and the queue full. A
+    /// cheap check (two atomic loads) to shed load before reading a request body.
+    pub fn is_full(&self) -> bool {
+        self.slots.available_permits() == 0
+            && self.queued.load(Ordering::Acquire) >= self.config.queue
+    }
+
+    /// 503 `queue_full`, as [`ComputePool::admit`] answers when the queue is full.
+    pub fn full_error(&self) -> AppError {
+        queue_full(self.config.queue)
+    }
+
     /// Waits for a slot: at once if one is free, in the queue if it has room (503
     /// `queue_full` if not), until the deadline (503 `deadline_exceeded`).
     pub async fn admit(&self) -> Result<Slot, AppError> {
@@ -205,9 +217,12 @@ impl ComputePool {
         let done = Arc::clone(&finished);
         in_flight.fetch_add(1, Ordering::AcqRel);
         self.pool.spawn(move || {
-            let _slot = slot.permit;
+            let permit = slot.permit;
             let result = catch_unwind(AssertUnwindSafe(|| work(&context)));
             done.store(true, Ordering::Release);
+            // The slot is free before the count drops: `in_flight` 0 means a job
+            // admitted now runs at once (and is not shed as if the pool were full).
+            drop(permit);
             in_flight.fetch_sub(1, Ordering::AcqRel);
             // The requester may have gone; then nobody wants the value.
             let _ = sender.send(result);
