@@ -241,8 +241,11 @@ async fn unknown_static_paths_are_json_404s() {
 #[tokio::test]
 async fn files_are_read_only() {
     let base = start().await;
+    // A JSON body, so the content-type guard (415) lets it reach the route.
     let response = reqwest::Client::new()
         .post(format!("{base}/static/js/main.js"))
+        .header(CONTENT_TYPE, "application/json")
+        .body("{}")
         .send()
         .await
         .unwrap();
