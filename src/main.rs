@@ -429,11 +429,12 @@ fn serve(cli: &Cli) -> std::io::Result<()> {
     served
 }
 
-/// Logs on standard error at `info` (or `RUST_LOG`), colours only on a terminal.
+/// Logs on standard error at `info` (memory-serve's per-file start-up lines at `warn`),
+/// or as `RUST_LOG` says; colours only on a terminal.
 fn init_logs(format: LogFormat) {
     use std::io::IsTerminal;
     let filter = tracing_subscriber::EnvFilter::try_from_default_env()
-        .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info"));
+        .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info,memory_serve=warn"));
     let builder = tracing_subscriber::fmt()
         .with_env_filter(filter)
         .with_writer(std::io::stderr)
