@@ -2,6 +2,7 @@
 //! from a `.tir` file) drop in without touching the vehicle model.
 
 mod magic;
+pub mod tir;
 
 pub use magic::MagicFormulaV1;
 
