@@ -9,7 +9,7 @@
 
 use super::differential::Differential;
 use super::suspension::RollMap;
-use super::tyre::{MagicFormulaV1, Tyre};
+use super::tyre::{MagicFormulaV1, Tyre, WheelSide};
 use super::{GRAVITY, Scalar};
 use crate::setup::{Axle, SetUp};
 
@@ -248,7 +248,12 @@ impl<T: Tyre> Vehicle<T> {
                 ((vcx - rolling) / rolling, vcy / rolling)
             };
             // 9. tyre forces, wheel frame; 10. into the vehicle frame
-            let (fx, fy) = self.tyres[i].forces(z, gamma, sigma_x, sigma_y);
+            let wheel_side = if j == 0 {
+                WheelSide::Left
+            } else {
+                WheelSide::Right
+            };
+            let (fx, fy) = self.tyres[i].forces(wheel_side, z, gamma, sigma_x, sigma_y);
             let x_force = fx * cos - fy * sin;
             let y_force = fx * sin + fy * cos;
             fx_total += x_force;

@@ -1,7 +1,7 @@
 //! Tyre model v1 (model.md section 4): a Magic Formula on the theoretical slip, with
 //! isotropic combined slip (forces collinear with the slip vector, as in the brush model).
 
-use super::Tyre;
+use super::{Tyre, WheelSide};
 use crate::model::{Scalar, max_re};
 use crate::setup::TireParams;
 
@@ -64,7 +64,14 @@ fn sin_two_atan<D: Scalar>(x: D) -> D {
 }
 
 impl Tyre for MagicFormulaV1 {
-    fn forces<D: Scalar>(&self, z: D, gamma: D, sigma_x: D, sigma_y: D) -> (D, D) {
+    fn forces<D: Scalar>(
+        &self,
+        _side: WheelSide,
+        z: D,
+        gamma: D,
+        sigma_x: D,
+        sigma_y: D,
+    ) -> (D, D) {
         let load_ratio = self.effective_load(z) / self.nominal_load;
         let camber_factor = max_re(
             -(gamma * gamma * self.camber_grip_loss) + 1.0,
@@ -109,6 +116,7 @@ mod tests {
         let tyre = MagicFormulaV1::new(&slick());
         let s = Dual64::from(0.0).derivative();
         let (_, fy) = tyre.forces(
+            WheelSide::Left,
             Dual64::from(3000.0),
             Dual64::from(0.0),
             Dual64::from(0.0),
@@ -123,7 +131,13 @@ mod tests {
         let tyre = MagicFormulaV1::new(&slick());
         let z = 6000.0;
         let s = Dual64::from(0.0).derivative();
-        let (_, fy) = tyre.forces(Dual64::from(z), Dual64::from(0.0), Dual64::from(0.0), s);
+        let (_, fy) = tyre.forces(
+            WheelSide::Left,
+            Dual64::from(z),
+            Dual64::from(0.0),
+            Dual64::from(0.0),
+            s,
+        );
         let expected = 90_000.0 * (2.0_f64 * (2.0_f64 / 3.0).atan()).sin()
             / (2.0_f64 * (1.0_f64 / 3.0).atan()).sin();
         assert!((fy.eps + expected).abs() < 1e-6 * expected);
@@ -134,7 +148,10 @@ mod tests {
         let tyre = MagicFormulaV1::new(&slick());
         let z = 4000.0;
         let peak = (0..4000)
-            .map(|k| tyre.forces::<f64>(z, 0.0, 0.0, -(k as f64) * 1e-4).1)
+            .map(|k| {
+                tyre.forces::<f64>(WheelSide::Left, z, 0.0, 0.0, -(k as f64) * 1e-4)
+                    .1
+            })
             .fold(0.0, f64::max);
         let expected = 1.6 * 3000.0 * (z / 3000.0_f64).powf(0.9);
         assert!(
@@ -146,7 +163,7 @@ mod tests {
     #[test]
     fn combined_slip_is_collinear_and_bounded_by_the_peak() {
         let tyre = MagicFormulaV1::new(&slick());
-        let (fx, fy) = tyre.forces::<f64>(3000.0, 0.0, -0.03, -0.04);
+        let (fx, fy) = tyre.forces::<f64>(WheelSide::Left, 3000.0, 0.0, -0.03, -0.04);
         assert!(fx > 0.0 && fy > 0.0);
         assert!((fx / fy - 0.75).abs() < 1e-12);
         assert!((fx * fx + fy * fy).sqrt() <= 1.6 * 3000.0 + 1e-9);
@@ -155,12 +172,16 @@ mod tests {
     #[test]
     fn positive_camber_pushes_towards_negative_y() {
         let tyre = MagicFormulaV1::new(&slick());
-        let (_, fy) = tyre.forces::<f64>(3000.0, 0.05, 0.0, 0.0);
+        let (_, fy) = tyre.forces::<f64>(WheelSide::Left, 3000.0, 0.05, 0.0, 0.0);
         assert!(fy < 0.0);
         // and camber scales the peak by 1 − 8·0.2² = 0.68: compare far in the sliding
         // range, where F → D sin(C π/2) whatever B is
-        let flat = tyre.forces::<f64>(3000.0, 0.0, 0.0, -1e7).1;
-        let cambered = tyre.forces::<f64>(3000.0, 0.2, 0.0, -1e7).1;
+        let flat = tyre
+            .forces::<f64>(WheelSide::Left, 3000.0, 0.0, 0.0, -1e7)
+            .1;
+        let cambered = tyre
+            .forces::<f64>(WheelSide::Left, 3000.0, 0.2, 0.0, -1e7)
+            .1;
         assert!((cambered / flat - 0.68).abs() < 1e-6, "{}", cambered / flat);
     }
 
@@ -168,7 +189,7 @@ mod tests {
     fn lifted_wheel_gives_almost_no_force_and_stays_finite() {
         let tyre = MagicFormulaV1::new(&slick());
         for z in [-1e6, -3000.0, -300.0] {
-            let (fx, fy) = tyre.forces::<f64>(z, 0.0, -0.1, -0.1);
+            let (fx, fy) = tyre.forces::<f64>(WheelSide::Left, z, 0.0, -0.1, -0.1);
             assert!(fx.is_finite() && fy.is_finite());
             assert!(fx.abs() + fy.abs() < 0.002 * 3000.0, "z {z}: {fx} {fy}");
         }
@@ -182,9 +203,9 @@ mod tests {
     #[test]
     fn dual_and_real_evaluations_agree() {
         let tyre = MagicFormulaV1::new(&slick());
-        let (fx, fy) = tyre.forces::<f64>(3500.0, -0.03, -0.02, 0.05);
+        let (fx, fy) = tyre.forces::<f64>(WheelSide::Left, 3500.0, -0.03, -0.02, 0.05);
         let d = |x: f64| Dual64::from(x);
-        let (dx, dy) = tyre.forces(d(3500.0), d(-0.03), d(-0.02), d(0.05));
+        let (dx, dy) = tyre.forces(WheelSide::Left, d(3500.0), d(-0.03), d(-0.02), d(0.05));
         // the same arithmetic up to the last bit of powf
         assert!((dx.re - fx).abs() <= 1e-14 * fx.abs());
         assert!((dy.re - fy).abs() <= 1e-14 * fy.abs());

@@ -2,17 +2,47 @@
 //! from a `.tir` file) drop in without touching the vehicle model.
 
 mod magic;
+mod magic_formula;
 pub mod tir;
 
 pub use magic::MagicFormulaV1;
+pub use magic_formula::{MagicFormula6, MfError, MfOptions, SCALING_NAMES};
 
 use super::Scalar;
+
+/// The side of the car a wheel is on (model.md section 3: j = 1 left, j = 2 right).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WheelSide {
+    /// j = 1, y > 0.
+    Left,
+    /// j = 2, y < 0.
+    Right,
+}
 
 /// A tyre's steady-state force law in the wheel frame.
 pub trait Tyre: Send + Sync {
     /// Longitudinal and lateral force `(F_x, F_y)` in N, in the wheel frame, for the
     /// vertical load `z` (N, negative when the wheel has lifted off), camber `gamma`
     /// (rad, model.md section 1 sign) and theoretical slips `sigma_x`, `sigma_y`
-    /// (dimensionless, (7.10)).
-    fn forces<D: Scalar>(&self, z: D, gamma: D, sigma_x: D, sigma_y: D) -> (D, D);
+    /// (dimensionless, (7.10)), on a wheel on `side` (a tyre measured on one side is
+    /// mirrored on the other; the section 4 tyre ignores it).
+    fn forces<D: Scalar>(&self, side: WheelSide, z: D, gamma: D, sigma_x: D, sigma_y: D) -> (D, D);
+}
+
+/// The tyre models behind one type, so front and rear axles may carry different ones.
+#[derive(Clone, Debug)]
+pub enum AnyTyre {
+    /// The section 4 tyre on the theoretical slip.
+    TheoreticalSlip(MagicFormulaV1),
+    /// A Magic Formula 6.1 / 6.2 tyre read from a `.tir` file (section 12).
+    MagicFormula(Box<MagicFormula6>),
+}
+
+impl Tyre for AnyTyre {
+    fn forces<D: Scalar>(&self, side: WheelSide, z: D, gamma: D, sigma_x: D, sigma_y: D) -> (D, D) {
+        match self {
+            Self::TheoreticalSlip(t) => t.forces(side, z, gamma, sigma_x, sigma_y),
+            Self::MagicFormula(t) => t.forces(side, z, gamma, sigma_x, sigma_y),
+        }
+    }
 }
