@@ -1,0 +1,118 @@
+//! The vehicle checks of model.md section 12 with Magic Formula 6.1 tyres read from a
+//! `.tir` file, and section 11's symmetry with them.
+
+mod common;
+
+use common::setup;
+use gripmap::map::line::{LineRequest, speed_line};
+use gripmap::map::{Point, SpeedLine};
+use gripmap::model::Vehicle;
+use gripmap::model::tyre::tir::TirFile;
+use gripmap::model::tyre::{AnyTyre, MagicFormula6, MfOptions};
+use gripmap::solve::continuation::End;
+
+const MF61: &str = include_str!("../tyres/MagicFormula61_Parameters.tir");
+
+/// The `formula` preset with the MF 6.1 sample on all four wheels at the file's
+/// pressure; `mirror` false reads the file as if it had no TYRESIDE.
+fn vehicle(alpha_star: bool, mirror: bool) -> Vehicle<AnyTyre> {
+    let text = if mirror {
+        MF61.to_owned()
+    } else {
+        MF61.replace("'RIGHT'", "'SYMMETRIC'")
+    };
+    let file = TirFile::parse(&text).expect("the sample reads");
+    let options = MfOptions {
+        alpha_star,
+        ..MfOptions::default()
+    };
+    let tyre = AnyTyre::MagicFormula(Box::new(MagicFormula6::new(&file, &options).unwrap()));
+    Vehicle::with_tyres(&setup("formula"), [tyre.clone(), tyre])
+}
+
+fn line(vehicle: &Vehicle<AnyTyre>, sign: f64) -> SpeedLine {
+    let grid: Vec<f64> = (0..=240).map(|k| sign * 0.05 * k as f64).collect();
+    let request = LineRequest {
+        grid_deg: &grid,
+        steer_lines_deg: &[],
+        ay_levels: &[],
+    };
+    speed_line(vehicle, 40.0, 0.0, request, &|| false)
+        .expect("not cancelled")
+        .line
+}
+
+fn limit(line: &SpeedLine) -> &Point {
+    line.limit.as_ref().expect("a limit")
+}
+
+#[test]
+fn formula_with_the_mf61_sample_at_40_m_s() {
+    let l = line(&vehicle(false, true), 1.0);
+    let top = limit(&l);
+    assert!(!l.limit_is_bound, "an interior maximum");
+    assert!((top.ay - 16.0781).abs() < 1e-4, "limit ã_y {}", top.ay);
+    assert!(
+        (top.delta_deg - 4.741).abs() < 2e-3,
+        "δ at the limit {}",
+        top.delta_deg
+    );
+    assert_eq!(l.end, End::Range);
+    let last = l.points.last().expect("points");
+    assert!((last.delta_deg - 12.0).abs() < 1e-9);
+    assert!((last.ay - 14.817).abs() < 1e-3, "ã_y at 12° {}", last.ay);
+}
+
+#[test]
+fn without_mirroring_and_with_alpha_star() {
+    let unmirrored = line(&vehicle(false, false), 1.0);
+    assert!(
+        (limit(&unmirrored).ay - 16.1851).abs() < 1e-4,
+        "without mirroring {}",
+        limit(&unmirrored).ay
+    );
+    let star = line(&vehicle(true, true), 1.0);
+    assert!(
+        (limit(&star).ay - 16.0800).abs() < 1e-4,
+        "alpha_star {}",
+        limit(&star).ay
+    );
+}
+
+/// Section 11: δ → −δ mirrors the solution, left and right wheels swapping.
+fn mirror_gap(vehicle: &Vehicle<AnyTyre>) -> f64 {
+    let left = line(vehicle, 1.0);
+    let right = line(vehicle, -1.0);
+    let mut worst: f64 = 0.0;
+    assert_eq!(left.grid.len(), right.grid.len());
+    for (ka, kb) in left.grid.iter().zip(&right.grid) {
+        let (Some(ka), Some(kb)) = (ka, kb) else {
+            panic!("every grid δ solves on both sides");
+        };
+        let (a, b) = (&left.points[*ka], &right.points[*kb]);
+        assert_eq!(a.delta_deg, -b.delta_deg);
+        for (x, y) in [
+            (a.ay, -b.ay),
+            (a.r, -b.r),
+            (a.v, -b.v),
+            (a.wheels.fl.z, b.wheels.fr.z),
+            (a.wheels.rl.z, b.wheels.rr.z),
+            (a.wheels.fl.fy, -b.wheels.fr.fy),
+            (a.wheels.rr.fy, -b.wheels.rl.fy),
+        ] {
+            worst = worst.max((x - y).abs() / (1.0 + x.abs()));
+        }
+    }
+    worst
+}
+
+#[test]
+fn symmetry_holds_with_mirroring_and_fails_without() {
+    let with = mirror_gap(&vehicle(false, true));
+    assert!(with < 1e-8, "mirrored tyres: gap {with}");
+    let without = mirror_gap(&vehicle(false, false));
+    assert!(
+        without > 1e-3,
+        "unmirrored tyres must break symmetry: gap {without}"
+    );
+}
