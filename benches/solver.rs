@@ -1,5 +1,6 @@
 //! Speed of the solver: (a) one solve from a continuation predictor, (b) one
-//! constant-speed line at 40 m/s, (c) the reference MAP of the solver issue.
+//! constant-speed line at 40 m/s, (c) the reference MAP of the solver issue; (a) and
+//! (b) also with the Magic Formula 6.1 sample tyre on all four wheels (`_mf61`).
 //!
 //! Run with `cargo bench --bench solver`.
 
@@ -7,6 +8,8 @@ use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use gripmap::map::line::{LineRequest, speed_line};
 use gripmap::map::{MapRequest, compute};
 use gripmap::model::Vehicle;
+use gripmap::model::tyre::tir::TirFile;
+use gripmap::model::tyre::{AnyTyre, MagicFormula6, MfOptions, Tyre};
 use gripmap::setup::{Grid, SetUp, StepRange, preset};
 use gripmap::solve::Problem;
 use gripmap::solve::continuation::{hermite, hermite_crossing, trace};
@@ -32,11 +35,23 @@ fn reference_grid() -> Grid {
     }
 }
 
+/// The `formula` preset with the MF 6.1 sample on all four wheels at its pressure.
+fn formula_mf61() -> Vehicle<AnyTyre> {
+    let file = TirFile::parse(include_str!("../tyres/MagicFormula61_Parameters.tir"))
+        .expect("the sample reads");
+    let tyre = MagicFormula6::new(&file, &MfOptions::default()).expect("default options");
+    let tyre = AnyTyre::MagicFormula(Box::new(tyre));
+    Vehicle::with_tyres(&formula(), [tyre.clone(), tyre])
+}
+
 fn single_solve(c: &mut Criterion) {
-    let setup = formula();
-    let vehicle = Vehicle::new(&setup);
+    solves(c, &Vehicle::new(&formula()), "");
+    solves(c, &formula_mf61(), "_mf61");
+}
+
+fn solves<T: Tyre>(c: &mut Criterion, vehicle: &Vehicle<T>, suffix: &str) {
     let problem = Problem {
-        vehicle: &vehicle,
+        vehicle,
         u: 40.0,
         ax_pseudo: 0.0,
     };
@@ -54,7 +69,7 @@ fn single_solve(c: &mut Criterion) {
         })
         .collect();
     let mut k = 0;
-    c.bench_function("a_solve_from_predictor", |b| {
+    c.bench_function(&format!("a_solve_from_predictor{suffix}"), |b| {
         b.iter_batched(
             || {
                 k = (k + 1) % cases.len();
@@ -67,17 +82,20 @@ fn single_solve(c: &mut Criterion) {
         )
     });
     let y = cases[cases.len() / 2].0;
-    c.bench_function("residual_f64", |b| {
+    c.bench_function(&format!("residual_f64{suffix}"), |b| {
         b.iter(|| problem.residual(black_box(&y)))
     });
-    c.bench_function("jacobian_dual6", |b| {
+    c.bench_function(&format!("jacobian_dual6{suffix}"), |b| {
         b.iter(|| problem.jacobian(black_box(&y)))
     });
 }
 
 fn one_line(c: &mut Criterion) {
-    let setup = formula();
-    let vehicle = Vehicle::new(&setup);
+    line(c, &Vehicle::new(&formula()), "");
+    line(c, &formula_mf61(), "_mf61");
+}
+
+fn line<T: Tyre>(c: &mut Criterion, vehicle: &Vehicle<T>, suffix: &str) {
     let grid = reference_grid();
     let deltas = grid.steer_deg.values();
     let request = LineRequest {
@@ -85,9 +103,9 @@ fn one_line(c: &mut Criterion) {
         steer_lines_deg: &grid.steer_lines_deg,
         ay_levels: &grid.ay_levels,
     };
-    c.bench_function("b_line_40ms", |b| {
+    c.bench_function(&format!("b_line_40ms{suffix}"), |b| {
         b.iter(|| {
-            speed_line(&vehicle, black_box(40.0), 0.0, request, &|| false).expect("not cancelled")
+            speed_line(vehicle, black_box(40.0), 0.0, request, &|| false).expect("not cancelled")
         })
     });
 }
