@@ -24,7 +24,12 @@ pub enum MfError {
     UnknownScaling(String),
     /// A λ override or pressure that is not finite and > 0.
     #[error("{name} must be finite and > 0, got {value}")]
-    NotPositive { name: String, value: f64 },
+    NotPositive {
+        /// The λ name, or `pressure`.
+        name: String,
+        /// The value given (dimensionless for λ, Pa for the pressure).
+        value: f64,
+    },
 }
 
 /// Options of a Magic Formula tyre object (section 12).

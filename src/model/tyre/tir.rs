@@ -12,45 +12,78 @@ use thiserror::Error;
 pub enum TirError {
     /// A line that is neither a section header, a `KEY = value` line nor a comment.
     #[error("line {line}: not a section, a key or a comment: {text:?}")]
-    Unreadable { line: usize, text: String },
+    Unreadable {
+        /// Line of the file (1-based).
+        line: usize,
+        /// The line as written.
+        text: String,
+    },
     /// A quoted string that is not closed on its line.
     #[error("line {line}: unterminated quoted string")]
-    UnterminatedQuote { line: usize },
+    UnterminatedQuote {
+        /// Line of the file (1-based).
+        line: usize,
+    },
     /// A value that should be a number and is not.
     #[error("line {line}: {key} is not a number: {value:?}")]
     NotANumber {
+        /// Line of the file (1-based).
         line: usize,
+        /// The key, upper-case as written in the file.
         key: String,
+        /// The value as written.
         value: String,
     },
     /// The same key twice in one file (outside `[UNITS]`, whose keys are apart).
     #[error("line {line}: {key} is given again (first at line {first_line})")]
     DuplicateKey {
+        /// Line of the file (1-based).
         line: usize,
+        /// The key, upper-case as written in the file.
         key: String,
+        /// Line of its first occurrence (1-based).
         first_line: usize,
     },
     /// A `[UNITS]` entry this reader does not know.
     #[error("line {line}: unknown {quantity} unit {unit:?}")]
     UnknownUnit {
+        /// Line of the file (1-based).
         line: usize,
+        /// The `[UNITS]` key (LENGTH, FORCE, ANGLE, MASS, TIME or PRESSURE).
         quantity: String,
+        /// The unit as written.
         unit: String,
     },
     /// FITTYP other than 61 or 62.
     #[error("line {line}: FITTYP {value} is not supported (61 and 62 are)")]
-    UnsupportedFittyp { line: usize, value: String },
+    UnsupportedFittyp {
+        /// Line of the file (1-based).
+        line: usize,
+        /// The value as written.
+        value: String,
+    },
     /// TYRESIDE other than LEFT, RIGHT or SYMMETRIC.
     #[error("line {line}: TYRESIDE {value:?} is not LEFT, RIGHT or SYMMETRIC")]
-    UnknownSide { line: usize, value: String },
+    UnknownSide {
+        /// Line of the file (1-based).
+        line: usize,
+        /// The value as written.
+        value: String,
+    },
     /// A required key is missing (or empty).
     #[error("{key} is required")]
-    Missing { key: &'static str },
+    Missing {
+        /// The key, upper-case as written in the file.
+        key: &'static str,
+    },
     /// A key that must be strictly positive is not.
     #[error("line {line}: {key} must be > 0, got {value}")]
     NotPositive {
+        /// Line of the file (1-based).
         line: usize,
+        /// The key, upper-case as written in the file.
         key: &'static str,
+        /// The value read, in SI units.
         value: f64,
     },
 }
