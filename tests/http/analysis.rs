@@ -1,27 +1,8 @@
 //! `/v1/setup/analyze` and `/v1/kinematics` over HTTP, including bad input.
 
-use gripmap::api::{Config, app};
+use crate::util::{post_json, start};
+use gripmap::api::Config;
 use serde_json::{Value, json};
-
-async fn start(config: Config) -> String {
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
-        .await
-        .expect("bind");
-    let addr = listener.local_addr().expect("address");
-    let router = app(config).expect("pool");
-    tokio::spawn(async move { axum::serve(listener, router).await.expect("serves") });
-    format!("http://{addr}")
-}
-
-async fn post_json(base: &str, path: &str, body: &Value) -> (u16, Value) {
-    let r = reqwest::Client::new()
-        .post(format!("{base}{path}"))
-        .json(body)
-        .send()
-        .await
-        .expect("request");
-    (r.status().as_u16(), r.json().await.expect("json"))
-}
 
 async fn post_csv(base: &str, path: &str, csv: String, accept: &str) -> reqwest::Response {
     reqwest::Client::new()

@@ -4,19 +4,11 @@
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
-use gripmap::api::{Config, app};
+use crate::util::start;
+use gripmap::api::Config;
 use reqwest::header::{
     ACCEPT_ENCODING, CACHE_CONTROL, CONTENT_ENCODING, CONTENT_TYPE, ETAG, IF_NONE_MATCH,
 };
-
-/// Starts the service on an ephemeral port; returns its base URL.
-async fn start() -> String {
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
-    let addr = listener.local_addr().unwrap();
-    let router = app(Config::default()).unwrap();
-    tokio::spawn(async move { axum::serve(listener, router).await.unwrap() });
-    format!("http://{addr}")
-}
 
 fn static_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("static")
@@ -52,7 +44,7 @@ fn header(response: &reqwest::Response, name: reqwest::header::HeaderName) -> St
 
 #[tokio::test]
 async fn index_is_the_page() {
-    let base = start().await;
+    let base = start(Config::default()).await;
     let response = reqwest::get(format!("{base}/")).await.unwrap();
     assert_eq!(response.status().as_u16(), 200);
     assert!(header(&response, CONTENT_TYPE).starts_with("text/html"));
@@ -76,7 +68,7 @@ async fn index_is_the_page() {
 
 #[tokio::test]
 async fn every_static_file_is_served_as_on_disk_with_its_type_and_caching() {
-    let base = start().await;
+    let base = start(Config::default()).await;
     let files = static_files();
     assert!(files.len() > 10, "{files:?}");
     for file in &files {
@@ -110,7 +102,7 @@ async fn every_static_file_is_served_as_on_disk_with_its_type_and_caching() {
 
 #[tokio::test]
 async fn every_module_import_is_served() {
-    let base = start().await;
+    let base = start(Config::default()).await;
     for file in static_files().iter().filter(|f| f.ends_with(".js")) {
         let source = std::fs::read_to_string(static_dir().join(file)).unwrap();
         let dir = Path::new(file).parent().unwrap().to_path_buf();
@@ -173,7 +165,7 @@ async fn fetch_encoded(url: &str, accept: Option<&str>) -> (String, Vec<u8>) {
 
 #[tokio::test]
 async fn plotly_is_sent_compressed_as_the_client_prefers() {
-    let base = start().await;
+    let base = start(Config::default()).await;
     for bundle in ["plotly-basic.min.js", "plotly-gl3d.min.js"] {
         let url = format!("{base}/static/vendor/{bundle}?v=1");
         let plain = std::fs::read(static_dir().join("vendor").join(bundle)).unwrap();
@@ -198,7 +190,7 @@ async fn plotly_is_sent_compressed_as_the_client_prefers() {
 
 #[tokio::test]
 async fn unchanged_files_answer_304_to_their_etag() {
-    let base = start().await;
+    let base = start(Config::default()).await;
     let client = reqwest::Client::new();
     let url = format!("{base}/static/js/main.js");
     let first = client.get(&url).send().await.unwrap();
@@ -222,7 +214,7 @@ async fn unchanged_files_answer_304_to_their_etag() {
 
 #[tokio::test]
 async fn unknown_static_paths_are_json_404s() {
-    let base = start().await;
+    let base = start(Config::default()).await;
     for path in [
         "/static/nope.js",
         "/static/js/missing.js",
@@ -240,7 +232,7 @@ async fn unknown_static_paths_are_json_404s() {
 
 #[tokio::test]
 async fn files_are_read_only() {
-    let base = start().await;
+    let base = start(Config::default()).await;
     // A JSON body, so the content-type guard (415) lets it reach the route.
     let response = reqwest::Client::new()
         .post(format!("{base}/static/js/main.js"))

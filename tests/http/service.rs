@@ -3,19 +3,9 @@
 
 use std::time::Duration;
 
+use crate::util::start;
 use gripmap::api::{Config, PoolConfig, app};
 use serde_json::{Value, json};
-
-/// Starts the service on an ephemeral port; returns its base URL.
-async fn start(config: Config) -> String {
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
-        .await
-        .expect("bind");
-    let addr = listener.local_addr().expect("address");
-    let router = app(config).expect("compute pool starts");
-    tokio::spawn(async move { axum::serve(listener, router).await.expect("serves") });
-    format!("http://{addr}")
-}
 
 fn pool(threads: usize, queue: usize, deadline_ms: u64) -> Config {
     Config {
@@ -464,7 +454,7 @@ async fn the_openapi_document_is_served_and_matches_the_repository_copy() {
     assert_eq!(response.status().as_u16(), 200);
     assert_eq!(response.headers()["content-type"], "application/yaml");
     let text = response.text().await.expect("body");
-    assert_eq!(text, include_str!("../openapi.yaml"));
+    assert_eq!(text, include_str!("../../openapi.yaml"));
     assert!(text.starts_with("openapi: 3.1"));
 }
 

@@ -3,19 +3,9 @@
 //! errors are machine-readable, the list is capped, an over-long list is one error,
 //! every axum rejection is JSON, and `/v1/limits` and `/openapi.json` are served.
 
-use gripmap::api::{Config, ErrorCode, app};
+use crate::util::start;
+use gripmap::api::{Config, ErrorCode};
 use serde_json::{Value, json};
-
-/// Starts the service on an ephemeral port; returns its base URL.
-async fn start(config: Config) -> String {
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
-        .await
-        .expect("bind");
-    let addr = listener.local_addr().expect("address");
-    let router = app(config).expect("compute pool starts");
-    tokio::spawn(async move { axum::serve(listener, router).await.expect("serves") });
-    format!("http://{addr}")
-}
 
 /// A request body and its content type.
 type Body = Option<(&'static str, Vec<u8>)>;

@@ -3,29 +3,9 @@
 //! whole computes, errors name the merged set-up's paths and say the patch was
 //! applied, and a patch that changes the differential's type replaces it whole.
 
-use gripmap::api::{Config, app};
+use crate::util::{post_json as post, start};
+use gripmap::api::Config;
 use serde_json::{Value, json};
-
-async fn start() -> String {
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
-        .await
-        .expect("bind");
-    let addr = listener.local_addr().expect("address");
-    let router = app(Config::default()).expect("compute pool starts");
-    tokio::spawn(async move { axum::serve(listener, router).await.expect("serves") });
-    format!("http://{addr}")
-}
-
-async fn post(base: &str, path: &str, body: &Value) -> (u16, Value) {
-    let response = reqwest::Client::new()
-        .post(format!("{base}{path}"))
-        .json(body)
-        .send()
-        .await
-        .expect("request");
-    let status = response.status().as_u16();
-    (status, response.json().await.expect("JSON"))
-}
 
 async fn preset_setup(base: &str, id: &str) -> Value {
     reqwest::get(format!("{base}/v1/presets/{id}"))
@@ -53,7 +33,7 @@ fn timeless(value: &Value) -> Value {
 
 #[tokio::test]
 async fn a_patched_preset_is_the_same_set_up_posted_whole() {
-    let base = start().await;
+    let base = start(Config::default()).await;
     let mut whole = preset_setup(&base, "gp2").await;
     whole["rear"]["roll_stiffness"] = json!(150000.0);
     whole["aero"]["drag_area"] = json!(1.1);
@@ -127,7 +107,7 @@ async fn a_patched_preset_is_the_same_set_up_posted_whole() {
 
 #[tokio::test]
 async fn patch_errors_name_the_merged_paths() {
-    let base = start().await;
+    let base = start(Config::default()).await;
     let (status, body) = post(
         &base,
         "/v1/setup/analyze",
@@ -181,7 +161,7 @@ async fn patch_errors_name_the_merged_paths() {
 
 #[tokio::test]
 async fn a_patch_goes_with_a_preset_only_and_is_an_object() {
-    let base = start().await;
+    let base = start(Config::default()).await;
     let setup = preset_setup(&base, "gp2").await;
     for body in [
         json!({"setup": setup, "patch": {"mass": 700}}),
@@ -203,7 +183,7 @@ async fn a_patch_goes_with_a_preset_only_and_is_an_object() {
 
 #[tokio::test]
 async fn a_patch_that_changes_the_differential_type_replaces_it_whole() {
-    let base = start().await;
+    let base = start(Config::default()).await;
     // gp2 has a limited slip with an efficiency: merged, `open` would keep it (an error).
     let (status, body) = post(
         &base,

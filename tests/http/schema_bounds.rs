@@ -4,18 +4,9 @@
 //! the same `min`/`max`/`got`/`unit`. The rules a min/max cannot state are listed in
 //! [`rules_no_range_can_state`] and tested one by one.
 
-use gripmap::api::{Config, app};
+use crate::util::{post_json as post, start};
+use gripmap::api::Config;
 use serde_json::{Value, json};
-
-async fn start() -> String {
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
-        .await
-        .expect("bind");
-    let addr = listener.local_addr().expect("address");
-    let router = app(Config::default()).expect("compute pool starts");
-    tokio::spawn(async move { axum::serve(listener, router).await.expect("serves") });
-    format!("http://{addr}")
-}
 
 async fn get(base: &str, path: &str) -> Value {
     reqwest::get(format!("{base}{path}"))
@@ -138,7 +129,7 @@ async fn base_setup(base: &str) -> Value {
 
 #[tokio::test]
 async fn every_numeric_set_up_bound_is_the_servers() {
-    let base = start().await;
+    let base = start(Config::default()).await;
     let doc = get(&base, "/openapi.json").await;
     let gp2 = base_setup(&base).await;
     assert_eq!(gp2["driveline"]["differential"]["type"], "limited_slip");
@@ -184,7 +175,7 @@ async fn every_numeric_set_up_bound_is_the_servers() {
 /// The rules no min/max can state, each written in its field's description.
 #[tokio::test]
 async fn rules_no_range_can_state() {
-    let base = start().await;
+    let base = start(Config::default()).await;
     let doc = get(&base, "/openapi.json").await;
     let axle = &doc["components"]["schemas"]["Axle"]["properties"];
     assert!(
@@ -290,7 +281,7 @@ fn request_base(component: &str) -> Option<(&'static str, Value, &'static str)> 
 /// a 422 naming the member.
 #[tokio::test]
 async fn every_numeric_request_bound_is_the_servers() {
-    let base = start().await;
+    let base = start(Config::default()).await;
     let doc = get(&base, "/openapi.json").await;
     let mut probed = 0;
     for component in ["MapBody", "SolveBody", "AnalyzeBody", "CompareEntry"] {
@@ -368,15 +359,4 @@ async fn every_numeric_request_bound_is_the_servers() {
         }
     }
     assert!(probed >= 40, "{probed} probes");
-}
-
-async fn post(base: &str, path: &str, body: &Value) -> (u16, Value) {
-    let response = reqwest::Client::new()
-        .post(format!("{base}{path}"))
-        .json(body)
-        .send()
-        .await
-        .expect("request");
-    let status = response.status().as_u16();
-    (status, response.json().await.expect("JSON"))
 }

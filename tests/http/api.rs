@@ -1,17 +1,8 @@
 //! The HTTP API on a real socket: every endpoint and every error code.
 
-use gripmap::api::{Config, app};
+use crate::util::start;
+use gripmap::api::Config;
 use serde_json::{Value, json};
-
-/// Starts the service on an ephemeral port; returns its base URL.
-async fn start(config: Config) -> String {
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
-    let addr = listener.local_addr().unwrap();
-    tokio::spawn(async move {
-        axum::serve(listener, app(config).unwrap()).await.unwrap();
-    });
-    format!("http://{addr}")
-}
 
 async fn get(base: &str, path: &str) -> (u16, Value) {
     let response = reqwest::get(format!("{base}{path}")).await.unwrap();

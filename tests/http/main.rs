@@ -1,0 +1,15 @@
+//! The HTTP black-box tests, in one test binary (ripgrep's `tests/` layout: one link
+//! instead of nine): each module drives the real router on a loopback socket (or, for
+//! `robustness`, in process), sharing the helpers of `util`.
+
+mod util;
+
+mod analysis;
+mod api;
+mod assets;
+mod errors;
+mod hardening;
+mod patch;
+mod robustness;
+mod schema_bounds;
+mod service;
