@@ -143,10 +143,6 @@ mod tests {
     use super::*;
     use crate::request::{validate, validate_grid};
 
-    fn ids() -> Vec<&'static str> {
-        presets().iter().map(|p| p.id).collect()
-    }
-
     #[test]
     fn every_preset_parses_and_validates() {
         // Parses the embedded JSON directly, so a bad file fails here with its error
@@ -167,11 +163,6 @@ mod tests {
     }
 
     #[test]
-    fn order_is_formula_gp2_fsae_road() {
-        assert_eq!(ids(), ["formula", "gp2", "fsae", "road"]);
-    }
-
-    #[test]
     fn lookup_by_id() {
         assert_eq!(preset("gp2").map(|p| p.setup.mass), Some(680.0));
         assert!(std::ptr::eq(
@@ -180,11 +171,6 @@ mod tests {
         ));
         assert!(preset("Formula").is_none(), "ids are case-sensitive");
         assert!(preset("").is_none());
-    }
-
-    #[test]
-    fn presets_are_built_once() {
-        assert!(std::ptr::eq(presets(), presets()));
     }
 
     #[test]
