@@ -114,7 +114,7 @@ fn reference_map(c: &mut Criterion) {
     let request = MapRequest {
         setup: formula(),
         grid: reference_grid(),
-        longitudinal_acceleration: 0.0,
+        ax_pseudo: 0.0,
     };
     let mut group = c.benchmark_group("c_reference_map");
     group.sample_size(20);

@@ -280,7 +280,7 @@ fn progress_counts_every_line_and_cancellation_stops_the_work() {
     let request = MapRequest {
         setup: setup("formula"),
         grid: reference_grid(),
-        longitudinal_acceleration: 0.0,
+        ax_pseudo: 0.0,
     };
     let seen = Mutex::new(Vec::new());
     compute(

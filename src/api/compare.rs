@@ -159,7 +159,7 @@ fn body<'a>(parsed: &'a ValidatedComparison, maps: &'a [Map]) -> CompareResponse
             .zip(maps)
             .map(|(e, m)| EntryOut {
                 label: &e.label,
-                longitudinal_acceleration: e.request.longitudinal_acceleration,
+                longitudinal_acceleration: e.request.ax_pseudo,
                 map: map_body(&e.request, m, parsed.wheels),
             })
             .collect(),

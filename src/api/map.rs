@@ -152,7 +152,7 @@ pub(crate) fn map_body<'a>(request: &'a MapRequest, map: &'a Map, wheels: bool) 
         provenance: Provenance {
             setup: &request.setup,
             grid: &request.grid,
-            longitudinal_acceleration: request.longitudinal_acceleration,
+            longitudinal_acceleration: request.ax_pseudo,
             version: env!("CARGO_PKG_VERSION"),
         },
     }

@@ -32,8 +32,9 @@ pub struct MapRequest {
     pub setup: SetUp,
     /// A validated grid.
     pub grid: Grid,
-    /// Pseudo longitudinal acceleration a_x^p, m/s² (+ power-on, − power-off).
-    pub longitudinal_acceleration: f64,
+    /// Pseudo longitudinal acceleration a_x^p, m/s² (+ power-on, − power-off); the JSON
+    /// calls it `longitudinal_acceleration`.
+    pub ax_pseudo: f64,
 }
 
 /// A constant-steer line: the primary-branch points at one δ across the speeds.
@@ -107,7 +108,7 @@ pub fn compute(
         ay_levels: &grid.ay_levels,
     };
     let vehicle = Vehicle::new(&request.setup);
-    let ax = request.longitudinal_acceleration;
+    let ax = request.ax_pseudo;
     let total = line_count(grid);
     let done = AtomicUsize::new(0);
     let finished = || progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);

@@ -107,7 +107,7 @@ pub fn parse_compare(
             request: MapRequest {
                 setup: car.setup,
                 grid: grid.clone(),
-                longitudinal_acceleration: ax,
+                ax_pseudo: ax,
             },
         })
         .collect();

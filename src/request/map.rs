@@ -61,7 +61,7 @@ pub fn parse_map(body: serde_json::Value, max_solves: u64) -> Result<ValidatedMa
         request: MapRequest {
             setup: car.setup,
             grid,
-            longitudinal_acceleration: ax.unwrap_or(0.0),
+            ax_pseudo: ax.unwrap_or(0.0),
         },
         wheels,
     })

@@ -41,7 +41,7 @@ pub fn map(setup: &SetUp, grid: &Grid, ax: f64) -> Map {
     let request = MapRequest {
         setup: setup.clone(),
         grid: grid.clone(),
-        longitudinal_acceleration: ax,
+        ax_pseudo: ax,
     };
     compute(&request, &|_, _| {}, &|| false).expect("not cancelled")
 }
