@@ -12,6 +12,7 @@ use serde_json::Value;
 use super::AppState;
 use super::error::{AppError, ErrorCode};
 use crate::request::FieldError;
+use crate::request::parse::message_without_position;
 
 /// A request body parsed as JSON. Rejections are [`AppError`]s: 413 `body_too_large`
 /// over [`super::Config::max_body_bytes`], 400 `malformed_json` with line and column.
@@ -31,19 +32,9 @@ impl FromRequest<AppState> for JsonBody {
                 }
                 other => AppError::new(ErrorCode::UnreadableBody, other.body_text()),
             })?;
-        serde_json::from_slice(&bytes)
-            .map(JsonBody)
-            .map_err(|err| AppError::malformed_json(err.line(), err.column(), &bare_message(&err)))
-    }
-}
-
-/// serde_json's message without its " at line L column C" suffix.
-fn bare_message(err: &serde_json::Error) -> String {
-    let full = err.to_string();
-    let suffix = format!(" at line {} column {}", err.line(), err.column());
-    match full.strip_suffix(&suffix) {
-        Some(message) => message.to_owned(),
-        None => full,
+        serde_json::from_slice(&bytes).map(JsonBody).map_err(|err| {
+            AppError::malformed_json(err.line(), err.column(), &message_without_position(&err))
+        })
     }
 }
 
