@@ -75,10 +75,7 @@ impl FromRequest<AppState> for Upload {
 }
 
 fn is_csv(headers: &HeaderMap) -> bool {
-    headers
-        .get(header::CONTENT_TYPE)
-        .and_then(|v| v.to_str().ok())
-        .is_some_and(|v| v.starts_with("text/csv"))
+    super::layers::has_media_type(headers, "text/csv")
 }
 
 fn wants_csv(headers: &HeaderMap) -> bool {

@@ -226,15 +226,19 @@ fn is_cross_site(headers: &HeaderMap, cors_origins: &[String]) -> bool {
 /// Whether the body is declared `application/json` (or `text/csv` when allowed);
 /// parameters such as `charset` are ignored.
 fn content_type_ok(headers: &HeaderMap, csv_allowed: bool) -> bool {
-    let Some(value) = headers
+    has_media_type(headers, "application/json")
+        || (csv_allowed && has_media_type(headers, "text/csv"))
+}
+
+/// Whether the `Content-Type` names `media_type` (case-insensitive, parameters such
+/// as `charset` ignored): the one reading of the header, for the guard and for the
+/// handlers that take two types.
+pub(crate) fn has_media_type(headers: &HeaderMap, media_type: &str) -> bool {
+    headers
         .get(header::CONTENT_TYPE)
         .and_then(|v| v.to_str().ok())
-    else {
-        return false;
-    };
-    let essence = value.split(';').next().unwrap_or("").trim();
-    essence.eq_ignore_ascii_case("application/json")
-        || (csv_allowed && essence.eq_ignore_ascii_case("text/csv"))
+        .and_then(|v| v.split(';').next())
+        .is_some_and(|essence| essence.trim().eq_ignore_ascii_case(media_type))
 }
 
 #[cfg(test)]

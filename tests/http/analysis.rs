@@ -242,3 +242,21 @@ async fn kinematics_takes_uploads_larger_than_other_bodies_up_to_its_limit() {
     let body: Value = r.json().await.expect("json");
     assert_eq!(body["error"]["code"], "body_too_large");
 }
+
+/// The media type is case-insensitive and its parameters are ignored, alike for the
+/// content-type guard and for the handler that tells CSV from JSON: an upload the
+/// guard lets through as CSV is read as CSV.
+#[tokio::test]
+async fn a_csv_upload_is_recognised_whatever_the_case_of_its_type() {
+    let base = start(Config::default()).await;
+    let r = reqwest::Client::new()
+        .post(format!("{base}/v1/kinematics"))
+        .header("content-type", "Text/CSV; charset=utf-8")
+        .body(csv_rows(10))
+        .send()
+        .await
+        .expect("request");
+    assert_eq!(r.status().as_u16(), 200);
+    let c: Value = r.json().await.expect("json");
+    assert!(close(&c["velocity_center_y"][5], 40.0));
+}
