@@ -127,7 +127,7 @@ fn linear_setup() -> SetUp {
     for axle in [&mut s.front, &mut s.rear] {
         axle.static_toe_deg = 0.0;
         axle.roll_steer = 0.0;
-        axle.tire.camber_slip_ratio = 0.0;
+        axle.tyre.camber_slip_ratio = 0.0;
     }
     s.driveline.differential = Differential::Open;
     s
@@ -138,14 +138,14 @@ fn single_track_gain(s: &SetUp, u: f64) -> f64 {
     let l = s.wheelbase;
     let a2 = s.front_weight_fraction * l;
     let a1 = l - a2;
-    let stiffness = |t: &gripmap::setup::TireParams, z: f64| {
+    let stiffness = |t: &gripmap::setup::TyreParams, z: f64| {
         let q = t.stiffness_peak_load_ratio;
         t.slip_stiffness * (2.0 * (z / (q * t.nominal_load)).atan()).sin()
             / (2.0 * (1.0 / q).atan()).sin()
     };
     let w = s.mass * GRAVITY;
-    let c1 = 2.0 * stiffness(&s.front.tire, w * a2 / (2.0 * l));
-    let c2 = 2.0 * stiffness(&s.rear.tire, w * a1 / (2.0 * l));
+    let c1 = 2.0 * stiffness(&s.front.tyre, w * a2 / (2.0 * l));
+    let c2 = 2.0 * stiffness(&s.rear.tyre, w * a1 / (2.0 * l));
     1.0 / (l + s.mass * u * u / l * (a2 / c1 - a1 / c2))
 }
 

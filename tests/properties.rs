@@ -43,15 +43,15 @@ prop_compose! {
         (s.aero.front_downforce_area, s.aero.rear_downforce_area, s.aero.drag_area) = downforce;
         s.front.roll_stiffness *= roll.0;
         s.rear.roll_stiffness *= roll.1;
-        s.front.tire.friction = friction.0;
-        s.rear.tire.friction = friction.1;
+        s.front.tyre.friction = friction.0;
+        s.rear.tyre.friction = friction.1;
         s.front.static_toe_deg = toe.0;
         s.rear.static_toe_deg = toe.1;
         s.front.static_camber_deg = camber.0;
         s.rear.static_camber_deg = camber.1;
         if rigid {
-            s.front.tire_radial_stiffness = None;
-            s.rear.tire_radial_stiffness = None;
+            s.front.tyre_radial_stiffness = None;
+            s.rear.tyre_radial_stiffness = None;
         }
         s.driveline.differential = differential;
         s

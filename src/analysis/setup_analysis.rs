@@ -56,7 +56,8 @@ pub struct AxleRollStiffnesses {
     /// Suspension (springs and bars) k_φi^s, N m/rad.
     pub suspension: f64,
     /// Tyres k_φi^p = p_i t_i²/2, N m/rad; `null` for rigid tyres (infinite).
-    pub tire: Option<f64>,
+    #[serde(rename = "tire")]
+    pub tyre: Option<f64>,
     /// Suspension and tyres in series, 1/k_φi = 1/k_φi^s + 1/k_φi^p, N m/rad.
     pub total: f64,
 }
@@ -71,7 +72,8 @@ pub struct RollStiffnesses {
     /// k_φ = k_φ1 + k_φ2, N m/rad.
     pub total: f64,
     /// k_φ with rigid tyres, k_φ1^s + k_φ2^s, N m/rad.
-    pub total_rigid_tires: f64,
+    #[serde(rename = "total_rigid_tires")]
+    pub total_rigid_tyres: f64,
 }
 
 /// The coefficients ξ_ij of ΔZ_i = ξ_i1 Y1 + ξ_i2 Y2 (N of load transfer per N of axle
@@ -98,9 +100,11 @@ pub struct AxleLateralResponse {
     /// Suspension roll φ_i^s, deg.
     pub roll_suspension_deg: f64,
     /// Tyre roll φ_i^p = (Y_i q_i + M_i)/k_φi^p, rad (0 for rigid tyres).
-    pub roll_tire: f64,
+    #[serde(rename = "roll_tire")]
+    pub roll_tyre: f64,
     /// Tyre roll φ_i^p, deg.
-    pub roll_tire_deg: f64,
+    #[serde(rename = "roll_tire_deg")]
+    pub roll_tyre_deg: f64,
     /// Spring moment M_i = k_φi^s φ_i^s on the body, N m.
     pub spring_moment: f64,
     /// Lateral load transfer ΔZ_i = ΔZ_i^Y + ΔZ_i^L, N.
@@ -242,7 +246,7 @@ fn roll_stiffnesses(setup: &SetUp) -> RollStiffnesses {
         AxleRollStiffnesses {
             suspension: k.suspension,
             // Rigid tyres have k_φi^p = ∞, reported as null.
-            tire: k.tyre.is_finite().then_some(k.tyre),
+            tyre: k.tyre.is_finite().then_some(k.tyre),
             total: k.total,
         }
     });
@@ -250,7 +254,7 @@ fn roll_stiffnesses(setup: &SetUp) -> RollStiffnesses {
         front,
         rear,
         total: front.total + rear.total,
-        total_rigid_tires: front.suspension + rear.suspension,
+        total_rigid_tyres: front.suspension + rear.suspension,
     }
 }
 
@@ -273,7 +277,7 @@ fn lateral_response(
     let y = [force * g.a2 / g.wheelbase, force * g.a1 / g.wheelbase];
     let [front, rear] = [0, 1].map(|i| axle_response(roll, y, i));
     // One body: φ = φ_1^s + φ_1^p = φ_2^s + φ_2^p (RollMap makes the two equal).
-    let phi = front.roll_suspension + front.roll_tire;
+    let phi = front.roll_suspension + front.roll_tyre;
     LateralResponse {
         lateral_force: force,
         ay,
@@ -289,15 +293,15 @@ fn lateral_response(
 fn axle_response(roll: &RollMap, y: [f64; 2], i: usize) -> AxleLateralResponse {
     let apply = |c: Linear| c[0] * y[0] + c[1] * y[1];
     let roll_suspension = apply(roll.roll_suspension[i]);
-    let roll_tire = apply(roll.roll_tyre[i]);
+    let roll_tyre = apply(roll.roll_tyre[i]);
     let links = apply(roll.load_transfer_links[i]);
     let load_transfer = apply(roll.load_transfer[i]);
     AxleLateralResponse {
         lateral_force: y[i],
         roll_suspension,
         roll_suspension_deg: roll_suspension.to_degrees(),
-        roll_tire,
-        roll_tire_deg: roll_tire.to_degrees(),
+        roll_tyre,
+        roll_tyre_deg: roll_tyre.to_degrees(),
         spring_moment: apply(roll.spring_moment[i]),
         load_transfer,
         load_transfer_links: links,
@@ -392,7 +396,7 @@ mod tests {
     /// [`RollMap`].
     struct Fsae {
         y: [f64; 2],
-        k_tire: [f64; 2],
+        k_tyre: [f64; 2],
         k_axle: [f64; 2],
         spring_moment: [f64; 2],
         load_transfer: [f64; 2],
@@ -414,7 +418,7 @@ mod tests {
         let m2 = torque - m1;
         Fsae {
             y: [y1, y2],
-            k_tire: [kp1, kp2],
+            k_tyre: [kp1, kp2],
             k_axle: [k1, k2],
             spring_moment: [m1, m2],
             load_transfer: [(y1 * q1 + m1) / t1, (y2 * q2 + m2) / t2],
@@ -426,15 +430,15 @@ mod tests {
         let a = analyze(&preset("fsae"), &[], None);
         let k = a.roll_stiffness;
         let hand = fsae_by_hand();
-        assert_relative_eq!(hand.k_tire[0], 62224.25, max_relative = 1e-12);
-        assert_relative_eq!(hand.k_tire[1], 52364.25, max_relative = 1e-12);
+        assert_relative_eq!(hand.k_tyre[0], 62224.25, max_relative = 1e-12);
+        assert_relative_eq!(hand.k_tyre[1], 52364.25, max_relative = 1e-12);
         assert_relative_eq!(
-            k.front.tire.expect("compliant"),
+            k.front.tyre.expect("compliant"),
             62224.25,
             max_relative = 1e-12
         );
         assert_relative_eq!(
-            k.rear.tire.expect("compliant"),
+            k.rear.tyre.expect("compliant"),
             52364.25,
             max_relative = 1e-12
         );
@@ -449,7 +453,7 @@ mod tests {
             hand.k_axle[0] + hand.k_axle[1],
             max_relative = 1e-12
         );
-        assert_relative_eq!(k.total_rigid_tires, 21740.6 + 22322.2, max_relative = 1e-12);
+        assert_relative_eq!(k.total_rigid_tyres, 21740.6 + 22322.2, max_relative = 1e-12);
     }
 
     #[test]
@@ -509,7 +513,7 @@ mod tests {
             );
             let tyre_moment = hand.y[i] * q[i] + hand.spring_moment[i];
             assert_relative_eq!(
-                axle.roll_tire * hand.k_tire[i],
+                axle.roll_tyre * hand.k_tyre[i],
                 tyre_moment,
                 max_relative = 1e-9
             );
@@ -524,17 +528,17 @@ mod tests {
                 hand.spring_moment[i] / t[i],
                 max_relative = 1e-9
             );
-            assert_relative_eq!(axle.roll_tire_deg, axle.roll_tire.to_degrees());
+            assert_relative_eq!(axle.roll_tyre_deg, axle.roll_tyre.to_degrees());
             assert_relative_eq!(axle.roll_suspension_deg, axle.roll_suspension.to_degrees());
         }
         // One body roll angle, shared by both axles.
-        let rear_phi = lat.rear.roll_suspension + lat.rear.roll_tire;
+        let rear_phi = lat.rear.roll_suspension + lat.rear.roll_tyre;
         assert_relative_eq!(lat.roll, rear_phi, max_relative = 1e-12);
         assert_relative_eq!(lat.roll_deg, lat.roll.to_degrees());
         assert!(lat.roll > 0.0, "a left-turn force rolls the body to φ > 0");
         // φ_1^s ≈ 0.028204 rad, φ_1^p ≈ 0.010645 rad, φ ≈ 0.038849 rad = 2.2259°.
         assert_relative_eq!(lat.front.roll_suspension, 0.028204, epsilon = 1e-6);
-        assert_relative_eq!(lat.front.roll_tire, 0.010645, epsilon = 1e-6);
+        assert_relative_eq!(lat.front.roll_tyre, 0.010645, epsilon = 1e-6);
         assert_relative_eq!(lat.roll_deg, 2.2259, epsilon = 1e-4);
         // Body: M_1 + M_2 = Y1 (h − q1) + Y2 (h − q2).
         let torque = hand.y[0] * (0.32 - q[0]) + hand.y[1] * (0.32 - q[1]);
@@ -605,16 +609,16 @@ mod tests {
     #[test]
     fn rigid_tyres_have_null_tyre_stiffness_and_no_tyre_roll() {
         let mut s = preset("fsae");
-        s.front.tire_radial_stiffness = None;
-        s.rear.tire_radial_stiffness = None;
+        s.front.tyre_radial_stiffness = None;
+        s.rear.tyre_radial_stiffness = None;
         let a = analyze(&s, &[], Some(Lateral::Acceleration(10.0)));
         let k = a.roll_stiffness;
-        assert_eq!(k.front.tire, None);
+        assert_eq!(k.front.tyre, None);
         assert_eq!(k.front.total, k.front.suspension);
-        assert_eq!(k.total, k.total_rigid_tires);
+        assert_eq!(k.total, k.total_rigid_tyres);
         let lat = a.lateral.expect("given");
-        assert_eq!(lat.front.roll_tire, 0.0);
-        assert_eq!(lat.rear.roll_tire, 0.0);
+        assert_eq!(lat.front.roll_tyre, 0.0);
+        assert_eq!(lat.rear.roll_tyre, 0.0);
         // Classical split: ΔZ_1 t1 = Y1 q1 + (k1/k) (Y1 (h − q1) + Y2 (h − q2)).
         let (y1, y2) = (lat.front.lateral_force, lat.rear.lateral_force);
         let torque = y1 * (0.32 - 0.025) + y2 * (0.32 - 0.045);

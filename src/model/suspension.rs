@@ -40,7 +40,7 @@ impl AxleRollStiffness {
     /// Roll stiffnesses of one axle.
     pub fn of(axle: &Axle) -> Self {
         let tyre = axle
-            .tire_radial_stiffness
+            .tyre_radial_stiffness
             .map_or(f64::INFINITY, |p| p * axle.track * axle.track / 2.0);
         let total = 1.0 / (1.0 / axle.roll_stiffness + 1.0 / tyre);
         Self {
@@ -163,8 +163,8 @@ mod tests {
     fn rigid_tyres_reduce_to_the_classical_split() {
         // With rigid tyres ΔZ_i t_i = Y_i q_i + (k_i/k) (Y1 (h − q1) + Y2 (h − q2)).
         let mut s = fsae();
-        s.front.tire_radial_stiffness = None;
-        s.rear.tire_radial_stiffness = None;
+        s.front.tyre_radial_stiffness = None;
+        s.rear.tyre_radial_stiffness = None;
         let map = RollMap::new(&s);
         let y = [500.0, 700.0];
         let roll = map.at::<f64>(y);

@@ -89,7 +89,7 @@ pub struct Equilibrium<D> {
 impl Vehicle<MagicFormulaV1> {
     /// The model of a set-up with the v1 tyre of model.md section 4.
     pub fn new(setup: &SetUp) -> Self {
-        let tyres = [&setup.front, &setup.rear].map(|a| MagicFormulaV1::new(&a.tire));
+        let tyres = [&setup.front, &setup.rear].map(|a| MagicFormulaV1::new(&a.tyre));
         Self::with_tyres(setup, tyres)
     }
 }

@@ -241,17 +241,17 @@ mod tests {
             }
         );
         for axle in [&setup.front, &setup.rear] {
-            assert_eq!(axle.tire_radial_stiffness, None);
+            assert_eq!(axle.tyre_radial_stiffness, None);
             assert_eq!(axle.camber_arm, None);
             assert_eq!(axle.static_camber_deg, 0.0);
             assert_eq!(axle.static_toe_deg, 0.0);
             assert_eq!(axle.roll_steer, 0.0);
-            assert_eq!(axle.tire.friction_load_exponent, 0.0);
-            assert_eq!(axle.tire.stiffness_peak_load_ratio, 3.0);
-            assert_eq!(axle.tire.shape_factor, 1.5);
-            assert_eq!(axle.tire.curvature_factor, 0.0);
-            assert_eq!(axle.tire.camber_slip_ratio, 0.0);
-            assert_eq!(axle.tire.camber_grip_loss, 0.0);
+            assert_eq!(axle.tyre.friction_load_exponent, 0.0);
+            assert_eq!(axle.tyre.stiffness_peak_load_ratio, 3.0);
+            assert_eq!(axle.tyre.shape_factor, 1.5);
+            assert_eq!(axle.tyre.curvature_factor, 0.0);
+            assert_eq!(axle.tyre.camber_slip_ratio, 0.0);
+            assert_eq!(axle.tyre.camber_grip_loss, 0.0);
         }
     }
 
@@ -290,9 +290,9 @@ mod tests {
             v["rear"]["tire_radial_stiffness"] = json!(250000.0);
         });
         let setup = parse_setup(&json).expect("valid");
-        assert_eq!(setup.front.tire_radial_stiffness, None);
+        assert_eq!(setup.front.tyre_radial_stiffness, None);
         assert_eq!(setup.front.camber_arm, None);
-        assert_eq!(setup.rear.tire_radial_stiffness, Some(250_000.0));
+        assert_eq!(setup.rear.tyre_radial_stiffness, Some(250_000.0));
     }
 
     #[test]

@@ -11,7 +11,7 @@ use utoipa::openapi::schema::{Object, Schema};
 use utoipa::openapi::{OpenApi, RefOr};
 
 use super::rules::{Bound, Range};
-use crate::setup::{Aero, Axle, Differential, Driveline, SetUp, Steering, TireParams};
+use crate::setup::{Aero, Axle, Differential, Driveline, SetUp, Steering, TyreParams};
 
 /// The range of one numeric member of a schema type.
 pub struct FieldRule<T> {
@@ -93,7 +93,7 @@ impl Ruled for Axle {
         FieldRule {
             name: "tire_radial_stiffness",
             range: Range::above_to(0.0, 1e9, "N/m"),
-            get: |a| a.tire_radial_stiffness,
+            get: |a| a.tyre_radial_stiffness,
         },
         FieldRule {
             name: "static_camber_deg",
@@ -113,7 +113,7 @@ impl Ruled for Axle {
     ];
 }
 
-impl Ruled for TireParams {
+impl Ruled for TyreParams {
     const COMPONENT: &'static str = "TireParams";
     const RULES: &'static [FieldRule<Self>] = &[
         FieldRule {
@@ -250,7 +250,7 @@ impl Ruled for Differential {
 pub fn apply_bounds(doc: &mut OpenApi) {
     apply::<SetUp>(doc);
     apply::<Axle>(doc);
-    apply::<TireParams>(doc);
+    apply::<TyreParams>(doc);
     apply::<Steering>(doc);
     apply::<Aero>(doc);
     apply::<Driveline>(doc);
@@ -331,7 +331,7 @@ mod tests {
         }
         members::<SetUp>(&doc);
         members::<Axle>(&doc);
-        members::<TireParams>(&doc);
+        members::<TyreParams>(&doc);
         members::<Steering>(&doc);
         members::<Aero>(&doc);
         members::<Driveline>(&doc);

@@ -7,7 +7,7 @@
 
 use super::rules::{Bound, FieldError, Range, join, num};
 use super::setup_rules::{FieldRule, ROLL_CENTER_HEIGHT, Ruled};
-use crate::setup::{Axle, Grid, SetUp, StepRange, TireParams};
+use crate::setup::{Axle, Grid, SetUp, StepRange, TyreParams};
 
 /// Checks every rule of model.md section 2 (set-up) and section 4 (tyre) plus the
 /// physical-consistency rules, and returns all violations, in field order.
@@ -110,7 +110,7 @@ fn check_axle(report: &mut Report, axle_path: &str, axle: &Axle, cg_height: f64)
     if let Some(c) = axle.camber_arm {
         check_camber_arm(report, &path("camber_arm"), c);
     }
-    check_tire(report, &path("tire"), &axle.tire);
+    check_tyre(report, &path("tire"), &axle.tyre);
 }
 
 /// Consistency: a no-roll centre above G would make the body lean into the turn,
@@ -143,12 +143,12 @@ fn check_camber_arm(report: &mut Report, path: &str, c: f64) {
     }
 }
 
-fn check_tire(report: &mut Report, tire_path: &str, tire: &TireParams) {
-    report.rules(tire_path, tire);
+fn check_tyre(report: &mut Report, tyre_path: &str, tyre: &TyreParams) {
+    report.rules(tyre_path, tyre);
     check_camber_grip_keeps_force(
         report,
-        &format!("{tire_path}.camber_grip_loss"),
-        tire.camber_grip_loss,
+        &format!("{tyre_path}.camber_grip_loss"),
+        tyre.camber_grip_loss,
     );
 }
 
@@ -288,7 +288,7 @@ mod tests {
     /// camber arm, limited slip), and with both roll centres low enough that the
     /// cg_height bounds can be tested without tripping the consistency rule.
     fn base() -> SetUp {
-        let tire = TireParams {
+        let tyre = TyreParams {
             nominal_load: 3000.0,
             friction: 1.6,
             friction_load_exponent: -0.1,
@@ -303,12 +303,12 @@ mod tests {
             track: 1.5,
             roll_center_height: 0.03,
             roll_stiffness: 150_000.0,
-            tire_radial_stiffness: Some(270_000.0),
+            tyre_radial_stiffness: Some(270_000.0),
             camber_arm: Some(2.0),
             static_camber_deg: -3.0,
             static_toe_deg: 0.1,
             roll_steer: 0.0,
-            tire,
+            tyre,
         };
         SetUp {
             name: "test car".to_owned(),
@@ -422,7 +422,7 @@ mod tests {
     #[test]
     fn message_of_non_finite_value_says_finite() {
         let mut setup = base();
-        setup.front.tire.slip_stiffness = f64::INFINITY;
+        setup.front.tyre.slip_stiffness = f64::INFINITY;
         let errors = errors_of(&setup);
         let messages: Vec<(&str, &str)> = errors
             .iter()
@@ -597,19 +597,19 @@ mod tests {
     fn tire_radial_stiffness_positive_or_none() {
         check(
             "front.tire_radial_stiffness",
-            |s, v| s.front.tire_radial_stiffness = Some(v),
+            |s, v| s.front.tyre_radial_stiffness = Some(v),
             &[up(0.0), 1e9],
             &[0.0, -1.0, up(1e9)],
         );
         check(
             "rear.tire_radial_stiffness",
-            |s, v| s.rear.tire_radial_stiffness = Some(v),
+            |s, v| s.rear.tyre_radial_stiffness = Some(v),
             &[up(0.0)],
             &[0.0],
         );
         let mut rigid = base();
-        rigid.front.tire_radial_stiffness = None;
-        rigid.rear.tire_radial_stiffness = None;
+        rigid.front.tyre_radial_stiffness = None;
+        rigid.rear.tyre_radial_stiffness = None;
         assert_eq!(validate(&rigid), Ok(()));
     }
 
@@ -686,13 +686,13 @@ mod tests {
     fn nominal_load_positive() {
         check(
             "front.tire.nominal_load",
-            |s, v| s.front.tire.nominal_load = v,
+            |s, v| s.front.tyre.nominal_load = v,
             &[up(0.0), 1e5],
             &[0.0, up(1e5)],
         );
         check(
             "rear.tire.nominal_load",
-            |s, v| s.rear.tire.nominal_load = v,
+            |s, v| s.rear.tyre.nominal_load = v,
             &[up(0.0)],
             &[0.0],
         );
@@ -702,13 +702,13 @@ mod tests {
     fn friction_0_1_to_3() {
         check(
             "front.tire.friction",
-            |s, v| s.front.tire.friction = v,
+            |s, v| s.front.tyre.friction = v,
             &[0.1, 3.0],
             &[down(0.1), up(3.0)],
         );
         check(
             "rear.tire.friction",
-            |s, v| s.rear.tire.friction = v,
+            |s, v| s.rear.tyre.friction = v,
             &[0.1, 3.0],
             &[down(0.1), up(3.0)],
         );
@@ -718,13 +718,13 @@ mod tests {
     fn friction_load_exponent_minus_1_to_0_5() {
         check(
             "front.tire.friction_load_exponent",
-            |s, v| s.front.tire.friction_load_exponent = v,
+            |s, v| s.front.tyre.friction_load_exponent = v,
             &[-1.0, 0.5],
             &[down(-1.0), up(0.5)],
         );
         check(
             "rear.tire.friction_load_exponent",
-            |s, v| s.rear.tire.friction_load_exponent = v,
+            |s, v| s.rear.tyre.friction_load_exponent = v,
             &[-1.0, 0.5],
             &[down(-1.0), up(0.5)],
         );
@@ -734,13 +734,13 @@ mod tests {
     fn slip_stiffness_positive() {
         check(
             "front.tire.slip_stiffness",
-            |s, v| s.front.tire.slip_stiffness = v,
+            |s, v| s.front.tyre.slip_stiffness = v,
             &[up(0.0), 1e7],
             &[0.0, up(1e7)],
         );
         check(
             "rear.tire.slip_stiffness",
-            |s, v| s.rear.tire.slip_stiffness = v,
+            |s, v| s.rear.tyre.slip_stiffness = v,
             &[up(0.0)],
             &[0.0],
         );
@@ -750,13 +750,13 @@ mod tests {
     fn stiffness_peak_load_ratio_0_5_to_20() {
         check(
             "front.tire.stiffness_peak_load_ratio",
-            |s, v| s.front.tire.stiffness_peak_load_ratio = v,
+            |s, v| s.front.tyre.stiffness_peak_load_ratio = v,
             &[0.5, 20.0],
             &[down(0.5), up(20.0)],
         );
         check(
             "rear.tire.stiffness_peak_load_ratio",
-            |s, v| s.rear.tire.stiffness_peak_load_ratio = v,
+            |s, v| s.rear.tyre.stiffness_peak_load_ratio = v,
             &[0.5, 20.0],
             &[down(0.5), up(20.0)],
         );
@@ -766,13 +766,13 @@ mod tests {
     fn shape_factor_1_to_2() {
         check(
             "front.tire.shape_factor",
-            |s, v| s.front.tire.shape_factor = v,
+            |s, v| s.front.tyre.shape_factor = v,
             &[1.0, 2.0],
             &[down(1.0), up(2.0)],
         );
         check(
             "rear.tire.shape_factor",
-            |s, v| s.rear.tire.shape_factor = v,
+            |s, v| s.rear.tyre.shape_factor = v,
             &[1.0, 2.0],
             &[down(1.0), up(2.0)],
         );
@@ -782,18 +782,18 @@ mod tests {
     fn curvature_factor_minus_10_to_below_1() {
         check(
             "front.tire.curvature_factor",
-            |s, v| s.front.tire.curvature_factor = v,
+            |s, v| s.front.tyre.curvature_factor = v,
             &[-10.0, down(1.0)],
             &[down(-10.0), 1.0],
         );
         check(
             "rear.tire.curvature_factor",
-            |s, v| s.rear.tire.curvature_factor = v,
+            |s, v| s.rear.tyre.curvature_factor = v,
             &[-10.0, down(1.0)],
             &[down(-10.0), 1.0],
         );
         let mut setup = base();
-        setup.front.tire.curvature_factor = 1.0;
+        setup.front.tyre.curvature_factor = 1.0;
         assert_eq!(
             errors_of(&setup)[0].message,
             "must be at least -10 and less than 1 (got 1)"
@@ -804,13 +804,13 @@ mod tests {
     fn camber_slip_ratio_0_to_1() {
         check(
             "front.tire.camber_slip_ratio",
-            |s, v| s.front.tire.camber_slip_ratio = v,
+            |s, v| s.front.tyre.camber_slip_ratio = v,
             &[0.0, 1.0],
             &[down(0.0), up(1.0)],
         );
         check(
             "rear.tire.camber_slip_ratio",
-            |s, v| s.rear.tire.camber_slip_ratio = v,
+            |s, v| s.rear.tyre.camber_slip_ratio = v,
             &[0.0, 1.0],
             &[down(0.0), up(1.0)],
         );
@@ -820,13 +820,13 @@ mod tests {
     fn camber_grip_loss_0_to_30() {
         check(
             "front.tire.camber_grip_loss",
-            |s, v| s.front.tire.camber_grip_loss = v,
+            |s, v| s.front.tyre.camber_grip_loss = v,
             &[0.0, 30.0],
             &[down(0.0), up(30.0)],
         );
         check(
             "rear.tire.camber_grip_loss",
-            |s, v| s.rear.tire.camber_grip_loss = v,
+            |s, v| s.rear.tyre.camber_grip_loss = v,
             &[0.0, 30.0],
             &[down(0.0), up(30.0)],
         );
@@ -853,7 +853,7 @@ mod tests {
     #[test]
     fn camber_grip_loss_40_gives_range_and_consistency_messages() {
         let mut setup = base();
-        setup.rear.tire.camber_grip_loss = 40.0;
+        setup.rear.tyre.camber_grip_loss = 40.0;
         let errors = errors_of(&setup);
         assert_eq!(
             paths(&errors),
@@ -971,7 +971,7 @@ mod tests {
     fn reports_all_fields() {
         let mut setup = base();
         setup.mass = 20.0;
-        setup.front.tire.friction = 5.0;
+        setup.front.tyre.friction = 5.0;
         setup.rear.static_toe_deg = -6.0;
         setup.aero.drag_area = -1.0;
         set_diff(&mut setup, Some(0.0), None);
@@ -991,9 +991,9 @@ mod tests {
     fn non_finite_values_are_rejected_everywhere() {
         let mut setup = base();
         setup.yaw_inertia = f64::NAN;
-        setup.front.tire_radial_stiffness = Some(f64::INFINITY);
+        setup.front.tyre_radial_stiffness = Some(f64::INFINITY);
         setup.front.camber_arm = Some(f64::NAN);
-        setup.rear.tire.curvature_factor = f64::NEG_INFINITY;
+        setup.rear.tyre.curvature_factor = f64::NEG_INFINITY;
         setup.steering.ackermann = f64::NAN;
         setup.aero.front_downforce_area = f64::INFINITY;
         set_diff(&mut setup, None, Some(f64::INFINITY));

@@ -49,8 +49,8 @@ pub struct Axle {
     /// Suspension roll stiffness k_φi^s (springs and bars), N m/rad.
     pub roll_stiffness: f64,
     /// Radial stiffness p_i of one tyre, N/m; `None` means rigid tyres.
-    #[serde(default)]
-    pub tire_radial_stiffness: Option<f64>,
+    #[serde(default, rename = "tire_radial_stiffness")]
+    pub tyre_radial_stiffness: Option<f64>,
     /// Camber arm c_i of (7.15), m, positive inboard; not 0; `None` (null) = infinite
     /// (wheel stays parallel to the body).
     #[serde(default)]
@@ -66,13 +66,15 @@ pub struct Axle {
     #[serde(default)]
     pub roll_steer: f64,
     /// Tyre parameters (model.md section 4).
-    pub tire: TireParams,
+    #[serde(rename = "tire")]
+    pub tyre: TyreParams,
 }
 
 /// Parameters of the v1 tyre: a Magic Formula on the theoretical slip (model.md section 4).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
+#[schema(as = TireParams)]
 #[serde(deny_unknown_fields)]
-pub struct TireParams {
+pub struct TyreParams {
     /// Reference load Z_0, N.
     pub nominal_load: f64,
     /// Peak friction coefficient μ_0 at Z_0 (dimensionless).

@@ -3,7 +3,7 @@
 
 use super::{Tyre, WheelSide};
 use crate::model::{Scalar, max_re};
-use crate::setup::TireParams;
+use crate::setup::TyreParams;
 
 /// Magic Formula on the theoretical slip, constants precomputed from [`TireParams`].
 #[derive(Clone, Debug)]
@@ -33,7 +33,7 @@ const CAMBER_FACTOR_FLOOR: f64 = 0.05;
 
 impl MagicFormulaV1 {
     /// Precomputes the constants of one tyre.
-    pub fn new(p: &TireParams) -> Self {
+    pub fn new(p: &TyreParams) -> Self {
         let q = p.stiffness_peak_load_ratio;
         Self {
             nominal_load: p.nominal_load,
@@ -97,8 +97,8 @@ mod tests {
     use super::*;
     use num_dual::Dual64;
 
-    fn slick() -> TireParams {
-        TireParams {
+    fn slick() -> TyreParams {
+        TyreParams {
             nominal_load: 3000.0,
             friction: 1.6,
             friction_load_exponent: -0.1,

@@ -388,7 +388,7 @@ impl MagicFormula6 {
     /// smoothing, theoretical slips, camber `gamma` in rad) lie outside the file's
     /// FZMIN–FZMAX, KPUMIN–KPUMAX, ALPMIN–ALPMAX or CAMMIN–CAMMAX, checked on Z⁺, κ,
     /// α, γ in the file's own frame (after mirroring). Missing bounds do not bound.
-    pub fn tire_outside_range(
+    pub fn tyre_outside_range(
         &self,
         side: WheelSide,
         z: f64,
@@ -551,17 +551,17 @@ mod tests {
     #[test]
     fn outside_range_is_checked_in_the_file_frame() {
         let t = tyre(&MfOptions::default());
-        assert!(!t.tire_outside_range(WheelSide::Right, 5000.0, 0.0, 0.0, 0.1));
-        assert!(t.tire_outside_range(WheelSide::Right, 20_000.0, 0.0, 0.0, 0.0));
+        assert!(!t.tyre_outside_range(WheelSide::Right, 5000.0, 0.0, 0.0, 0.1));
+        assert!(t.tyre_outside_range(WheelSide::Right, 20_000.0, 0.0, 0.0, 0.0));
         // CAMMIN −0.26, CAMMAX 0.26 in the sample: read them rather than assume.
         let file = TirFile::parse(MF61).unwrap();
         let cam_max = file.get("CAMMAX").unwrap();
         let cam_min = file.get("CAMMIN").unwrap();
         let g = cam_max + 0.01;
-        assert!(t.tire_outside_range(WheelSide::Right, 5000.0, g, 0.0, 0.0));
+        assert!(t.tyre_outside_range(WheelSide::Right, 5000.0, g, 0.0, 0.0));
         // On the left wheel, γ is mirrored before it is compared.
         assert_eq!(
-            t.tire_outside_range(WheelSide::Left, 5000.0, g, 0.0, 0.0),
+            t.tyre_outside_range(WheelSide::Left, 5000.0, g, 0.0, 0.0),
             -g < cam_min
         );
     }
