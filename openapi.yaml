@@ -795,8 +795,8 @@ components:
           maximum: 5
           minimum: -5
         tire:
-          $ref: '#/components/schemas/TireParams'
-          description: Tyre parameters (model.md section 4).
+          $ref: '#/components/schemas/Tire'
+          description: The tyre, tagged by `model` (model.md sections 4 and 12).
         tire_radial_stiffness:
           type:
           - number
@@ -1819,6 +1819,63 @@ components:
           type: number
           format: double
           description: 'ξ_22: rear load transfer per N of rear lateral force, dimensionless.'
+    MagicFormulaTag:
+      type: string
+      description: The `model` tag of a Magic Formula tyre.
+      enum:
+      - magic_formula
+    MagicFormulaTire:
+      type: object
+      description: |-
+        A Magic Formula 6.1 / 6.2 tyre object as posted (model.md section 12): exactly one
+        of `tir` and `tir_id`, and options.
+      required:
+      - model
+      properties:
+        alpha_star:
+          type: boolean
+          description: 'MFeval''s α* mode: α* = tan α and γ* = sin γ (else α* = α, γ* = γ).'
+        model:
+          $ref: '#/components/schemas/MagicFormulaTag'
+          description: '`magic_formula`.'
+        pressure:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: |-
+            Inflation pressure, Pa; default the file's INFLPRES. Range: the file's
+            PRESMIN–PRESMAX when it has them, else 0.3–3 × NOMPRES.
+          exclusiveMinimum: 0
+        scaling:
+          type: object
+          description: |-
+            λ overrides (dimensionless, each > 0 and ≤ 10) replacing the file's values;
+            keys among the `[SCALING_COEFFICIENTS]` names (`LMUX`, `LMUY`, `LKX`, `LKY`, …).
+          additionalProperties:
+            type: number
+            format: double
+          propertyNames:
+            type: string
+        tir:
+          type:
+          - string
+          - 'null'
+          description: The text of a `.tir` file (MSC ADAMS tyre property file, FITTYP 61 or 62).
+        tir_id:
+          type:
+          - string
+          - 'null'
+          description: The id of a built-in tyre (`GET /v1/tires` lists them).
+        tir_sha256:
+          type:
+          - string
+          - 'null'
+          description: |-
+            SHA-256 of the file's text (hex). Answers fill it in; a request that gives it
+            is refused unless the file has that hash (so a recorded set-up cannot silently
+            run a changed built-in tyre).
+      additionalProperties: false
     MapBody:
       type: object
       description: |-
@@ -2690,6 +2747,21 @@ components:
           - type: 'null'
         result:
           description: 'The final result: the body of the plain endpoint (`/v1/map` or `/v1/compare`).'
+    TheoreticalSlipTag:
+      type: string
+      description: 'The `model` tag of a theoretical-slip tyre (optional: it is the default).'
+      enum:
+      - theoretical_slip
+    Tire:
+      oneOf:
+      - $ref: '#/components/schemas/TireParams'
+        description: The section 4 tyre on the theoretical slip.
+      - $ref: '#/components/schemas/MagicFormulaTire'
+        description: A Magic Formula 6.1 / 6.2 tyre read from a `.tir` file.
+      description: |-
+        An axle's tyre, tagged by `model` (model.md section 12). JSON: the theoretical-slip
+        tyre's members (with `"model": "theoretical_slip"` or no `model`), or a
+        `"model": "magic_formula"` object.
     TireParams:
       type: object
       description: 'Parameters of the v1 tyre: a Magic Formula on the theoretical slip (model.md section 4).'
@@ -2728,6 +2800,11 @@ components:
           description: Load exponent p_μ of the friction, μ ∝ (Z/Z_0)^p_μ (dimensionless).
           maximum: 0.5
           minimum: -1
+        model:
+          oneOf:
+          - $ref: '#/components/schemas/TheoreticalSlipTag'
+            description: '`theoretical_slip`, or absent: this tyre is the default.'
+          - type: 'null'
         nominal_load:
           type: number
           format: double

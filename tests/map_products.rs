@@ -315,7 +315,10 @@ fn limit_of_a_line_that_turns_away_is_straight_running() {
     for a in [&mut s.front, &mut s.rear] {
         a.static_camber_deg = 0.0;
         a.static_toe_deg = 0.0;
-        a.tyre.friction = 0.8;
+        a.tyre
+            .theoretical_slip_mut()
+            .expect("a section 4 tyre")
+            .friction = 0.8;
     }
     s.aero.front_downforce_area = 0.45;
     s.aero.rear_downforce_area = 1.13;

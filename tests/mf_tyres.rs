@@ -10,6 +10,7 @@ use gripmap::model::Vehicle;
 use gripmap::model::tyre::tir::TirFile;
 use gripmap::model::tyre::{AnyTyre, MagicFormula6, MfOptions};
 use gripmap::solve::continuation::End;
+use serde_json::json;
 
 const MF61: &str = include_str!("../tyres/MagicFormula61_Parameters.tir");
 
@@ -61,6 +62,22 @@ fn formula_with_the_mf61_sample_at_40_m_s() {
     let last = l.points.last().expect("points");
     assert!((last.delta_deg - 12.0).abs() < 1e-9);
     assert!((last.ay - 14.817).abs() < 1e-3, "ã_y at 12° {}", last.ay);
+}
+
+/// The same check with the tyre given the way a user gives it: the set-up schema's
+/// tyre object naming the built-in sample, on both axles of `formula`.
+#[test]
+fn formula_with_the_built_in_mf61_through_the_set_up_schema() {
+    let mut setup = setup("formula");
+    let tyre = json!({"model": "magic_formula", "tir_id": "mf61_sample"});
+    setup.front.tyre = serde_json::from_value(tyre.clone()).expect("a tyre object");
+    setup.rear.tyre = serde_json::from_value(tyre).expect("a tyre object");
+    let l = line(&Vehicle::new(&setup), 1.0);
+    let top = limit(&l);
+    assert!(!l.limit_is_bound, "an interior maximum");
+    assert!((top.ay - 16.0781).abs() < 1e-4, "limit ã_y {}", top.ay);
+    assert!((top.delta_deg - 4.741).abs() < 2e-3, "δ {}", top.delta_deg);
+    assert_eq!(l.end, End::Range);
 }
 
 #[test]

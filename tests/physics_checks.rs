@@ -127,7 +127,10 @@ fn linear_setup() -> SetUp {
     for axle in [&mut s.front, &mut s.rear] {
         axle.static_toe_deg = 0.0;
         axle.roll_steer = 0.0;
-        axle.tyre.camber_slip_ratio = 0.0;
+        axle.tyre
+            .theoretical_slip_mut()
+            .expect("a section 4 tyre")
+            .camber_slip_ratio = 0.0;
     }
     s.driveline.differential = Differential::Open;
     s
@@ -144,8 +147,16 @@ fn single_track_gain(s: &SetUp, u: f64) -> f64 {
             / (2.0 * (1.0 / q).atan()).sin()
     };
     let w = s.mass * GRAVITY;
-    let c1 = 2.0 * stiffness(&s.front.tyre, w * a2 / (2.0 * l));
-    let c2 = 2.0 * stiffness(&s.rear.tyre, w * a1 / (2.0 * l));
+    let c1 = 2.0
+        * stiffness(
+            s.front.tyre.theoretical_slip().expect("a section 4 tyre"),
+            w * a2 / (2.0 * l),
+        );
+    let c2 = 2.0
+        * stiffness(
+            s.rear.tyre.theoretical_slip().expect("a section 4 tyre"),
+            w * a1 / (2.0 * l),
+        );
     1.0 / (l + s.mass * u * u / l * (a2 / c1 - a1 / c2))
 }
 

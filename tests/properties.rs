@@ -43,8 +43,8 @@ prop_compose! {
         (s.aero.front_downforce_area, s.aero.rear_downforce_area, s.aero.drag_area) = downforce;
         s.front.roll_stiffness *= roll.0;
         s.rear.roll_stiffness *= roll.1;
-        s.front.tyre.friction = friction.0;
-        s.rear.tyre.friction = friction.1;
+        s.front.tyre.theoretical_slip_mut().expect("a section 4 tyre").friction = friction.0;
+        s.rear.tyre.theoretical_slip_mut().expect("a section 4 tyre").friction = friction.1;
         s.front.static_toe_deg = toe.0;
         s.rear.static_toe_deg = toe.1;
         s.front.static_camber_deg = camber.0;

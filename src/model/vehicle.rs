@@ -9,13 +9,13 @@
 
 use super::differential::Differential;
 use super::suspension::RollMap;
-use super::tyre::{MagicFormulaV1, Tyre, WheelSide};
+use super::tyre::{AnyTyre, Tyre, WheelSide};
 use super::{GRAVITY, Scalar};
 use crate::setup::{Axle, SetUp};
 
 /// A set-up turned into the constants of the model, ready to evaluate residuals.
 #[derive(Clone, Debug)]
-pub struct Vehicle<T = MagicFormulaV1> {
+pub struct Vehicle<T = AnyTyre> {
     /// m, kg.
     pub(crate) mass: f64,
     /// a1 (G to front axle), m.
@@ -86,10 +86,11 @@ pub struct Equilibrium<D> {
     pub ax: D,
 }
 
-impl Vehicle<MagicFormulaV1> {
-    /// The model of a set-up with the v1 tyre of model.md section 4.
+impl Vehicle<AnyTyre> {
+    /// The model of a set-up with its axles' tyres (the section 4 tyre or a Magic
+    /// Formula 6.x tyre, already read and checked with the set-up).
     pub fn new(setup: &SetUp) -> Self {
-        let tyres = [&setup.front, &setup.rear].map(|a| MagicFormulaV1::new(&a.tyre));
+        let tyres = [&setup.front, &setup.rear].map(|a| a.tyre.build());
         Self::with_tyres(setup, tyres)
     }
 }

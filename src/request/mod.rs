@@ -21,6 +21,7 @@ pub mod patch;
 pub mod rules;
 pub mod setup_rules;
 pub mod solve;
+pub mod tyre;
 pub mod validate;
 
 pub use error::RequestError;

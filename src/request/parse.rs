@@ -8,6 +8,7 @@
 use serde::Deserialize as _;
 
 use super::rules::FieldError;
+use super::tyre::TyreObjectError;
 use super::validate::validate;
 use crate::setup::{Differential, SetUp};
 
@@ -51,9 +52,50 @@ pub fn parse_setup(json: &str) -> Result<SetUp, SetUpError> {
 pub fn from_value(value: serde_json::Value) -> Result<SetUp, SetUpError> {
     reject_arrays(&value, "")?;
     check_differential_keys(&value)?;
-    let setup: SetUp = serde_path_to_error::deserialize(value).map_err(structure_error)?;
+    // Kept to report a tyre object's problems at their own paths (below); a clone,
+    // so each file is still read only once when the set-up is good.
+    let tyres = [
+        ("front", value.pointer("/front/tire").cloned()),
+        ("rear", value.pointer("/rear/tire").cloned()),
+    ];
+    let setup: SetUp = match serde_path_to_error::deserialize(value) {
+        Ok(setup) => setup,
+        Err(err) => {
+            return Err(
+                tyre_errors(&err.path().to_string(), tyres).unwrap_or_else(|| structure_error(err))
+            );
+        }
+    };
     validate(&setup).map_err(SetUpError::Invalid)?;
     Ok(setup)
+}
+
+/// A tyre object that fails to read (model.md section 12) fails the set-up's
+/// deserialisation at the object, with its problems in one message. When the failure
+/// is at `front.tire` or `rear.tire`, read the tyre objects again on their own and
+/// report the problems at their paths: the first shape error as such, else every
+/// problem of both (`front.tire.tir: line 212: …`).
+fn tyre_errors(located: &str, tyres: [(&str, Option<serde_json::Value>); 2]) -> Option<SetUpError> {
+    if !tyres
+        .iter()
+        .any(|(axle, _)| located == format!("{axle}.tire"))
+    {
+        return None;
+    }
+    let mut invalid = Vec::new();
+    for (axle, value) in tyres {
+        let prefix = format!("{axle}.tire");
+        match value.map(super::tyre::read) {
+            Some(Err(TyreObjectError::Shape(e))) => {
+                return Some(SetUpError::Structure(e.within(&prefix)));
+            }
+            Some(Err(TyreObjectError::Invalid(errors))) => {
+                invalid.extend(errors.into_iter().map(|e| e.within(&prefix)));
+            }
+            _ => {}
+        }
+    }
+    (!invalid.is_empty()).then_some(SetUpError::Invalid(invalid))
 }
 
 /// serde's derived structs also accept a JSON array, matched to the fields by
@@ -246,12 +288,14 @@ mod tests {
             assert_eq!(axle.static_camber_deg, 0.0);
             assert_eq!(axle.static_toe_deg, 0.0);
             assert_eq!(axle.roll_steer, 0.0);
-            assert_eq!(axle.tyre.friction_load_exponent, 0.0);
-            assert_eq!(axle.tyre.stiffness_peak_load_ratio, 3.0);
-            assert_eq!(axle.tyre.shape_factor, 1.5);
-            assert_eq!(axle.tyre.curvature_factor, 0.0);
-            assert_eq!(axle.tyre.camber_slip_ratio, 0.0);
-            assert_eq!(axle.tyre.camber_grip_loss, 0.0);
+            let tyre = axle.tyre.theoretical_slip().expect("a section 4 tyre");
+            assert_eq!(tyre.model, None);
+            assert_eq!(tyre.friction_load_exponent, 0.0);
+            assert_eq!(tyre.stiffness_peak_load_ratio, 3.0);
+            assert_eq!(tyre.shape_factor, 1.5);
+            assert_eq!(tyre.curvature_factor, 0.0);
+            assert_eq!(tyre.camber_slip_ratio, 0.0);
+            assert_eq!(tyre.camber_grip_loss, 0.0);
         }
     }
 
@@ -492,6 +536,52 @@ mod tests {
             "invalid set-up: mass: must be between 50 and 5000 kg (got 20); \
              wheelbase: must be between 0.5 and 6 m (got 9)"
         );
+    }
+
+    #[test]
+    fn tyre_problems_are_reported_at_their_paths() {
+        let text = include_str!("../../tyres/MagicFormula61_Parameters.tir")
+            .replace("PKY1                     =    -28.3155", "PKY1 = fast");
+        let json = edited(|v| {
+            v["front"]["tire"] = json!({"model": "magic_formula", "tir": text});
+            v["rear"]["tire"] =
+                json!({"model": "magic_formula", "tir_id": "mf61_sample", "pressure": 1e6});
+        });
+        match parse_setup(&json) {
+            Err(SetUpError::Invalid(errors)) => {
+                let paths: Vec<_> = errors.iter().map(|e| e.path.as_str()).collect();
+                assert_eq!(paths, ["front.tire.tir", "rear.tire.pressure"]);
+                assert!(
+                    errors[0].message.contains(": PKY1 is not a number"),
+                    "{}",
+                    errors[0]
+                );
+                assert!(errors[0].message.starts_with("line 206: "), "{}", errors[0]);
+            }
+            other => panic!("expected invalid, got {other:?}"),
+        }
+        // A shape error inside a tyre object stays a structure error with its path.
+        let json = edited(|v| {
+            v["rear"]["tire"] =
+                json!({"model": "magic_formula", "tir_id": "mf61_sample", "grip": 1});
+        });
+        assert_eq!(structure_path(&json), "rear.tire.grip");
+        let json = edited(|v| v["rear"]["tire"]["model"] = json!("brush"));
+        assert_eq!(structure_path(&json), "rear.tire.model");
+    }
+
+    #[test]
+    fn a_magic_formula_tyre_reads_on_either_axle() {
+        let json = edited(|v| {
+            v["rear"]["tire"] = json!({"model": "magic_formula", "tir_id": "mf62_sample"});
+        });
+        let setup = parse_setup(&json).expect("valid");
+        assert!(setup.front.tyre.theoretical_slip().is_some());
+        let rear = setup.rear.tyre.magic_formula().expect("an MF tyre");
+        assert_eq!(rear.file().fittyp, 62);
+        // It serialises to a set-up that reads back equal.
+        let back = parse_setup(&serde_json::to_string(&setup).expect("serialises"));
+        assert_eq!(back.expect("reads back"), setup);
     }
 
     #[test]

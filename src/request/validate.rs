@@ -7,7 +7,7 @@
 
 use super::rules::{Bound, FieldError, Range, join, num};
 use super::setup_rules::{FieldRule, ROLL_CENTER_HEIGHT, Ruled};
-use crate::setup::{Axle, Grid, SetUp, StepRange, TyreParams};
+use crate::setup::{Axle, Grid, SetUp, StepRange, TyreModel};
 
 /// Checks every rule of model.md section 2 (set-up) and section 4 (tyre) plus the
 /// physical-consistency rules, and returns all violations, in field order.
@@ -143,7 +143,12 @@ fn check_camber_arm(report: &mut Report, path: &str, c: f64) {
     }
 }
 
-fn check_tyre(report: &mut Report, tyre_path: &str, tyre: &TyreParams) {
+/// A Magic Formula tyre was checked when it was read (its rules depend on its file,
+/// see [`super::tyre`]); the section 4 tyre is checked here.
+fn check_tyre(report: &mut Report, tyre_path: &str, tyre: &TyreModel) {
+    let Some(tyre) = tyre.theoretical_slip() else {
+        return;
+    };
     report.rules(tyre_path, tyre);
     check_camber_grip_keeps_force(
         report,
@@ -280,7 +285,7 @@ impl Report {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::setup::{Aero, Differential, Driveline, Steering};
+    use crate::setup::{Aero, Differential, Driveline, Steering, TyreModel, TyreParams};
 
     // ----- helpers ---------------------------------------------------------------
 
@@ -289,6 +294,7 @@ mod tests {
     /// cg_height bounds can be tested without tripping the consistency rule.
     fn base() -> SetUp {
         let tyre = TyreParams {
+            model: None,
             nominal_load: 3000.0,
             friction: 1.6,
             friction_load_exponent: -0.1,
@@ -308,7 +314,7 @@ mod tests {
             static_camber_deg: -3.0,
             static_toe_deg: 0.1,
             roll_steer: 0.0,
-            tyre,
+            tyre: TyreModel::TheoreticalSlip(tyre),
         };
         SetUp {
             name: "test car".to_owned(),
@@ -340,6 +346,13 @@ mod tests {
                 },
             },
         }
+    }
+
+    /// The base's section 4 tyre on `axle`, to edit.
+    fn tyre(axle: &mut Axle) -> &mut TyreParams {
+        axle.tyre
+            .theoretical_slip_mut()
+            .expect("the base has section 4 tyres")
     }
 
     fn paths(errors: &[FieldError]) -> Vec<&str> {
@@ -422,7 +435,7 @@ mod tests {
     #[test]
     fn message_of_non_finite_value_says_finite() {
         let mut setup = base();
-        setup.front.tyre.slip_stiffness = f64::INFINITY;
+        tyre(&mut setup.front).slip_stiffness = f64::INFINITY;
         let errors = errors_of(&setup);
         let messages: Vec<(&str, &str)> = errors
             .iter()
@@ -686,13 +699,13 @@ mod tests {
     fn nominal_load_positive() {
         check(
             "front.tire.nominal_load",
-            |s, v| s.front.tyre.nominal_load = v,
+            |s, v| tyre(&mut s.front).nominal_load = v,
             &[up(0.0), 1e5],
             &[0.0, up(1e5)],
         );
         check(
             "rear.tire.nominal_load",
-            |s, v| s.rear.tyre.nominal_load = v,
+            |s, v| tyre(&mut s.rear).nominal_load = v,
             &[up(0.0)],
             &[0.0],
         );
@@ -702,13 +715,13 @@ mod tests {
     fn friction_0_1_to_3() {
         check(
             "front.tire.friction",
-            |s, v| s.front.tyre.friction = v,
+            |s, v| tyre(&mut s.front).friction = v,
             &[0.1, 3.0],
             &[down(0.1), up(3.0)],
         );
         check(
             "rear.tire.friction",
-            |s, v| s.rear.tyre.friction = v,
+            |s, v| tyre(&mut s.rear).friction = v,
             &[0.1, 3.0],
             &[down(0.1), up(3.0)],
         );
@@ -718,13 +731,13 @@ mod tests {
     fn friction_load_exponent_minus_1_to_0_5() {
         check(
             "front.tire.friction_load_exponent",
-            |s, v| s.front.tyre.friction_load_exponent = v,
+            |s, v| tyre(&mut s.front).friction_load_exponent = v,
             &[-1.0, 0.5],
             &[down(-1.0), up(0.5)],
         );
         check(
             "rear.tire.friction_load_exponent",
-            |s, v| s.rear.tyre.friction_load_exponent = v,
+            |s, v| tyre(&mut s.rear).friction_load_exponent = v,
             &[-1.0, 0.5],
             &[down(-1.0), up(0.5)],
         );
@@ -734,13 +747,13 @@ mod tests {
     fn slip_stiffness_positive() {
         check(
             "front.tire.slip_stiffness",
-            |s, v| s.front.tyre.slip_stiffness = v,
+            |s, v| tyre(&mut s.front).slip_stiffness = v,
             &[up(0.0), 1e7],
             &[0.0, up(1e7)],
         );
         check(
             "rear.tire.slip_stiffness",
-            |s, v| s.rear.tyre.slip_stiffness = v,
+            |s, v| tyre(&mut s.rear).slip_stiffness = v,
             &[up(0.0)],
             &[0.0],
         );
@@ -750,13 +763,13 @@ mod tests {
     fn stiffness_peak_load_ratio_0_5_to_20() {
         check(
             "front.tire.stiffness_peak_load_ratio",
-            |s, v| s.front.tyre.stiffness_peak_load_ratio = v,
+            |s, v| tyre(&mut s.front).stiffness_peak_load_ratio = v,
             &[0.5, 20.0],
             &[down(0.5), up(20.0)],
         );
         check(
             "rear.tire.stiffness_peak_load_ratio",
-            |s, v| s.rear.tyre.stiffness_peak_load_ratio = v,
+            |s, v| tyre(&mut s.rear).stiffness_peak_load_ratio = v,
             &[0.5, 20.0],
             &[down(0.5), up(20.0)],
         );
@@ -766,13 +779,13 @@ mod tests {
     fn shape_factor_1_to_2() {
         check(
             "front.tire.shape_factor",
-            |s, v| s.front.tyre.shape_factor = v,
+            |s, v| tyre(&mut s.front).shape_factor = v,
             &[1.0, 2.0],
             &[down(1.0), up(2.0)],
         );
         check(
             "rear.tire.shape_factor",
-            |s, v| s.rear.tyre.shape_factor = v,
+            |s, v| tyre(&mut s.rear).shape_factor = v,
             &[1.0, 2.0],
             &[down(1.0), up(2.0)],
         );
@@ -782,18 +795,18 @@ mod tests {
     fn curvature_factor_minus_10_to_below_1() {
         check(
             "front.tire.curvature_factor",
-            |s, v| s.front.tyre.curvature_factor = v,
+            |s, v| tyre(&mut s.front).curvature_factor = v,
             &[-10.0, down(1.0)],
             &[down(-10.0), 1.0],
         );
         check(
             "rear.tire.curvature_factor",
-            |s, v| s.rear.tyre.curvature_factor = v,
+            |s, v| tyre(&mut s.rear).curvature_factor = v,
             &[-10.0, down(1.0)],
             &[down(-10.0), 1.0],
         );
         let mut setup = base();
-        setup.front.tyre.curvature_factor = 1.0;
+        tyre(&mut setup.front).curvature_factor = 1.0;
         assert_eq!(
             errors_of(&setup)[0].message,
             "must be at least -10 and less than 1 (got 1)"
@@ -804,13 +817,13 @@ mod tests {
     fn camber_slip_ratio_0_to_1() {
         check(
             "front.tire.camber_slip_ratio",
-            |s, v| s.front.tyre.camber_slip_ratio = v,
+            |s, v| tyre(&mut s.front).camber_slip_ratio = v,
             &[0.0, 1.0],
             &[down(0.0), up(1.0)],
         );
         check(
             "rear.tire.camber_slip_ratio",
-            |s, v| s.rear.tyre.camber_slip_ratio = v,
+            |s, v| tyre(&mut s.rear).camber_slip_ratio = v,
             &[0.0, 1.0],
             &[down(0.0), up(1.0)],
         );
@@ -820,13 +833,13 @@ mod tests {
     fn camber_grip_loss_0_to_30() {
         check(
             "front.tire.camber_grip_loss",
-            |s, v| s.front.tyre.camber_grip_loss = v,
+            |s, v| tyre(&mut s.front).camber_grip_loss = v,
             &[0.0, 30.0],
             &[down(0.0), up(30.0)],
         );
         check(
             "rear.tire.camber_grip_loss",
-            |s, v| s.rear.tyre.camber_grip_loss = v,
+            |s, v| tyre(&mut s.rear).camber_grip_loss = v,
             &[0.0, 30.0],
             &[down(0.0), up(30.0)],
         );
@@ -853,7 +866,7 @@ mod tests {
     #[test]
     fn camber_grip_loss_40_gives_range_and_consistency_messages() {
         let mut setup = base();
-        setup.rear.tyre.camber_grip_loss = 40.0;
+        tyre(&mut setup.rear).camber_grip_loss = 40.0;
         let errors = errors_of(&setup);
         assert_eq!(
             paths(&errors),
@@ -971,7 +984,7 @@ mod tests {
     fn reports_all_fields() {
         let mut setup = base();
         setup.mass = 20.0;
-        setup.front.tyre.friction = 5.0;
+        tyre(&mut setup.front).friction = 5.0;
         setup.rear.static_toe_deg = -6.0;
         setup.aero.drag_area = -1.0;
         set_diff(&mut setup, Some(0.0), None);
@@ -993,7 +1006,7 @@ mod tests {
         setup.yaw_inertia = f64::NAN;
         setup.front.tyre_radial_stiffness = Some(f64::INFINITY);
         setup.front.camber_arm = Some(f64::NAN);
-        setup.rear.tyre.curvature_factor = f64::NEG_INFINITY;
+        tyre(&mut setup.rear).curvature_factor = f64::NEG_INFINITY;
         setup.steering.ackermann = f64::NAN;
         setup.aero.front_downforce_area = f64::INFINITY;
         set_diff(&mut setup, None, Some(f64::INFINITY));

@@ -7,7 +7,9 @@
 pub mod grid;
 pub mod presets;
 pub mod schema;
+pub mod tyre;
 
 pub use grid::{Grid, StepRange};
 pub use presets::{Preset, preset, presets};
 pub use schema::*;
+pub use tyre::*;

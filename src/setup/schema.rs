@@ -6,6 +6,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::tyre::{TheoreticalSlipTag, TyreModel};
+
 /// A complete car set-up.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
@@ -65,9 +67,9 @@ pub struct Axle {
     /// (positive steers into the turn).
     #[serde(default)]
     pub roll_steer: f64,
-    /// Tyre parameters (model.md section 4).
+    /// The tyre, tagged by `model` (model.md sections 4 and 12).
     #[serde(rename = "tire")]
-    pub tyre: TyreParams,
+    pub tyre: TyreModel,
 }
 
 /// Parameters of the v1 tyre: a Magic Formula on the theoretical slip (model.md section 4).
@@ -75,6 +77,9 @@ pub struct Axle {
 #[schema(as = TireParams)]
 #[serde(deny_unknown_fields)]
 pub struct TyreParams {
+    /// `theoretical_slip`, or absent: this tyre is the default.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub model: Option<TheoreticalSlipTag>,
     /// Reference load Z_0, N.
     pub nominal_load: f64,
     /// Peak friction coefficient μ_0 at Z_0 (dimensionless).

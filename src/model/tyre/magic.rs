@@ -99,6 +99,7 @@ mod tests {
 
     fn slick() -> TyreParams {
         TyreParams {
+            model: None,
             nominal_load: 3000.0,
             friction: 1.6,
             friction_load_exponent: -0.1,
