@@ -52,7 +52,24 @@ pub static BUILTIN: &[BuiltinTyre] = &[
         attribution: MFEVAL,
         tir: include_str!("../../../tyres/MagicFormula62_Parameters.tir"),
     },
+    BuiltinTyre {
+        id: "race_slick",
+        name: "Racing slick, FNOMIN 3700 N (gripmap, authored)",
+        attribution: AUTHORED,
+        tir: include_str!("../../../tyres/race_slick.tir"),
+    },
+    BuiltinTyre {
+        id: "fsae_slick",
+        name: "Formula Student slick, FNOMIN 1000 N (gripmap, authored)",
+        attribution: AUTHORED,
+        tir: include_str!("../../../tyres/fsae_slick.tir"),
+    },
 ];
+
+/// The attribution of the tyres written for gripmap.
+const AUTHORED: &str = "Authored for gripmap under the project's MIT licence, not fitted \
+                        to a measured tyre; how its coefficients were chosen is in \
+                        docs/tyres.md.";
 
 /// The built-in tyre with this id (case-sensitive), if any.
 pub fn get(id: &str) -> Option<&'static BuiltinTyre> {

@@ -32,6 +32,11 @@ pub struct MagicFormulaV1 {
 const CAMBER_FACTOR_FLOOR: f64 = 0.05;
 
 impl MagicFormulaV1 {
+    /// Reference load Z_0, N.
+    pub fn nominal_load(&self) -> f64 {
+        self.nominal_load
+    }
+
     /// Precomputes the constants of one tyre.
     pub fn new(p: &TyreParams) -> Self {
         let q = p.stiffness_peak_load_ratio;

@@ -268,6 +268,13 @@ impl MagicFormula6 {
         self.fz0
     }
 
+    /// The file's validity ranges `(min, max)` of F_z (N), κ, α (rad) and γ (rad), in
+    /// that order (FZMIN–FZMAX, KPUMIN–KPUMAX, ALPMIN–ALPMAX, CAMMIN–CAMMAX); `None`
+    /// where the file gives no bound.
+    pub fn input_ranges(&self) -> [(Option<f64>, Option<f64>); 4] {
+        self.ranges.map(|r| (r.min, r.max))
+    }
+
     /// Whether a wheel on `side` sees the file's tyre mirrored.
     fn mirrored(&self, side: WheelSide) -> bool {
         matches!(

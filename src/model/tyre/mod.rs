@@ -1,6 +1,7 @@
 //! Tyres: the force law behind a trait, so that other models (a Magic Formula 6.x read
 //! from a `.tir` file) drop in without touching the vehicle model.
 
+pub mod curves;
 pub mod library;
 mod magic;
 mod magic_formula;
