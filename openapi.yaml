@@ -185,21 +185,21 @@ paths:
       parameters:
       - name: mass
         in: query
-        description: 'CSV uploads: mass m, kg, for x_N'
+        description: 'CSV uploads: mass m, kg, for x_N.'
         required: false
         schema:
           type: number
           format: double
       - name: yaw_inertia
         in: query
-        description: 'CSV uploads: yaw inertia J_z, kg m², for x_N'
+        description: 'CSV uploads: yaw inertia J_z, kg m², for x_N.'
         required: false
         schema:
           type: number
           format: double
       - name: r_dot_window_s
         in: query
-        description: 'CSV uploads: window of the ṙ estimate, s (default 0.1)'
+        description: 'CSV uploads: window of the ṙ estimate, s (default 0.1).'
         required: false
         schema:
           type: number
@@ -679,70 +679,89 @@ components:
           minimum: 0
       additionalProperties: false
     AnalyzeBody:
-      type: object
+      allOf:
+      - type: object
+        properties:
+          lateral_acceleration:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: Lateral acceleration a_y, m/s² (Y = m a_y).
+            maximum: 100
+            minimum: -100
+          lateral_force:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: Lateral force Y at G, N.
+            maximum: 1000000
+            minimum: -1000000
+          patch:
+            oneOf:
+            - $ref: '#/components/schemas/SetUpPatch'
+              description: 'With `preset` only: a JSON Merge Patch of the preset''s set-up.'
+            - type: 'null'
+          preset:
+            type:
+            - string
+            - 'null'
+            description: A preset id.
+          setup:
+            oneOf:
+            - $ref: '#/components/schemas/SetUp'
+              description: A complete set-up.
+            - type: 'null'
+          speeds:
+            type:
+            - array
+            - 'null'
+            items:
+              type: number
+              format: double
+              maximum: 540
+              minimum: 0
+            description: Speeds for the aerodynamic loads, m/s.
+            maxItems: 1000
+          speeds_kmh:
+            type:
+            - array
+            - 'null'
+            items:
+              type: number
+              format: double
+              maximum: 540
+              minimum: 0
+            description: The same in km/h (merged with `speeds`).
+            maxItems: 1000
+        additionalProperties: false
+      - oneOf:
+        - type: object
+          title: a set-up
+          required:
+          - setup
+          properties:
+            patch:
+              type: 'null'
+            preset:
+              type: 'null'
+            setup:
+              $ref: '#/components/schemas/SetUp'
+        - type: object
+          title: a preset
+          required:
+          - preset
+          properties:
+            preset:
+              type: string
+            setup:
+              type: 'null'
       description: |-
-        Body of `POST /v1/setup/analyze`: a car, optional speeds and optionally one of a
-        lateral acceleration and a lateral force (at G, split between the axles as the
-        static weight is, N_X = 0).
-      required:
-      - patch
-      properties:
-        lateral_acceleration:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: Lateral acceleration a_y, m/s² (Y = m a_y).
-          maximum: 100
-          minimum: -100
-        lateral_force:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: Lateral force Y at G, N.
-          maximum: 1000000
-          minimum: -1000000
-        patch:
-          type: object
-          description: |-
-            With `preset` only: a JSON Merge Patch (RFC 7396) of the preset's set-up, e.g.
-            `{"rear": {"roll_stiffness": 120000}}`; `null` removes a member (its default
-            applies), and an object that changes `driveline.differential.type` replaces the
-            differential whole.
-        preset:
-          type:
-          - string
-          - 'null'
-          description: A preset id.
-        setup:
-          oneOf:
-          - $ref: '#/components/schemas/SetUp'
-            description: A complete set-up.
-          - type: 'null'
-        speeds:
-          type:
-          - array
-          - 'null'
-          items:
-            type: number
-            format: double
-            maximum: 540
-            minimum: 0
-          description: Speeds for the aerodynamic loads, m/s.
-          maxItems: 1000
-        speeds_kmh:
-          type:
-          - array
-          - 'null'
-          items:
-            type: number
-            format: double
-            maximum: 540
-            minimum: 0
-          description: The same in km/h (merged with `speeds`).
-          maxItems: 1000
-      additionalProperties: false
+        Body of `POST /v1/setup/analyze`: a car (exactly one of `setup` and `preset`, the
+        preset optionally with a `patch`), optional speeds and optionally one of a lateral
+        acceleration and a lateral force (at G, split between the axles as the static
+        weight is, N_X = 0).
     Axle:
       type: object
       description: 'One axle: geometry, roll stiffness, alignment and tyre.'
@@ -1132,7 +1151,7 @@ components:
           - type: 'null'
         steer_deg:
           oneOf:
-          - $ref: '#/components/schemas/StepRange'
+          - $ref: '#/components/schemas/SteerRange'
             description: Road-wheel steer grid, deg.
           - type: 'null'
         steer_lines_deg:
@@ -1144,7 +1163,9 @@ components:
             format: double
             maximum: 45
             minimum: 0
-          description: Road-wheel steer of the constant-steer lines, deg.
+          description: |-
+            Road-wheel steer of the constant-steer lines, deg; default every whole degree
+            of the steer range.
           maxItems: 1000
         wheels:
           type:
@@ -1153,44 +1174,64 @@ components:
           description: Include per-wheel data in the line columns; default false.
       additionalProperties: false
     CompareEntry:
-      type: object
-      description: 'One entry of a comparison: a car and its condition.'
-      required:
-      - patch
-      properties:
-        label:
-          type:
-          - string
-          - 'null'
-          description: Label, 1–60 characters; default `A`, `B`, … by position.
-          maxLength: 60
-          minLength: 1
-        longitudinal_acceleration:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: Pseudo longitudinal acceleration a_x^p of this entry, m/s², −5…5; default 0.
-          maximum: 5
-          minimum: -5
-        patch:
-          type: object
-          description: |-
-            With `preset` only: a JSON Merge Patch (RFC 7396) of the preset's set-up, e.g.
-            `{"rear": {"roll_stiffness": 120000}}`; `null` removes a member (its default
-            applies), and an object that changes `driveline.differential.type` replaces the
-            differential whole.
-        preset:
-          type:
-          - string
-          - 'null'
-          description: A preset id.
-        setup:
-          oneOf:
-          - $ref: '#/components/schemas/SetUp'
-            description: A complete set-up.
-          - type: 'null'
-      additionalProperties: false
+      allOf:
+      - type: object
+        properties:
+          label:
+            type:
+            - string
+            - 'null'
+            description: Label, 1–60 characters; default `A`, `B`, … by position.
+            maxLength: 60
+            minLength: 1
+          longitudinal_acceleration:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: Pseudo longitudinal acceleration a_x^p of this entry, m/s²; default 0.
+            maximum: 5
+            minimum: -5
+          patch:
+            oneOf:
+            - $ref: '#/components/schemas/SetUpPatch'
+              description: 'With `preset` only: a JSON Merge Patch of the preset''s set-up.'
+            - type: 'null'
+          preset:
+            type:
+            - string
+            - 'null'
+            description: A preset id.
+          setup:
+            oneOf:
+            - $ref: '#/components/schemas/SetUp'
+              description: A complete set-up.
+            - type: 'null'
+        additionalProperties: false
+      - oneOf:
+        - type: object
+          title: a set-up
+          required:
+          - setup
+          properties:
+            patch:
+              type: 'null'
+            preset:
+              type: 'null'
+            setup:
+              $ref: '#/components/schemas/SetUp'
+        - type: object
+          title: a preset
+          required:
+          - preset
+          properties:
+            preset:
+              type: string
+            setup:
+              type: 'null'
+      description: |-
+        One entry of a comparison: a car and its condition. Give exactly one of `setup`
+        and `preset` (the preset optionally with a `patch`).
     CompareResponse:
       type: object
       description: Every entry's MAP and the differences to the baseline.
@@ -1634,18 +1675,21 @@ components:
             type: number
             format: double
           description: Longitudinal acceleration a_x of G (vehicle frame), m/s².
+          maxItems: 1000000
         ay:
           type: array
           items:
             type: number
             format: double
           description: Lateral acceleration a_y of G (vehicle frame), m/s².
+          maxItems: 1000000
         beta_hat_deg:
           type: array
           items:
             type: number
             format: double
-          description: Measured vehicle slip angle β̂, deg.
+          description: Measured vehicle slip angle β̂, deg, within (−90, 90).
+          maxItems: 1000000
         delta_deg:
           type:
           - array
@@ -1654,18 +1698,22 @@ components:
             type: number
             format: double
           description: Front wheel steer, deg (optional).
+          maxItems: 1000000
         mass:
           type:
           - number
           - 'null'
           format: double
           description: Mass m, kg, for x_N.
+          maximum: 5000
+          exclusiveMinimum: 0
         r:
           type: array
           items:
             type: number
             format: double
           description: Yaw rate r, rad/s.
+          maxItems: 1000000
         r_dot:
           type:
           - array
@@ -1674,30 +1722,37 @@ components:
             type: number
             format: double
           description: Yaw acceleration ṙ, rad/s² (optional; estimated when absent).
+          maxItems: 1000000
         r_dot_window_s:
           type:
           - number
           - 'null'
           format: double
           description: Window of the ṙ estimate, s (default 0.1).
+          maximum: 10
+          exclusiveMinimum: 0
         t:
           type: array
           items:
             type: number
             format: double
           description: Time t, s, strictly increasing.
+          maxItems: 1000000
         u:
           type: array
           items:
             type: number
             format: double
           description: Forward speed u of G, m/s.
+          maxItems: 1000000
         yaw_inertia:
           type:
           - number
           - 'null'
           format: double
           description: Yaw inertia J_z, kg m², for x_N.
+          maximum: 100000
+          exclusiveMinimum: 0
       additionalProperties: false
     LateralResponse:
       type: object
@@ -1820,80 +1875,99 @@ components:
           format: double
           description: 'ξ_22: rear load transfer per N of rear lateral force, dimensionless.'
     MapBody:
-      type: object
+      allOf:
+      - type: object
+        properties:
+          ay_levels:
+            type:
+            - array
+            - 'null'
+            items:
+              type: number
+              format: double
+              maximum: 100
+              exclusiveMinimum: 0
+            description: Levels of the constant-lateral-acceleration lines, m/s².
+            maxItems: 1000
+          longitudinal_acceleration:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: |-
+              Pseudo longitudinal acceleration a_x^p, m/s² (+0.5 power-on, −0.5 power-off);
+              default 0.
+            maximum: 5
+            minimum: -5
+          patch:
+            oneOf:
+            - $ref: '#/components/schemas/SetUpPatch'
+              description: 'With `preset` only: a JSON Merge Patch of the preset''s set-up.'
+            - type: 'null'
+          preset:
+            type:
+            - string
+            - 'null'
+            description: A preset id (`GET /v1/presets` lists them).
+          setup:
+            oneOf:
+            - $ref: '#/components/schemas/SetUp'
+              description: A complete set-up.
+            - type: 'null'
+          speeds:
+            oneOf:
+            - $ref: '#/components/schemas/Speeds'
+              description: Speeds of the constant-speed lines, m/s.
+            - type: 'null'
+          steer_deg:
+            oneOf:
+            - $ref: '#/components/schemas/SteerRange'
+              description: Road-wheel steer grid of the constant-speed lines, deg.
+            - type: 'null'
+          steer_lines_deg:
+            type:
+            - array
+            - 'null'
+            items:
+              type: number
+              format: double
+              maximum: 45
+              minimum: 0
+            description: |-
+              Road-wheel steer of the constant-steer lines, deg; default every whole degree
+              of the steer range.
+            maxItems: 1000
+          wheels:
+            type:
+            - boolean
+            - 'null'
+            description: Include per-wheel loads, slips and forces in the line columns; default false.
+        additionalProperties: false
+      - oneOf:
+        - type: object
+          title: a set-up
+          required:
+          - setup
+          properties:
+            patch:
+              type: 'null'
+            preset:
+              type: 'null'
+            setup:
+              $ref: '#/components/schemas/SetUp'
+        - type: object
+          title: a preset
+          required:
+          - preset
+          properties:
+            preset:
+              type: string
+            setup:
+              type: 'null'
       description: |-
-        Body of `POST /v1/map`. Give exactly one of `setup` and `preset` (the preset optionally with a `patch`); every grid member
-        defaults to the preset's grid (the `formula` grid for a custom set-up).
-      required:
-      - patch
-      properties:
-        ay_levels:
-          type:
-          - array
-          - 'null'
-          items:
-            type: number
-            format: double
-            maximum: 100
-            exclusiveMinimum: 0
-          description: Levels of the constant-lateral-acceleration lines, m/s², each in (0, 100].
-          maxItems: 1000
-        longitudinal_acceleration:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: |-
-            Pseudo longitudinal acceleration a_x^p, m/s², −5…5 (+0.5 power-on, −0.5
-            power-off); default 0.
-          maximum: 5
-          minimum: -5
-        patch:
-          type: object
-          description: |-
-            With `preset` only: a JSON Merge Patch (RFC 7396) of the preset's set-up, e.g.
-            `{"rear": {"roll_stiffness": 120000}}`; `null` removes a member (its default
-            applies), and an object that changes `driveline.differential.type` replaces the
-            differential whole.
-        preset:
-          type:
-          - string
-          - 'null'
-          description: A preset id (`formula`, `gp2`, `fsae`, `road`).
-        setup:
-          oneOf:
-          - $ref: '#/components/schemas/SetUp'
-            description: A complete set-up.
-          - type: 'null'
-        speeds:
-          oneOf:
-          - $ref: '#/components/schemas/Speeds'
-            description: Speeds of the constant-speed lines, m/s.
-          - type: 'null'
-        steer_deg:
-          oneOf:
-          - $ref: '#/components/schemas/StepRange'
-            description: Road-wheel steer grid of the constant-speed lines, deg (0 ≤ from < to ≤ 45).
-          - type: 'null'
-        steer_lines_deg:
-          type:
-          - array
-          - 'null'
-          items:
-            type: number
-            format: double
-            maximum: 45
-            minimum: 0
-          description: |-
-            Road-wheel steer of the constant-steer lines, deg; default every whole degree
-            of the steer range.
-          maxItems: 1000
-        wheels:
-          type:
-          - boolean
-          - 'null'
-          description: Include per-wheel loads, slips and forces in the line columns; default false.
-      additionalProperties: false
+        Body of `POST /v1/map`. Give exactly one of `setup` and `preset` (the preset
+        optionally with a `patch`); every grid member defaults to the preset's grid (the
+        `formula` grid for a custom set-up).
     MapResponse:
       type: object
       description: The body of a computed MAP.
@@ -2484,61 +2558,89 @@ components:
         static_loads:
           $ref: '#/components/schemas/AxleLoads'
           description: Static axle loads Z_1^0 = m g a2/l, Z_2^0 = m g a1/l, N.
-    SolveBody:
+    SetUpPatch:
       type: object
-      description: 'Body of `POST /v1/solve`: a car, a speed, and exactly one of `delta_deg` and `ay`.'
-      required:
-      - patch
-      - u
-      properties:
-        ay:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: 'Lateral acceleration ã_y = u r, m/s², 0 < |ay| ≤ 100 (negative: a right turn).'
-          maximum: 100
-          minimum: -100
-        delta_deg:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: 'Road-wheel steer δ, deg, −45…45 (negative: a right turn).'
-          maximum: 45
-          minimum: -45
-        longitudinal_acceleration:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: Pseudo longitudinal acceleration a_x^p, m/s², −5…5; default 0.
-          maximum: 5
-          minimum: -5
-        patch:
-          type: object
-          description: |-
-            With `preset` only: a JSON Merge Patch (RFC 7396) of the preset's set-up, e.g.
-            `{"rear": {"roll_stiffness": 120000}}`; `null` removes a member (its default
-            applies), and an object that changes `driveline.differential.type` replaces the
-            differential whole.
-        preset:
-          type:
-          - string
-          - 'null'
-          description: A preset id.
-        setup:
-          oneOf:
-          - $ref: '#/components/schemas/SetUp'
-            description: A complete set-up.
-          - type: 'null'
-        u:
-          type: number
-          format: double
-          description: Forward speed, m/s, in (0, 150].
-          maximum: 150
-          exclusiveMinimum: 0
-      additionalProperties: false
+      description: |-
+        A JSON Merge Patch (RFC 7396) of a preset's set-up, given with `preset` only, e.g.
+        `{"rear": {"roll_stiffness": 120000}}`: its members replace the preset's, `null`
+        removes a member (its default applies), and an object that changes
+        `driveline.differential.type` replaces the differential whole.
+    SolveBody:
+      allOf:
+      - type: object
+        required:
+        - u
+        properties:
+          ay:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: 'Lateral acceleration ã_y = u r, m/s², not 0 (negative: a right turn).'
+            maximum: 100
+            minimum: -100
+          delta_deg:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: 'Road-wheel steer δ, deg (negative: a right turn).'
+            maximum: 45
+            minimum: -45
+          longitudinal_acceleration:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: Pseudo longitudinal acceleration a_x^p, m/s²; default 0.
+            maximum: 5
+            minimum: -5
+          patch:
+            oneOf:
+            - $ref: '#/components/schemas/SetUpPatch'
+              description: 'With `preset` only: a JSON Merge Patch of the preset''s set-up.'
+            - type: 'null'
+          preset:
+            type:
+            - string
+            - 'null'
+            description: A preset id.
+          setup:
+            oneOf:
+            - $ref: '#/components/schemas/SetUp'
+              description: A complete set-up.
+            - type: 'null'
+          u:
+            type: number
+            format: double
+            description: Forward speed, m/s (required).
+            maximum: 150
+            exclusiveMinimum: 0
+        additionalProperties: false
+      - oneOf:
+        - type: object
+          title: a set-up
+          required:
+          - setup
+          properties:
+            patch:
+              type: 'null'
+            preset:
+              type: 'null'
+            setup:
+              $ref: '#/components/schemas/SetUp'
+        - type: object
+          title: a preset
+          required:
+          - preset
+          properties:
+            preset:
+              type: string
+            setup:
+              type: 'null'
+      description: |-
+        Body of `POST /v1/solve`: a car (exactly one of `setup` and `preset`, the preset
+        optionally with a `patch`), a speed, and exactly one of `delta_deg` and `ay`.
     SpeedLineOut:
       type: object
       description: A constant-speed line.
@@ -2606,6 +2708,32 @@ components:
           type: number
           format: double
           description: Forward speed u, m/s.
+    SpeedRange:
+      type: object
+      description: 'Evenly spaced speeds, m/s: `from`, `from + step`, … up to `to`.'
+      required:
+      - from
+      - to
+      - step
+      properties:
+        from:
+          type: number
+          format: double
+          description: First speed, m/s.
+          maximum: 150
+          exclusiveMinimum: 0
+        step:
+          type: number
+          format: double
+          description: Speed step, m/s.
+          maximum: 150
+          exclusiveMinimum: 0
+        to:
+          type: number
+          format: double
+          description: Last speed, m/s (at least `from`).
+          maximum: 150
+          exclusiveMinimum: 0
     Speeds:
       oneOf:
       - type: array
@@ -2617,8 +2745,7 @@ components:
         description: Speeds in m/s, strictly increasing, each in (0, 150].
         maxItems: 10000
         minItems: 1
-      - $ref: '#/components/schemas/StepRange'
-        description: '`from`, `from + step`, … up to `to`, m/s.'
+      - $ref: '#/components/schemas/SpeedRange'
       description: 'Forward speeds, m/s: a list, or evenly spaced values.'
     SteerLineOut:
       type: object
@@ -2636,6 +2763,34 @@ components:
           description: |-
             The primary-branch points at this δ, in increasing speed (speeds whose branch
             does not reach δ are absent).
+    SteerRange:
+      type: object
+      description: |-
+        Road-wheel steer grid of the constant-speed lines, deg: `from`, `from + step`, …
+        up to `to`, with 0 ≤ `from` < `to` ≤ 45 and at most 10 000 steps.
+      required:
+      - from
+      - to
+      - step
+      properties:
+        from:
+          type: number
+          format: double
+          description: First steer, deg.
+          minimum: 0
+          exclusiveMaximum: 45
+        step:
+          type: number
+          format: double
+          description: Steer step, deg; at least (`to` − `from`)/10000.
+          maximum: 45
+          exclusiveMinimum: 0
+        to:
+          type: number
+          format: double
+          description: Last steer, deg (greater than `from`).
+          maximum: 45
+          exclusiveMinimum: 0
     Steering:
       type: object
       description: Steering system of (7.16).

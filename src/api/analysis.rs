@@ -6,31 +6,15 @@ use axum::body::Bytes;
 use axum::extract::{FromRequest, Request, State};
 use axum::http::{HeaderMap, header};
 use axum::response::{IntoResponse, Response};
-use serde::Deserialize;
 
 use super::body::{JsonBody, Query};
 use super::error::{AnalyzeErrors, KinematicsErrors};
 use super::error::{AppError, ErrorCode};
-use super::openapi::{AnalyzeBody, KinematicsBody};
 use super::{AppState, JobContext, compute};
 use crate::analysis::{self, Channels, KinematicsError, KinematicsOptions, Samples, SetUpAnalysis};
 use crate::request::FieldError;
-use crate::request::Fields;
-
-/// Members of a JSON kinematics request.
-pub(crate) const KINEMATICS_MEMBERS: &[&str] = &[
-    "t",
-    "u",
-    "beta_hat_deg",
-    "r",
-    "ax",
-    "ay",
-    "delta_deg",
-    "r_dot",
-    "mass",
-    "yaw_inertia",
-    "r_dot_window_s",
-];
+use crate::request::analyze::AnalyzeBody;
+use crate::request::kinematics::{KinematicsBody, KinematicsQuery, parse_kinematics};
 
 /// Static and aerodynamic axle loads and balance per speed, roll stiffnesses (also
 /// with rigid tyres), the no-roll axis height, the load-transfer coefficients ξ_ij and,
@@ -41,18 +25,6 @@ pub(crate) const KINEMATICS_MEMBERS: &[&str] = &[
     AnalyzeErrors))]
 pub async fn post_analyze(JsonBody(body): JsonBody) -> Result<Json<SetUpAnalysis>, AppError> {
     Ok(Json(crate::request::analyze::analyze_json(body)?))
-}
-
-/// Options of a CSV kinematics request, in the query string.
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct KinematicsQuery {
-    /// Mass m, kg, for x_N.
-    mass: Option<f64>,
-    /// Yaw inertia J_z, kg m², for x_N.
-    yaw_inertia: Option<f64>,
-    /// Window of the ṙ estimate, s.
-    r_dot_window_s: Option<f64>,
 }
 
 /// A kinematics upload: the raw body (up to `max_upload_bytes`) and its type.
@@ -92,10 +64,7 @@ fn wants_csv(headers: &HeaderMap) -> bool {
 /// as members) or `text/csv` (a header naming the columns, options in the query
 /// string), up to 32 MiB. Undefined values are null. `Accept: text/csv` answers CSV.
 #[utoipa::path(post, path = "/v1/kinematics", tag = "analysis",
-    params(
-        ("mass" = Option<f64>, Query, description = "CSV uploads: mass m, kg, for x_N"),
-        ("yaw_inertia" = Option<f64>, Query, description = "CSV uploads: yaw inertia J_z, kg m², for x_N"),
-        ("r_dot_window_s" = Option<f64>, Query, description = "CSV uploads: window of the ṙ estimate, s (default 0.1)")),
+    params(KinematicsQuery),
     request_body(content(
         (KinematicsBody = "application/json"),
         (String = "text/csv", example = "t,u,beta_hat_deg,r,ax,ay\n0,20,0,0.5,0,10\n0.01,20,0,0.5,0,10\n"))),
@@ -118,13 +87,7 @@ pub async fn post_kinematics(
                     format!("the CSV is not UTF-8: {e}"),
                 )
             })?;
-            let options = KinematicsOptions {
-                mass: query.mass,
-                yaw_inertia: query.yaw_inertia,
-                r_dot_window_s: query
-                    .r_dot_window_s
-                    .unwrap_or(KinematicsOptions::default().r_dot_window_s),
-            };
+            let options = query.validate()?;
             (
                 analysis::parse_csv(text).map_err(kinematics_error)?,
                 options,
@@ -207,50 +170,16 @@ impl std::io::Write for CheckedWriter<'_> {
     }
 }
 
-/// Samples and options from a JSON body, every failing member reported.
+/// Samples and options from a JSON body.
 fn json_samples(bytes: &[u8]) -> Result<(Samples, KinematicsOptions), AppError> {
-    let value: serde_json::Value = serde_json::from_slice(bytes)
-        .map_err(|e| AppError::malformed_json(e.line(), e.column(), &e.to_string()))?;
-    let mut fields = Fields::new(value, KINEMATICS_MEMBERS)?;
-    let column = |fields: &mut Fields, name: &str| {
-        let given = fields.has(name);
-        let c = fields.take::<Vec<f64>>(name);
-        if !given {
-            fields.error(name, format!("missing column `{name}`"));
-        }
-        c
-    };
-    let [t, u, beta_hat_deg, r, ax, ay] =
-        ["t", "u", "beta_hat_deg", "r", "ax", "ay"].map(|n| column(&mut fields, n));
-    let delta_deg = fields.take::<Vec<f64>>("delta_deg");
-    let r_dot = fields.take::<Vec<f64>>("r_dot");
-    let mass = fields.take::<f64>("mass");
-    let yaw_inertia = fields.take::<f64>("yaw_inertia");
-    let window = fields.take::<f64>("r_dot_window_s");
-    fields.check()?;
-    let (Some(t), Some(u), Some(beta_hat_deg), Some(r), Some(ax), Some(ay)) =
-        (t, u, beta_hat_deg, r, ax, ay)
-    else {
-        return Err(AppError::internal(
-            "kinematics columns missing after the check",
-        ));
-    };
-    let samples = Samples {
-        t,
-        u,
-        beta_hat_deg,
-        r,
-        ax,
-        ay,
-        delta_deg,
-        r_dot,
-    };
-    let options = KinematicsOptions {
-        mass,
-        yaw_inertia,
-        r_dot_window_s: window.unwrap_or(KinematicsOptions::default().r_dot_window_s),
-    };
-    Ok((samples, options))
+    let value: serde_json::Value = serde_json::from_slice(bytes).map_err(|e| {
+        AppError::malformed_json(
+            e.line(),
+            e.column(),
+            &crate::request::parse::message_without_position(&e),
+        )
+    })?;
+    Ok(parse_kinematics(value)?)
 }
 
 /// The response to bad samples: 422 naming the column (and row), 400 for bad CSV text.

@@ -11,9 +11,10 @@ use super::body::JsonBody;
 use super::error::AppError;
 use super::error::MapErrors;
 use super::map::{MapResponse, map_body};
-use super::openapi::{CompareBody, StreamLine};
+use super::openapi::StreamLine;
 use super::{AppState, JobContext, Solves, compute, stream};
 use crate::map::{self, Map, MapRequest, line_count};
+use crate::request::compare::CompareBody;
 use crate::request::compare::{ValidatedComparison, parse_compare};
 
 /// The MAPs of every entry, in order, with progress over all their lines.

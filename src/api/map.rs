@@ -9,10 +9,11 @@ use serde::Serialize;
 use super::body::JsonBody;
 use super::error::AppError;
 use super::error::MapErrors;
-use super::openapi::{MapBody, StreamLine};
+use super::openapi::StreamLine;
 use super::{AppState, Solves, compute, stream};
 use crate::map::{self, Map, MapRequest, Point, PointColumns};
 use crate::request::RequestError;
+use crate::request::map::MapBody;
 use crate::request::map::parse_map;
 use crate::setup::{Grid, SetUp};
 

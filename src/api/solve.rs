@@ -6,9 +6,9 @@ use axum::{Extension, Json};
 use super::body::JsonBody;
 use super::error::SolveErrors;
 use super::error::{AppError, ErrorCode};
-use super::openapi::SolveBody;
 use super::{AppState, Solves, compute};
 use crate::map::{Point, SinglePointError, solve_point};
+use crate::request::solve::SolveBody;
 use crate::request::solve::{ValidatedSolve, parse_solve};
 
 /// One steady state on the primary branch (continued from δ = 0) at a speed and a

@@ -1,19 +1,15 @@
-//! The body of `/v1/setup/analyze`: a set-up, speeds and a lateral load, validated,
-//! and the closed-form analysis of model.md section 9 (pure, no solve).
+//! The body of `/v1/setup/analyze`: a car, speeds and a lateral load, validated, and
+//! the closed-form analysis of model.md section 9 (pure, no solve).
 
-use super::{Fields, Range, RequestError};
+use serde::Deserialize;
+use utoipa::ToSchema;
+
+use super::body::{CarMembers, SetUpPatch, parse_body};
+use super::setup_rules::{FieldRule, ListRule, Ruled};
+use super::validate::Report;
+use super::{Range, RequestError};
 use crate::analysis::{self, Lateral, SetUpAnalysis};
-
-/// Members a set-up analysis request may have.
-pub const ANALYZE_MEMBERS: &[&str] = &[
-    "setup",
-    "preset",
-    "patch",
-    "speeds",
-    "speeds_kmh",
-    "lateral_acceleration",
-    "lateral_force",
-];
+use crate::setup::SetUp;
 
 /// Most speeds one analysis may list (in each of `speeds` and `speeds_kmh`).
 pub const MAX_SPEEDS: usize = 1000;
@@ -26,54 +22,94 @@ pub const LATERAL_ACCELERATION: Range = Range::between(-100.0, 100.0, "m/s²");
 /// Lateral force of an analysis, N.
 pub const LATERAL_FORCE: Range = Range::between(-1e6, 1e6, "N");
 
-/// The analysis of a request body, as `/v1/setup/analyze` answers it (also used by
-/// `gripmap analyze`).
+/// Body of `POST /v1/setup/analyze`: a car (exactly one of `setup` and `preset`, the
+/// preset optionally with a `patch`), optional speeds and optionally one of a lateral
+/// acceleration and a lateral force (at G, split between the axles as the static
+/// weight is, N_X = 0).
+#[derive(Clone, Debug, PartialEq, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct AnalyzeBody {
+    /// A complete set-up.
+    pub setup: Option<SetUp>,
+    /// A preset id.
+    pub preset: Option<String>,
+    /// With `preset` only: a JSON Merge Patch of the preset's set-up.
+    pub patch: Option<SetUpPatch>,
+    /// Speeds for the aerodynamic loads, m/s.
+    pub speeds: Option<Vec<f64>>,
+    /// The same in km/h (merged with `speeds`).
+    pub speeds_kmh: Option<Vec<f64>>,
+    /// Lateral acceleration a_y, m/s² (Y = m a_y).
+    pub lateral_acceleration: Option<f64>,
+    /// Lateral force Y at G, N.
+    pub lateral_force: Option<f64>,
+}
+
+impl Ruled for AnalyzeBody {
+    const COMPONENT: &'static str = "AnalyzeBody";
+    const RULES: &'static [FieldRule<Self>] = &[
+        FieldRule {
+            name: "lateral_acceleration",
+            range: LATERAL_ACCELERATION,
+            get: |b| b.lateral_acceleration,
+        },
+        FieldRule {
+            name: "lateral_force",
+            range: LATERAL_FORCE,
+            get: |b| b.lateral_force,
+        },
+    ];
+    const LISTS: &'static [ListRule<Self>] = &[
+        ListRule {
+            name: "speeds",
+            max_items: MAX_SPEEDS,
+            item: SPEED_MS,
+            get: |b| b.speeds.as_deref(),
+        },
+        ListRule {
+            name: "speeds_kmh",
+            max_items: MAX_SPEEDS,
+            item: SPEED_KMH,
+            get: |b| b.speeds_kmh.as_deref(),
+        },
+    ];
+}
+
+/// The analysis of a request body, as `/v1/setup/analyze` answers it.
 pub fn analyze_json(body: serde_json::Value) -> Result<SetUpAnalysis, RequestError> {
-    let mut fields = Fields::new(body, ANALYZE_MEMBERS)?;
-    let car = fields.take_car()?;
-    let speeds = take_speeds(&mut fields);
-    let lateral = take_lateral(&mut fields);
-    fields.check()?;
-    let Some(car) = car else {
-        return Err(RequestError::Internal("analysis without a car".to_owned()));
-    };
-    Ok(analysis::analyze(&car.setup, &speeds, lateral))
+    parse_body::<AnalyzeBody>(body)?.analyze()
 }
 
-/// `speeds` (m/s) and `speeds_kmh` (km/h), merged in increasing order; none by default.
-fn take_speeds(fields: &mut Fields) -> Vec<f64> {
-    let mut speeds = Vec::new();
-    for (key, factor, range) in [
-        ("speeds", 1.0, SPEED_MS),
-        ("speeds_kmh", 1.0 / 3.6, SPEED_KMH),
-    ] {
-        let Some(list) = fields.take_list::<f64>(key, MAX_SPEEDS) else {
-            continue;
-        };
-        for (k, &v) in list.iter().enumerate() {
-            match range.check(&format!("{key}[{k}]"), v) {
-                Ok(v) => speeds.push(v * factor),
-                Err(e) => fields.push(e),
-            }
+impl AnalyzeBody {
+    /// The analysis, or every range and consistency error of the body.
+    pub fn analyze(self) -> Result<SetUpAnalysis, RequestError> {
+        let mut report = Report::default();
+        report.rules("", &self);
+        if self.lateral_acceleration.is_some() && self.lateral_force.is_some() {
+            report.push(
+                "lateral_force",
+                "give either `lateral_acceleration` or `lateral_force`, not both",
+            );
         }
+        let car = CarMembers {
+            setup: self.setup,
+            preset: self.preset,
+            patch: self.patch,
+        }
+        .resolve("", &mut report)?;
+        report.finish().map_err(RequestError::Invalid)?;
+        let Some(car) = car else {
+            return Err(RequestError::Internal("analysis without a car".to_owned()));
+        };
+        // `speeds` (m/s) and `speeds_kmh` (km/h), merged in increasing order.
+        let mut speeds: Vec<f64> = self.speeds.unwrap_or_default();
+        speeds.extend(self.speeds_kmh.unwrap_or_default().iter().map(|v| v / 3.6));
+        speeds.sort_by(f64::total_cmp);
+        let lateral = match (self.lateral_acceleration, self.lateral_force) {
+            (Some(a), _) => Some(Lateral::Acceleration(a)),
+            (None, Some(y)) => Some(Lateral::Force(y)),
+            (None, None) => None,
+        };
+        Ok(analysis::analyze(&car.setup, &speeds, lateral))
     }
-    speeds.sort_by(f64::total_cmp);
-    speeds
-}
-
-/// At most one of `lateral_acceleration` (m/s², |a_y| ≤ 100) and `lateral_force` (N).
-fn take_lateral(fields: &mut Fields) -> Option<Lateral> {
-    if fields.has("lateral_acceleration") && fields.has("lateral_force") {
-        fields.error(
-            "lateral_force",
-            "give either `lateral_acceleration` or `lateral_force`, not both",
-        );
-        return None;
-    }
-    if let Some(a) = fields.take_number("lateral_acceleration", &LATERAL_ACCELERATION) {
-        return Some(Lateral::Acceleration(a));
-    }
-    fields
-        .take_number("lateral_force", &LATERAL_FORCE)
-        .map(Lateral::Force)
 }

@@ -1,31 +1,91 @@
-//! The body of `/v1/compare`: 2 to 6 entries (a label, a set-up, a_x^p) on one grid,
+//! The body of `/v1/compare`: 2 to 6 entries (a label, a car, a_x^p) on one grid,
 //! validated, with the solve count of all entries checked.
 
-use super::map::{GridParts, check_solve_count, default_grid, take_longitudinal_acceleration};
-use super::{Fields, RequestError};
-use crate::map::MapRequest;
+use serde::Deserialize;
+use utoipa::ToSchema;
 
-/// Members a compare request may have.
-pub const MEMBERS: &[&str] = &[
-    "entries",
-    "speeds",
-    "steer_deg",
-    "steer_lines_deg",
-    "ay_levels",
-    "wheels",
-];
-/// Members of one entry.
-pub const ENTRY_MEMBERS: &[&str] = &[
-    "label",
-    "setup",
-    "preset",
-    "patch",
-    "longitudinal_acceleration",
-];
+use super::RequestError;
+use super::body::{CarMembers, SetUpPatch, Speeds, SteerRange, parse_body};
+use super::map::{
+    GridMembers, LONGITUDINAL_ACCELERATION, MAX_AY_LEVELS, MAX_STEER_LINES, check_solve_count,
+    default_grid,
+};
+use super::setup_rules::{FieldRule, ListRule, Ruled};
+use super::validate::{AY_LEVEL, Report, STEER_LINE};
+use crate::map::MapRequest;
+use crate::setup::SetUp;
+
 /// Entries a comparison may have: a baseline and up to five others.
 pub const ENTRIES: std::ops::RangeInclusive<usize> = 2..=6;
 /// Longest label, characters.
 pub const MAX_LABEL: usize = 60;
+
+/// Body of `POST /v1/compare`: 2 to 6 entries on one grid; the first is the
+/// baseline. Grid members default to the first entry's preset grid.
+#[derive(Clone, Debug, PartialEq, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct CompareBody {
+    /// The cars compared, the baseline first.
+    pub entries: Vec<CompareEntry>,
+    /// Speeds of the constant-speed lines, m/s.
+    pub speeds: Option<Speeds>,
+    /// Road-wheel steer grid, deg.
+    pub steer_deg: Option<SteerRange>,
+    /// Road-wheel steer of the constant-steer lines, deg; default every whole degree
+    /// of the steer range.
+    pub steer_lines_deg: Option<Vec<f64>>,
+    /// Levels of the constant-lateral-acceleration lines, m/s².
+    pub ay_levels: Option<Vec<f64>>,
+    /// Include per-wheel data in the line columns; default false.
+    pub wheels: Option<bool>,
+}
+
+/// One entry of a comparison: a car and its condition. Give exactly one of `setup`
+/// and `preset` (the preset optionally with a `patch`).
+#[derive(Clone, Debug, PartialEq, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct CompareEntry {
+    /// Label, 1–60 characters; default `A`, `B`, … by position.
+    pub label: Option<String>,
+    /// A complete set-up.
+    pub setup: Option<SetUp>,
+    /// A preset id.
+    pub preset: Option<String>,
+    /// With `preset` only: a JSON Merge Patch of the preset's set-up.
+    pub patch: Option<SetUpPatch>,
+    /// Pseudo longitudinal acceleration a_x^p of this entry, m/s²; default 0.
+    #[serde(rename = "longitudinal_acceleration")]
+    #[schema(rename = "longitudinal_acceleration")]
+    pub ax_pseudo: Option<f64>,
+}
+
+impl Ruled for CompareBody {
+    const COMPONENT: &'static str = "CompareBody";
+    const RULES: &'static [FieldRule<Self>] = &[];
+    const LISTS: &'static [ListRule<Self>] = &[
+        ListRule {
+            name: "steer_lines_deg",
+            max_items: MAX_STEER_LINES,
+            item: STEER_LINE,
+            get: |b| b.steer_lines_deg.as_deref(),
+        },
+        ListRule {
+            name: "ay_levels",
+            max_items: MAX_AY_LEVELS,
+            item: AY_LEVEL,
+            get: |b| b.ay_levels.as_deref(),
+        },
+    ];
+}
+
+impl Ruled for CompareEntry {
+    const COMPONENT: &'static str = "CompareEntry";
+    const RULES: &'static [FieldRule<Self>] = &[FieldRule {
+        name: "longitudinal_acceleration",
+        range: LONGITUDINAL_ACCELERATION,
+        get: |e| e.ax_pseudo,
+    }];
+}
 
 /// One validated entry of a comparison.
 #[derive(Clone, Debug, PartialEq)]
@@ -45,80 +105,101 @@ pub struct ValidatedComparison {
     pub wheels: bool,
 }
 
-/// A `/v1/compare` body taken apart and validated: the entry count first, then every
-/// failing member, then the solve count of all entries against `max_solves`.
+/// A `/v1/compare` body read and validated, the solve count of all entries checked
+/// against `max_solves`.
 pub fn parse_compare(
     body: serde_json::Value,
     max_solves: u64,
 ) -> Result<ValidatedComparison, RequestError> {
-    let mut fields = Fields::new(body, MEMBERS)?;
-    // The count is checked before any entry is looked at (a long list is one error).
-    let given = fields.has("entries");
-    if let Some(n) = fields.array_len("entries")
-        && !ENTRIES.contains(&n)
-    {
-        fields.error("entries", entries_message(n));
-        fields.discard("entries");
-    }
-    let mut k = 0;
-    let entries = fields.take_each("entries", ENTRY_MEMBERS, |entry| {
-        let default_label = char::from(b'A' + (k % 26) as u8).to_string();
-        k += 1;
-        let label = match entry.take::<String>("label") {
-            Some(l) if (1..=MAX_LABEL).contains(&l.chars().count()) => Some(l),
-            Some(_) => {
-                entry.error("label", format!("must be 1 to {MAX_LABEL} characters long"));
-                None
-            }
-            None if entry.has("label") => None,
-            None => Some(default_label),
-        };
-        let car = entry.take_car()?;
-        let ax = take_longitudinal_acceleration(entry);
-        Ok(label
-            .zip(car)
-            .map(|(label, car)| (label, car, ax.unwrap_or(0.0))))
-    })?;
-    let grid = GridParts::take(&mut fields);
-    let wheels: Option<bool> = fields.take("wheels");
-    let first_car = entries
-        .as_ref()
-        .and_then(|e| e.first())
-        .map(|(_, car, _)| car);
-    let grid = grid.resolve(default_grid(first_car), &mut fields);
-    if !given {
-        fields.error("entries", "missing: a list of 2 to 6 entries");
-    }
-    fields.check()?;
-    let (entries, Some(grid)) = (entries.unwrap_or_default(), grid) else {
-        return Err(RequestError::Internal(
-            "comparison without a grid".to_owned(),
-        ));
-    };
-    let wheels = wheels.unwrap_or(false);
-    let asked = grid
-        .solve_count(wheels)
-        .saturating_mul(entries.len() as u64);
-    check_solve_count(asked, max_solves)?;
-    let entries = entries
-        .into_iter()
-        .map(|(label, car, ax)| ComparisonEntry {
-            label,
-            request: MapRequest {
-                setup: car.setup,
-                grid: grid.clone(),
-                ax_pseudo: ax,
-            },
-        })
-        .collect();
-    Ok(ValidatedComparison { entries, wheels })
+    parse_body::<CompareBody>(body)?.validate(max_solves)
 }
 
-/// The error of a list of `n` entries, outside [`ENTRIES`].
-fn entries_message(n: usize) -> String {
-    format!(
-        "must hold {} to {} entries (got {n})",
-        ENTRIES.start(),
-        ENTRIES.end()
-    )
+impl CompareBody {
+    /// The entry count first (a long list is one error, its entries unread), then
+    /// every range and consistency error, then the solve count of all entries.
+    pub fn validate(self, max_solves: u64) -> Result<ValidatedComparison, RequestError> {
+        let mut report = Report::default();
+        let n = self.entries.len();
+        if !ENTRIES.contains(&n) {
+            report.push(
+                "entries",
+                format!(
+                    "must hold {} to {} entries (got {n})",
+                    ENTRIES.start(),
+                    ENTRIES.end()
+                ),
+            );
+        }
+        // The body's own rules, reported after the grid's (which repeat some of
+        // them) so that the grid's errors keep its members' order.
+        let mut rules = Report::default();
+        rules.rules("", &self);
+        if let Some(range) = &self.steer_deg {
+            rules.rules("steer_deg", range);
+        }
+        let entries = if ENTRIES.contains(&n) {
+            self.entries
+        } else {
+            Vec::new()
+        };
+        let mut resolved = Vec::with_capacity(entries.len());
+        for (k, entry) in entries.into_iter().enumerate() {
+            let prefix = format!("entries[{k}]");
+            report.rules(&prefix, &entry);
+            let label = match entry.label {
+                Some(l) if (1..=MAX_LABEL).contains(&l.chars().count()) => Some(l),
+                Some(_) => {
+                    report.push(
+                        format!("{prefix}.label"),
+                        format!("must be 1 to {MAX_LABEL} characters long"),
+                    );
+                    None
+                }
+                None => Some(char::from(b'A' + (k % 26) as u8).to_string()),
+            };
+            let car = CarMembers {
+                setup: entry.setup,
+                preset: entry.preset,
+                patch: entry.patch,
+            }
+            .resolve(&prefix, &mut report)?;
+            if let (Some(label), Some(car)) = (label, car) {
+                resolved.push((label, car, entry.ax_pseudo.unwrap_or(0.0)));
+            }
+        }
+        let first_car = resolved.first().map(|(_, car, _)| car);
+        let grid = GridMembers {
+            speeds: self.speeds,
+            steer_deg: self.steer_deg,
+            steer_lines_deg: self.steer_lines_deg,
+            ay_levels: self.ay_levels,
+        }
+        .resolve(default_grid(first_car), &mut report);
+        if let Err(errors) = rules.finish() {
+            report.absorb_new(errors);
+        }
+        report.finish().map_err(RequestError::Invalid)?;
+        let Some(grid) = grid else {
+            return Err(RequestError::Internal(
+                "comparison without a grid".to_owned(),
+            ));
+        };
+        let wheels = self.wheels.unwrap_or(false);
+        let asked = grid
+            .solve_count(wheels)
+            .saturating_mul(resolved.len() as u64);
+        check_solve_count(asked, max_solves)?;
+        let entries = resolved
+            .into_iter()
+            .map(|(label, car, ax_pseudo)| ComparisonEntry {
+                label,
+                request: MapRequest {
+                    setup: car.setup,
+                    grid: grid.clone(),
+                    ax_pseudo,
+                },
+            })
+            .collect();
+        Ok(ValidatedComparison { entries, wheels })
+    }
 }

@@ -1,23 +1,15 @@
-//! The body of `/v1/map` (and each grid of `/v1/compare`): the set-up, the grid with
-//! its defaults, a_x^p and `wheels`, validated, with the solve count checked.
+//! The body of `/v1/map` (and the grid of `/v1/compare`): the car, the grid with its
+//! defaults, a_x^p and `wheels`, validated, with the solve count checked.
 
-use super::validate_grid;
-use super::{Fields, Range, RequestError, ResolvedSetUp};
+use serde::Deserialize;
+use utoipa::ToSchema;
+
+use super::body::{CarMembers, ResolvedSetUp, SetUpPatch, Speeds, SteerRange, parse_body};
+use super::setup_rules::{FieldRule, ListRule, Ruled};
+use super::validate::{AY_LEVEL, Report, STEER_LINE};
+use super::{Range, RequestError, validate_grid};
 use crate::map::MapRequest;
-use crate::setup::{Grid, StepRange};
-
-/// Members a map request may have.
-pub const MEMBERS: &[&str] = &[
-    "setup",
-    "preset",
-    "patch",
-    "speeds",
-    "steer_deg",
-    "steer_lines_deg",
-    "ay_levels",
-    "longitudinal_acceleration",
-    "wheels",
-];
+use crate::setup::{Grid, SetUp, StepRange};
 
 /// Most speeds a request may list, or a `{"from", "to", "step"}` range expand to.
 pub const MAX_SPEEDS: usize = 10_000;
@@ -29,6 +21,59 @@ pub const MAX_AY_LEVELS: usize = 1_000;
 /// The pseudo longitudinal acceleration a_x^p accepted, m/s².
 pub const LONGITUDINAL_ACCELERATION: Range = Range::between(-5.0, 5.0, "m/s²");
 
+/// Body of `POST /v1/map`. Give exactly one of `setup` and `preset` (the preset
+/// optionally with a `patch`); every grid member defaults to the preset's grid (the
+/// `formula` grid for a custom set-up).
+#[derive(Clone, Debug, PartialEq, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct MapBody {
+    /// A complete set-up.
+    pub setup: Option<SetUp>,
+    /// A preset id (`GET /v1/presets` lists them).
+    pub preset: Option<String>,
+    /// With `preset` only: a JSON Merge Patch of the preset's set-up.
+    pub patch: Option<SetUpPatch>,
+    /// Speeds of the constant-speed lines, m/s.
+    pub speeds: Option<Speeds>,
+    /// Road-wheel steer grid of the constant-speed lines, deg.
+    pub steer_deg: Option<SteerRange>,
+    /// Road-wheel steer of the constant-steer lines, deg; default every whole degree
+    /// of the steer range.
+    pub steer_lines_deg: Option<Vec<f64>>,
+    /// Levels of the constant-lateral-acceleration lines, m/s².
+    pub ay_levels: Option<Vec<f64>>,
+    /// Pseudo longitudinal acceleration a_x^p, m/s² (+0.5 power-on, −0.5 power-off);
+    /// default 0.
+    #[serde(rename = "longitudinal_acceleration")]
+    #[schema(rename = "longitudinal_acceleration")]
+    pub ax_pseudo: Option<f64>,
+    /// Include per-wheel loads, slips and forces in the line columns; default false.
+    pub wheels: Option<bool>,
+}
+
+impl Ruled for MapBody {
+    const COMPONENT: &'static str = "MapBody";
+    const RULES: &'static [FieldRule<Self>] = &[FieldRule {
+        name: "longitudinal_acceleration",
+        range: LONGITUDINAL_ACCELERATION,
+        get: |b| b.ax_pseudo,
+    }];
+    const LISTS: &'static [ListRule<Self>] = &[
+        ListRule {
+            name: "steer_lines_deg",
+            max_items: MAX_STEER_LINES,
+            item: STEER_LINE,
+            get: |b| b.steer_lines_deg.as_deref(),
+        },
+        ListRule {
+            name: "ay_levels",
+            max_items: MAX_AY_LEVELS,
+            item: AY_LEVEL,
+            get: |b| b.ay_levels.as_deref(),
+        },
+    ];
+}
+
 /// A parsed, validated map request: what to compute and whether the answer has
 /// per-wheel data.
 #[derive(Clone, Debug, PartialEq)]
@@ -39,76 +84,106 @@ pub struct ValidatedMap {
     pub wheels: bool,
 }
 
-/// A `/v1/map` body taken apart and validated: every failing member, then the solve
-/// count against `max_solves`.
+/// A `/v1/map` body read and validated, the solve count checked against `max_solves`.
 pub fn parse_map(body: serde_json::Value, max_solves: u64) -> Result<ValidatedMap, RequestError> {
-    let mut fields = Fields::new(body, MEMBERS)?;
-    let car = fields.take_car()?;
-    let grid = GridParts::take(&mut fields);
-    let ax = take_longitudinal_acceleration(&mut fields);
-    let wheels: Option<bool> = fields.take("wheels");
-    let grid = grid.resolve(default_grid(car.as_ref()), &mut fields);
-    fields.check()?;
-    let (Some(car), Some(grid)) = (car, grid) else {
-        // `check` passed, so the car and the grid were resolved; be safe regardless.
-        return Err(RequestError::Internal(
-            "request has no car or grid".to_owned(),
-        ));
-    };
-    let wheels = wheels.unwrap_or(false);
-    check_solve_count(grid.solve_count(wheels), max_solves)?;
-    Ok(ValidatedMap {
-        request: MapRequest {
-            setup: car.setup,
-            grid,
-            ax_pseudo: ax.unwrap_or(0.0),
-        },
-        wheels,
-    })
+    parse_body::<MapBody>(body)?.validate(max_solves)
+}
+
+impl MapBody {
+    /// Every range and consistency error of the body, then the solve count against
+    /// `max_solves`.
+    pub fn validate(self, max_solves: u64) -> Result<ValidatedMap, RequestError> {
+        let mut report = Report::default();
+        // The body's own rules, reported after the grid's (which repeat some of
+        // them) so that the grid's errors keep its members' order.
+        let mut rules = Report::default();
+        rules.rules("", &self);
+        if let Some(range) = &self.steer_deg {
+            rules.rules("steer_deg", range);
+        }
+        let car = CarMembers {
+            setup: self.setup,
+            preset: self.preset,
+            patch: self.patch,
+        }
+        .resolve("", &mut report)?;
+        let grid = GridMembers {
+            speeds: self.speeds,
+            steer_deg: self.steer_deg,
+            steer_lines_deg: self.steer_lines_deg,
+            ay_levels: self.ay_levels,
+        }
+        .resolve(default_grid(car.as_ref()), &mut report);
+        if let Err(errors) = rules.finish() {
+            report.absorb_new(errors);
+        }
+        report.finish().map_err(RequestError::Invalid)?;
+        let (Some(car), Some(grid)) = (car, grid) else {
+            // `finish` passed, so the car and the grid were resolved; be safe regardless.
+            return Err(RequestError::Internal(
+                "request has no car or grid".to_owned(),
+            ));
+        };
+        let wheels = self.wheels.unwrap_or(false);
+        check_solve_count(grid.solve_count(wheels), max_solves)?;
+        Ok(ValidatedMap {
+            request: MapRequest {
+                setup: car.setup,
+                grid,
+                ax_pseudo: self.ax_pseudo.unwrap_or(0.0),
+            },
+            wheels,
+        })
+    }
 }
 
 /// The optional grid members of a request (`speeds`, `steer_deg`, `steer_lines_deg`,
 /// `ay_levels`), before defaults are filled in.
-pub struct GridParts {
-    speeds: Option<Vec<f64>>,
-    steer_deg: Option<StepRange>,
-    steer_lines_deg: Option<Vec<f64>>,
-    ay_levels: Option<Vec<f64>>,
+pub struct GridMembers {
+    /// Speeds, m/s.
+    pub speeds: Option<Speeds>,
+    /// Steer grid, deg.
+    pub steer_deg: Option<SteerRange>,
+    /// Constant-steer lines, deg.
+    pub steer_lines_deg: Option<Vec<f64>>,
+    /// Constant-ã_y levels, m/s².
+    pub ay_levels: Option<Vec<f64>>,
 }
 
-impl GridParts {
-    /// Takes the grid members out of `fields`.
-    pub fn take(fields: &mut Fields) -> Self {
-        Self {
-            speeds: fields.take_values("speeds", MAX_SPEEDS),
-            steer_deg: fields.take_range("steer_deg"),
-            steer_lines_deg: fields.take_list("steer_lines_deg", MAX_STEER_LINES),
-            ay_levels: fields.take_list("ay_levels", MAX_AY_LEVELS),
-        }
-    }
-
-    /// The grid, with what the request left out taken from `defaults`; its
-    /// violations are recorded in `fields` (then `None`).
-    pub fn resolve(self, defaults: Grid, fields: &mut Fields) -> Option<Grid> {
-        let steer_lines_deg = match (self.steer_lines_deg, &self.steer_deg) {
+impl GridMembers {
+    /// The grid, with what the request left out taken from `defaults`; its violations
+    /// are recorded in `report` (then `None`). The body's rules have already reported
+    /// lists over their length (checked here with the defaults in their place, so their
+    /// items are never looked at) and items out of range (reported once).
+    pub fn resolve(self, defaults: Grid, report: &mut Report) -> Option<Grid> {
+        let before = report.len();
+        let within = |list: Option<Vec<f64>>, max: usize| list.filter(|l| l.len() <= max);
+        let speeds = match self.speeds {
+            Some(speeds) => speeds.values("speeds", MAX_SPEEDS, report),
+            None => Some(defaults.speeds.clone()),
+        };
+        let steer_deg: Option<StepRange> = self.steer_deg.map(Into::into);
+        let steer_lines_deg = match (within(self.steer_lines_deg, MAX_STEER_LINES), &steer_deg) {
             (Some(lines), _) => lines,
-            // A steer grid without steer lines: a line at every whole degree of it.
-            (None, Some(range)) => range.whole_units(),
-            (None, None) => defaults.steer_lines_deg,
+            // A steer grid without steer lines: a line at every whole degree of it
+            // (within the lines' range: a steer grid beyond it is its own error).
+            (None, Some(range)) => range
+                .whole_units()
+                .into_iter()
+                .filter(|&delta| STEER_LINE.contains(delta))
+                .collect(),
+            (None, None) => defaults.steer_lines_deg.clone(),
         };
         let grid = Grid {
-            speeds: self.speeds.unwrap_or(defaults.speeds),
-            steer_deg: self.steer_deg.unwrap_or(defaults.steer_deg),
+            speeds: speeds.clone().unwrap_or(defaults.speeds),
+            steer_deg: steer_deg.unwrap_or(defaults.steer_deg),
             steer_lines_deg,
-            ay_levels: self.ay_levels.unwrap_or(defaults.ay_levels),
+            ay_levels: within(self.ay_levels, MAX_AY_LEVELS).unwrap_or(defaults.ay_levels),
         };
-        match validate_grid(&grid) {
-            Ok(()) => Some(grid),
-            Err(errors) => {
-                fields.absorb("", errors);
-                None
-            }
+        if let Err(errors) = validate_grid(&grid) {
+            report.absorb_new(errors);
         }
+        (speeds.is_some() && report.len() == before).then_some(grid)
     }
 }
 
@@ -130,11 +205,6 @@ pub fn default_grid(car: Option<&ResolvedSetUp>) -> Grid {
                 ay_levels: vec![],
             }),
     }
-}
-
-/// The optional `longitudinal_acceleration` member, m/s², within ±5.
-pub fn take_longitudinal_acceleration(fields: &mut Fields) -> Option<f64> {
-    fields.take_number("longitudinal_acceleration", &LONGITUDINAL_ACCELERATION)
 }
 
 /// [`RequestError::TooManySolves`] when `asked` exceeds `limit`.

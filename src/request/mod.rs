@@ -2,19 +2,25 @@
 //! it must pass, with errors that name every failing field. Used by the HTTP service
 //! (`api`) and the command line alike; it knows nothing of HTTP.
 //!
+//! Each body is one serde type, read by [`body::parse_body`] (the first structural
+//! error, with its path) and checked by its own `validate` (every range and
+//! consistency error); its OpenAPI schema comes from the same type, and its rules
+//! table ([`setup_rules::Ruled`]) gives both `validate` and the schema's bounds.
+//!
 //! - [`rules`]: [`Range`] and [`FieldError`], the vocabulary of every rule.
-//! - [`setup_rules`]: the range of every numeric set-up field, one table per type,
-//!   walked by [`validate()`] and written into the OpenAPI schema.
+//! - [`setup_rules`]: the rules tables, one per type (set-up types here, body types
+//!   beside their bodies), and how they are written into the OpenAPI document.
 //! - [`validate`](mod@validate): set-up and grid validation, every violation reported.
-//! - [`fields`]: a JSON body taken apart member by member, every failure recorded;
-//!   [`error`] says why a request is refused.
+//! - [`body`]: what every body shares (reading, the car, the grid ranges).
+//! - [`map`], [`compare`], [`solve`], [`analyze`], [`kinematics`]: one body each.
 //! - [`parse`]: JSON → validated [`crate::setup::SetUp`], with paths for structural
-//!   errors.
+//!   errors; [`patch`]: JSON Merge Patch; [`error`]: why a request is refused.
 
 pub mod analyze;
+pub mod body;
 pub mod compare;
 pub mod error;
-pub mod fields;
+pub mod kinematics;
 pub mod map;
 pub mod parse;
 pub mod patch;
@@ -23,8 +29,81 @@ pub mod setup_rules;
 pub mod solve;
 pub mod validate;
 
+pub use body::{ResolvedSetUp, parse_body};
 pub use error::RequestError;
-pub use fields::{Fields, ResolvedSetUp};
 pub use parse::{SetUpError, from_value, parse_setup};
 pub use rules::{Bound, FieldError, Range};
 pub use validate::{validate, validate_grid};
+
+/// Writes every request rule into the OpenAPI document: the set-up types' bounds, the
+/// bodies' numbers and lists, the grid ranges, the entries of a comparison and the
+/// length of a label.
+pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
+    use setup_rules::apply;
+    use utoipa::openapi::RefOr;
+    use utoipa::openapi::schema::Schema;
+    setup_rules::apply_bounds(doc);
+    body::apply_bounds(doc);
+    apply::<map::MapBody>(doc);
+    apply::<compare::CompareBody>(doc);
+    apply::<compare::CompareEntry>(doc);
+    apply::<solve::SolveBody>(doc);
+    apply::<analyze::AnalyzeBody>(doc);
+    apply::<kinematics::KinematicsBody>(doc);
+    let Some(components) = doc.components.as_mut() else {
+        return;
+    };
+    if let Some(RefOr::T(Schema::Object(body))) = components.schemas.get_mut("CompareBody")
+        && let Some(RefOr::T(Schema::Array(entries))) = body.properties.get_mut("entries")
+    {
+        entries.min_items = Some(*compare::ENTRIES.start());
+        entries.max_items = Some(*compare::ENTRIES.end());
+    }
+    if let Some(RefOr::T(Schema::Object(entry))) = components.schemas.get_mut("CompareEntry")
+        && let Some(RefOr::T(Schema::Object(label))) = entry.properties.get_mut("label")
+    {
+        label.min_length = Some(1);
+        label.max_length = Some(compare::MAX_LABEL);
+    }
+    for component in ["MapBody", "SolveBody", "AnalyzeBody", "CompareEntry"] {
+        car_choice(&mut components.schemas, component);
+    }
+}
+
+/// States "exactly one of `setup` and `preset`, `patch` with `preset` only" in
+/// `component`'s schema: the object becomes `allOf: [the object, oneOf: [a set-up,
+/// a preset]]`. Optional members may be `null` (absent), so each branch says which
+/// members must then be null rather than absent.
+fn car_choice(
+    schemas: &mut std::collections::BTreeMap<
+        String,
+        utoipa::openapi::RefOr<utoipa::openapi::schema::Schema>,
+    >,
+    component: &str,
+) {
+    use utoipa::openapi::schema::{AllOfBuilder, ObjectBuilder, OneOfBuilder, Schema, Type};
+    use utoipa::openapi::{Ref, RefOr};
+    let Some(RefOr::T(Schema::Object(object))) = schemas.get(component) else {
+        return;
+    };
+    let null = || ObjectBuilder::new().schema_type(Type::Null);
+    let with_setup = ObjectBuilder::new()
+        .title(Some("a set-up"))
+        .required("setup")
+        .property("setup", Ref::from_schema_name("SetUp"))
+        .property("preset", null())
+        .property("patch", null());
+    let with_preset = ObjectBuilder::new()
+        .title(Some("a preset"))
+        .required("preset")
+        .property("preset", ObjectBuilder::new().schema_type(Type::String))
+        .property("setup", null());
+    let mut object = object.clone();
+    let description = object.description.take();
+    let schema = AllOfBuilder::new()
+        .item(object)
+        .item(OneOfBuilder::new().item(with_setup).item(with_preset))
+        .description(description)
+        .build();
+    schemas.insert(component.to_owned(), RefOr::T(Schema::AllOf(schema)));
+}

@@ -49,11 +49,22 @@ pub fn parse_setup(json: &str) -> Result<SetUp, SetUpError> {
 /// instance the `setup` member of a request). Paths in errors are relative to the
 /// value; a caller that nests it prefixes its own path (`setup.`).
 pub fn from_value(value: serde_json::Value) -> Result<SetUp, SetUpError> {
-    reject_arrays(&value, "")?;
-    check_differential_keys(&value)?;
+    precheck_setup(&value).map_err(SetUpError::Structure)?;
     let setup: SetUp = serde_path_to_error::deserialize(value).map_err(structure_error)?;
     validate(&setup).map_err(SetUpError::Invalid)?;
     Ok(setup)
+}
+
+/// What serde's derived types would let through in a set-up: an array anywhere (taken
+/// by position) and keys of a differential without parameters. Paths are relative to
+/// the set-up.
+pub(crate) fn precheck_setup(value: &serde_json::Value) -> Result<(), FieldError> {
+    let structure = |e| match e {
+        SetUpError::Structure(e) => e,
+        other => FieldError::new("", other.to_string()),
+    };
+    reject_arrays(value, "").map_err(structure)?;
+    check_differential_keys(value).map_err(structure)
 }
 
 /// serde's derived structs also accept a JSON array, matched to the fields by

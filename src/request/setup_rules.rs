@@ -24,12 +24,27 @@ pub struct FieldRule<T> {
     pub get: fn(&T) -> Option<f64>,
 }
 
+/// The length and item range of one list-of-numbers member of a schema type.
+pub struct ListRule<T> {
+    /// The member's JSON name.
+    pub name: &'static str,
+    /// Most items (the schema's `maxItems`); a longer list is one error, reported
+    /// before any item is looked at.
+    pub max_items: usize,
+    /// Each item's allowed values and unit.
+    pub item: Range,
+    /// Its items; `None` when absent.
+    pub get: fn(&T) -> Option<&[f64]>,
+}
+
 /// A schema type with a rules table.
 pub trait Ruled: Sized + 'static {
     /// Name of its OpenAPI component schema.
     const COMPONENT: &'static str;
     /// Its numeric members' rules.
     const RULES: &'static [FieldRule<Self>];
+    /// Its list-of-numbers members' rules.
+    const LISTS: &'static [ListRule<Self>] = &[];
 }
 
 /// Largest sharpness χ of a limited-slip differential, s. model.md states no upper
@@ -257,19 +272,37 @@ pub fn apply_bounds(doc: &mut OpenApi) {
     apply::<Differential>(doc);
 }
 
-fn apply<T: Ruled>(doc: &mut OpenApi) {
+/// Writes `T`'s rules into its component schema: each number's bounds, each list's
+/// `maxItems` and its items' bounds.
+pub fn apply<T: Ruled>(doc: &mut OpenApi) {
     let Some(components) = doc.components.as_mut() else {
         return;
     };
     let Some(RefOr::T(schema)) = components.schemas.get_mut(T::COMPONENT) else {
         return;
     };
-    for rule in T::RULES {
-        for object in objects_mut(schema) {
+    for object in objects_mut(schema) {
+        for rule in T::RULES {
             if let Some(RefOr::T(Schema::Object(property))) = object.properties.get_mut(rule.name) {
                 set_bounds(property, &rule.range);
             }
         }
+        for rule in T::LISTS {
+            if let Some(RefOr::T(Schema::Array(array))) = object.properties.get_mut(rule.name) {
+                set_list_bounds(array, rule.max_items, &rule.item);
+            }
+        }
+    }
+}
+
+/// `maxItems` of a list and the bounds of its (number) items.
+pub fn set_list_bounds(array: &mut utoipa::openapi::schema::Array, max_items: usize, item: &Range) {
+    use utoipa::openapi::schema::ArrayItems;
+    array.max_items = Some(max_items);
+    if let ArrayItems::RefOrSchema(schema) = &mut array.items
+        && let RefOr::T(Schema::Object(number)) = schema.as_mut()
+    {
+        set_bounds(number, item);
     }
 }
 

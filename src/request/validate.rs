@@ -6,7 +6,7 @@
 //! checked object (`front.tire.friction`, `speeds[3]`).
 
 use super::rules::{Bound, FieldError, Range, join, num};
-use super::setup_rules::{FieldRule, ROLL_CENTER_HEIGHT, Ruled};
+use super::setup_rules::{FieldRule, ListRule, ROLL_CENTER_HEIGHT, Ruled};
 use crate::setup::{Axle, Grid, SetUp, StepRange, TyreParams};
 
 /// Checks every rule of model.md section 2 (set-up) and section 4 (tyre) plus the
@@ -46,6 +46,11 @@ pub fn validate_grid(grid: &Grid) -> Result<(), Vec<FieldError>> {
     report.finish()
 }
 
+/// The message of a list over its `maxItems`.
+pub fn too_many_items(max_items: usize, got: usize) -> String {
+    format!("must have at most {max_items} items (got {got})")
+}
+
 // ---------------------------------------------------------------------------------
 // Grid ranges, and the set-up rules a range table cannot state.
 
@@ -60,13 +65,16 @@ pub const SPEED: Range = Range {
     hi: Bound::Inclusive(150.0),
     unit: "m/s",
 };
-const STEER_FROM: Range = Range::at_least(0.0, "deg");
-const STEER_TO: Range = Range {
-    lo: Bound::Unbounded,
-    hi: Bound::Inclusive(45.0),
+/// `steer_deg.from` of a MAP grid, deg.
+pub const STEER_FROM: Range = Range {
+    lo: Bound::Inclusive(0.0),
+    hi: Bound::Exclusive(45.0),
     unit: "deg",
 };
-const STEER_STEP: Range = Range::above(0.0, "deg");
+/// `steer_deg.to` of a MAP grid, deg.
+pub const STEER_TO: Range = Range::above_to(0.0, 45.0, "deg");
+/// `steer_deg.step` of a MAP grid, deg.
+pub const STEER_STEP: Range = Range::above_to(0.0, 45.0, "deg");
 /// A finer step would make one constant-speed line cost more than 10 000 solves.
 const MAX_STEER_INTERVALS: f64 = 10_000.0;
 /// Road-wheel steer of a constant-steer line, deg.
@@ -237,19 +245,47 @@ fn check_steer_range(report: &mut Report, range: &StepRange) {
 // Machinery: ranges and the error collector.
 
 /// Collects violations; never stops at the first.
-#[derive(Default)]
-struct Report {
+/// The violations found so far by a validation.
+#[derive(Debug, Default)]
+pub struct Report {
     errors: Vec<FieldError>,
 }
 
 impl Report {
-    fn push(&mut self, path: impl Into<String>, message: impl Into<String>) {
+    /// Records an error at `path`.
+    pub fn push(&mut self, path: impl Into<String>, message: impl Into<String>) {
         self.errors.push(FieldError::new(path, message));
+    }
+
+    /// Records `errors` found inside member `prefix` (`""` for the root).
+    pub fn absorb(&mut self, prefix: &str, errors: Vec<FieldError>) {
+        self.errors
+            .extend(errors.into_iter().map(|e| e.within(prefix)));
+    }
+
+    /// Records those of `errors` not recorded already (the same path and message):
+    /// a rule checked both on a body and on what it builds is reported once.
+    pub fn absorb_new(&mut self, errors: Vec<FieldError>) {
+        for e in errors {
+            if !self.errors.contains(&e) {
+                self.errors.push(e);
+            }
+        }
+    }
+
+    /// The number of violations recorded so far.
+    pub fn len(&self) -> usize {
+        self.errors.len()
+    }
+
+    /// Whether no violation was recorded.
+    pub fn is_empty(&self) -> bool {
+        self.errors.is_empty()
     }
 
     /// Checks that `value` is finite and in `range`; returns whether it is, so that
     /// rules depending on this value can be skipped instead of piling up messages.
-    fn number(&mut self, path: &str, value: f64, range: Range) -> bool {
+    pub fn number(&mut self, path: &str, value: f64, range: Range) -> bool {
         match range.check(path, value) {
             Ok(_) => true,
             Err(error) => {
@@ -259,16 +295,35 @@ impl Report {
         }
     }
 
-    /// Checks every rule of `T`'s table on `value`, paths under `prefix`.
-    fn rules<T: Ruled>(&mut self, prefix: &str, value: &T) {
+    /// Checks every rule of `T`'s tables on `value`, paths under `prefix`. A list over
+    /// its most items is one error; its items are then not looked at.
+    pub fn rules<T: Ruled>(&mut self, prefix: &str, value: &T) {
         for FieldRule { name, range, get } in T::RULES {
             if let Some(x) = get(value) {
                 self.number(&join(prefix, name), x, *range);
             }
         }
+        for ListRule {
+            name,
+            max_items,
+            item,
+            get,
+        } in T::LISTS
+        {
+            let Some(items) = get(value) else { continue };
+            let path = join(prefix, name);
+            if items.len() > *max_items {
+                self.push(path, too_many_items(*max_items, items.len()));
+                continue;
+            }
+            for (k, &x) in items.iter().enumerate() {
+                self.number(&format!("{path}[{k}]"), x, *item);
+            }
+        }
     }
 
-    fn finish(self) -> Result<(), Vec<FieldError>> {
+    /// All violations, or `Ok` when there were none.
+    pub fn finish(self) -> Result<(), Vec<FieldError>> {
         if self.errors.is_empty() {
             Ok(())
         } else {
@@ -1119,12 +1174,12 @@ mod tests {
     }
 
     #[test]
-    fn steer_step_positive() {
+    fn steer_step_positive_and_at_most_the_largest_span() {
         check_grid(
             "steer_deg.step",
             |g, v| g.steer_deg.step = v,
-            &[12.0, 100.0],
-            &[0.0, -0.05],
+            &[12.0, 45.0],
+            &[0.0, -0.05, up(45.0)],
         );
     }
 

@@ -67,15 +67,21 @@ async fn analyze_gives_the_gp2_exercise_loads() {
 #[tokio::test]
 async fn analyze_reports_every_bad_field() {
     let base = start(Config::default()).await;
-    let body = json!({"setup": {"name": ""}, "speeds_kmh": [0, -5], "lateral_acceleration": 1, "lateral_force": 2, "x": 1});
+    // A body of the right shape: every range and consistency error at once.
+    let body = json!({"preset": "formula", "patch": {"name": ""}, "speeds_kmh": [0, -5],
+        "lateral_acceleration": 1, "lateral_force": 2});
     let (status, r) = post_json(&base, "/v1/setup/analyze", &body).await;
     assert_eq!(status, 422);
     assert_eq!(r["error"]["code"], "invalid_input");
     let p = paths(&r);
-    for want in ["x", "speeds_kmh[1]", "lateral_force"] {
+    for want in ["speeds_kmh[1]", "lateral_force", "setup.name"] {
         assert!(p.iter().any(|q| q == want), "{want} in {p:?}");
     }
-    assert!(p.iter().any(|q| q.starts_with("setup.")), "{p:?}");
+    // A body of the wrong shape: its first structural error, with its path.
+    let body = json!({"preset": "formula", "speeds_kmh": [0, -5], "x": 1});
+    let (status, r) = post_json(&base, "/v1/setup/analyze", &body).await;
+    assert_eq!(status, 422);
+    assert_eq!(paths(&r), ["x"]);
 }
 
 fn circle_json() -> Value {

@@ -235,15 +235,25 @@ async fn three_bad_set_up_fields_are_all_listed() {
 #[tokio::test]
 async fn unknown_and_mistyped_fields_are_422_with_paths() {
     let base = start(Config::default()).await;
-    let request = json!({"preset": "formula", "speedz": [30], "wheels": "yes"});
-    let (status, body) = post(&base, "/v1/map", &request).await;
-    assert_eq!(status, 422);
-    assert_eq!(error_code(&body), "invalid_input");
-    let paths = error_paths(&body);
-    assert!(
-        paths.contains(&"speedz") && paths.contains(&"wheels"),
-        "{paths:?}"
-    );
+    for (request, path) in [
+        (json!({"preset": "formula", "speedz": [30]}), "speedz"),
+        (json!({"preset": "formula", "wheels": "yes"}), "wheels"),
+        (
+            json!({"preset": "formula", "speeds": [30, "x"]}),
+            "speeds[1]",
+        ),
+        (
+            json!({"preset": "formula", "steer_deg": [0, 10, 1]}),
+            "steer_deg",
+        ),
+        (json!({"setup": [1, 2]}), "setup"),
+        (json!({"preset": "formula", "patch": "x"}), "patch"),
+    ] {
+        let (status, body) = post(&base, "/v1/map", &request).await;
+        assert_eq!(status, 422, "{request}");
+        assert_eq!(error_code(&body), "invalid_input");
+        assert_eq!(error_paths(&body), [path], "{request}: {body}");
+    }
 
     let (_, formula) = get(&base, "/v1/presets/formula").await;
     let mut setup = formula["setup"].clone();

@@ -381,7 +381,7 @@ async fn null_optional_members_count_as_absent() {
     assert_eq!(status, 422);
     assert_eq!(fields(&body)[0]["path"], "u");
     let doc = openapi(&base).await;
-    let ay = &doc["components"]["schemas"]["SolveBody"]["properties"]["ay"]["type"];
+    let ay = &doc["components"]["schemas"]["SolveBody"]["allOf"][0]["properties"]["ay"]["type"];
     assert!(
         ay.as_array().is_some_and(|t| t.contains(&json!("null"))),
         "{ay}"

@@ -253,54 +253,90 @@ async fn rules_no_range_can_state() {
     }
 }
 
-/// A cheap valid body for each request component, and where it is posted.
-fn request_base(component: &str) -> Option<(&'static str, Value, &'static str)> {
+/// A cheap valid body for each request component, where it is posted and where the
+/// component sits in it (a JSON pointer).
+fn request_base(component: &str) -> (&'static str, Value, &'static str) {
     let grid =
         json!({"speeds": [30], "steer_deg": {"from": 0, "to": 2, "step": 1}, "ay_levels": [5]});
     let mut map = grid.clone();
     map["preset"] = json!("formula");
-    Some(match component {
+    let mut compare = grid;
+    compare["entries"] = json!([{"preset": "formula"}, {"preset": "gp2"}]);
+    let n = 5;
+    let t: Vec<f64> = (0..n).map(|k| f64::from(k) * 0.01).collect();
+    let column = |x: f64| vec![x; t.len()];
+    let kinematics = json!({"t": t, "u": column(20.0), "beta_hat_deg": column(0.0),
+        "r": column(0.5), "ax": column(0.0), "ay": column(10.0)});
+    match component {
         "MapBody" => ("/v1/map", map, ""),
+        "SteerRange" => {
+            map["steer_deg"] = json!({"from": 0, "to": 45, "step": 5});
+            ("/v1/map", map, "/steer_deg")
+        }
+        "SpeedRange" => {
+            map["speeds"] = json!({"from": 10, "to": 150, "step": 70});
+            ("/v1/map", map, "/speeds")
+        }
         "SolveBody" => (
             "/v1/solve",
             json!({"preset": "formula", "u": 30, "delta_deg": 0}),
             "",
         ),
         "AnalyzeBody" => ("/v1/setup/analyze", json!({"preset": "formula"}), ""),
-        "CompareEntry" => {
-            let mut compare = grid;
-            compare["entries"] = json!([{"preset": "formula"}, {"preset": "gp2"}]);
-            ("/v1/compare", compare, "/entries/1")
-        }
-        _ => return None,
-    })
+        "CompareBody" => ("/v1/compare", compare, ""),
+        "CompareEntry" => ("/v1/compare", compare, "/entries/1"),
+        "KinematicsBody" => ("/v1/kinematics", kinematics, ""),
+        other => panic!("no base body for {other}"),
+    }
 }
 
-/// The request members' bounds (speed, steer, ã_y, a_x^p, lateral load, list items)
-/// read from the document and posted: the bound passes validation, just outside is
-/// a 422 naming the member.
+/// The members of a request component's schema (inside `allOf` when the schema
+/// also states the choice of car).
+fn request_properties<'a>(doc: &'a Value, component: &str) -> &'a serde_json::Map<String, Value> {
+    let schema = &doc["components"]["schemas"][component];
+    let object = match schema["allOf"].as_array() {
+        Some(parts) => &parts[0],
+        None => schema,
+    };
+    object["properties"]
+        .as_object()
+        .unwrap_or_else(|| panic!("{component} has properties"))
+}
+
+/// The request members' bounds (speed, steer, ã_y, a_x^p, lateral load, list items,
+/// grid ranges, telemetry options) read from the document and posted: the bound
+/// passes validation, just outside is a 422 naming the member with its range.
 #[tokio::test]
 async fn every_numeric_request_bound_is_the_servers() {
     let base = start(Config::default()).await;
     let doc = get(&base, "/openapi.json").await;
     let mut probed = 0;
-    for component in ["MapBody", "SolveBody", "AnalyzeBody", "CompareEntry"] {
-        let properties = doc["components"]["schemas"][component]["properties"]
-            .as_object()
-            .expect("properties");
-        for (name, property) in properties {
+    for component in [
+        "MapBody",
+        "SteerRange",
+        "SpeedRange",
+        "SolveBody",
+        "AnalyzeBody",
+        "CompareBody",
+        "CompareEntry",
+        "KinematicsBody",
+    ] {
+        for (name, property) in request_properties(&doc, component) {
             let (items, schema) = if property["items"].is_object() {
                 (true, &property["items"])
             } else {
                 (false, property)
             };
             let (min, max, min_exclusive, max_exclusive) = bounds(schema);
-            let (Some(min), Some(max)) = (min, max) else {
-                assert!(
-                    !is_number(schema),
-                    "{component}.{name} is a number without a finite range"
-                );
+            if !is_number(schema) {
                 continue;
+            }
+            let (min, max) = match (min, max) {
+                (Some(min), Some(max)) => (min, max),
+                // Telemetry columns take any finite value (their rules are the
+                // section 10 checks: increasing time, |β̂| < 90°…).
+                (None, None) if component == "KinematicsBody" && items => continue,
+                _ => panic!("{component}.{name} is a number without a finite range"),
             };
             let inside = |x: f64, exclusive: bool, up: bool| match (exclusive, up) {
                 (true, true) => x.next_up(),
@@ -312,37 +348,48 @@ async fn every_numeric_request_bound_is_the_servers() {
                 (false, true) => x.next_down(),
                 (false, false) => x.next_up(),
             };
-            let cases = [
-                (inside(min, min_exclusive, true), true),
-                (outside(min, min_exclusive, true), false),
+            let mut cases = vec![
                 (inside(max, max_exclusive, false), true),
                 (outside(max, max_exclusive, false), false),
             ];
+            // A range's step has the listed rule: at most 10 000 steer steps, 10 000
+            // speeds, so the smallest step allowed depends on `from` and `to`.
+            if !(component.ends_with("Range") && name == "step") {
+                cases.push((inside(min, min_exclusive, true), true));
+                cases.push((outside(min, min_exclusive, true), false));
+            }
             for (value, accepted) in cases {
-                let (path, mut body, at) = request_base(component).expect("a base body");
+                let (path, mut body, at) = request_base(component);
                 // solve: one target only; ay = 0 is the listed rule (straight running
                 // is delta_deg = 0), so probe ay without delta_deg.
-                if name == "ay" {
+                if name == "ay" && component == "SolveBody" {
                     body.as_object_mut().expect("object").remove("delta_deg");
+                }
+                if component == "SpeedRange" && name == "to" {
+                    let from = if value > 0.0 { value.min(1e-3) } else { 1e-3 };
+                    body["speeds"]["from"] = json!(from);
+                }
+                if component == "SteerRange" && name == "to" {
+                    body["steer_deg"]["from"] = json!(0.0_f64.min(value));
+                    body["steer_deg"]["step"] = json!(1.0);
                 }
                 let value_json = if items { json!([value]) } else { json!(value) };
                 let target = if at.is_empty() {
                     &mut body
                 } else {
-                    body.pointer_mut(at).expect("entry")
+                    body.pointer_mut(at).expect("component in the body")
                 };
                 target[name] = value_json;
                 let (status, answer) = post(&base, path, &body).await;
-                let member = if at.is_empty() {
-                    name.clone()
-                } else {
-                    format!("entries[1].{name}")
-                };
-                let member = if items {
-                    format!("{member}[0]")
-                } else {
-                    member
-                };
+                let member = format!(
+                    "{}{name}{}",
+                    at.trim_start_matches('/')
+                        .replace("/1", "[1]")
+                        .replace('/', ".")
+                        .to_owned()
+                        + if at.is_empty() { "" } else { "." },
+                    if items { "[0]" } else { "" }
+                );
                 let refused = answer["error"]["code"] == "invalid_input";
                 assert_eq!(
                     !refused, accepted,
@@ -358,5 +405,5 @@ async fn every_numeric_request_bound_is_the_servers() {
             }
         }
     }
-    assert!(probed >= 40, "{probed} probes");
+    assert!(probed >= 60, "{probed} probes");
 }

@@ -188,24 +188,30 @@ async fn compare_gives_per_speed_differences_to_the_baseline() {
 #[tokio::test]
 async fn compare_reports_every_bad_field_with_its_entry() {
     let base = start(Config::default()).await;
-    let body = json!({"entries": [{"preset": "formula", "bad": 1},
-        {"setup": {"name": "x"}, "longitudinal_acceleration": 9}], "speedz": 1});
+    let body = json!({"entries": [{"preset": "formula", "label": ""},
+        {"preset": "formula", "patch": {"mass": 1}, "longitudinal_acceleration": 9}],
+        "speeds": [30, -5]});
     let response = post(&base, "/v1/compare", &body).await;
     assert_eq!(response.status().as_u16(), 422);
     let r: Value = response.json().await.expect("json");
     assert_eq!(r["error"]["code"], "invalid_input");
     let paths = error_paths(&r);
     for p in [
-        "speedz",
-        "entries[0].bad",
+        "speeds[1]",
+        "entries[0].label",
         "entries[1].longitudinal_acceleration",
+        "entries[1].setup.mass",
     ] {
         assert!(paths.contains(&p), "{p} in {paths:?}");
     }
-    assert!(
-        paths.iter().any(|p| p.starts_with("entries[1].setup.")),
-        "{paths:?}"
-    );
+    // The first structural error, with its entry.
+    let body = json!({"entries": [{"preset": "formula", "bad": 1}, {"preset": "gp2"}]});
+    let r: Value = post(&base, "/v1/compare", &body)
+        .await
+        .json()
+        .await
+        .expect("json");
+    assert_eq!(error_paths(&r), ["entries[0].bad"]);
     let one = post(
         &base,
         "/v1/compare",
@@ -462,7 +468,7 @@ async fn the_openapi_document_is_served_and_matches_the_repository_copy() {
 async fn grid_and_other_field_errors_are_reported_together() {
     let base = start(Config::default()).await;
     let body = json!({"preset": "formula", "speeds": [30, -50], "steer_deg": {"from": 0, "to": 90, "step": 1},
-        "longitudinal_acceleration": 9, "wheels": "yes"});
+        "longitudinal_acceleration": 9, "ay_levels": [0]});
     let response = post(&base, "/v1/map", &body).await;
     assert_eq!(response.status().as_u16(), 422);
     let r: Value = response.json().await.expect("json");
@@ -471,7 +477,7 @@ async fn grid_and_other_field_errors_are_reported_together() {
         "speeds[1]",
         "steer_deg.to",
         "longitudinal_acceleration",
-        "wheels",
+        "ay_levels[0]",
     ] {
         assert!(paths.contains(&p), "{p} in {paths:?}");
     }
