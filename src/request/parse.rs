@@ -50,8 +50,7 @@ pub fn parse_setup(json: &str) -> Result<SetUp, SetUpError> {
 /// instance the `setup` member of a request). Paths in errors are relative to the
 /// value; a caller that nests it prefixes its own path (`setup.`).
 pub fn from_value(value: serde_json::Value) -> Result<SetUp, SetUpError> {
-    reject_arrays(&value, "")?;
-    check_differential_keys(&value)?;
+    precheck_shape(&value)?;
     // Kept to report a tyre object's problems at their own paths (below); a clone,
     // so each file is still read only once when the set-up is good.
     let tyres = [
@@ -61,27 +60,52 @@ pub fn from_value(value: serde_json::Value) -> Result<SetUp, SetUpError> {
     let setup: SetUp = match serde_path_to_error::deserialize(value) {
         Ok(setup) => setup,
         Err(err) => {
-            return Err(
-                tyre_errors(&err.path().to_string(), tyres).unwrap_or_else(|| structure_error(err))
-            );
+            let located = err.path().to_string();
+            let at_a_tyre = tyres
+                .iter()
+                .any(|(axle, _)| located == format!("{axle}.tire"));
+            return Err(at_a_tyre
+                .then(|| tyre_problems(tyres))
+                .flatten()
+                .unwrap_or_else(|| structure_error(err)));
         }
     };
     validate(&setup).map_err(SetUpError::Invalid)?;
     Ok(setup)
 }
 
-/// A tyre object that fails to read (model.md section 12) fails the set-up's
-/// deserialisation at the object, with its problems in one message. When the failure
-/// is at `front.tire` or `rear.tire`, read the tyre objects again on their own and
-/// report the problems at their paths: the first shape error as such, else every
-/// problem of both (`front.tire.tir: line 212: …`).
-fn tyre_errors(located: &str, tyres: [(&str, Option<serde_json::Value>); 2]) -> Option<SetUpError> {
-    if !tyres
-        .iter()
-        .any(|(axle, _)| located == format!("{axle}.tire"))
-    {
-        return None;
+/// What serde's derived types would let through in a set-up (an array anywhere, taken
+/// by position, and keys of a differential without parameters), and the first problem
+/// of its tyre objects at its own path (`front.tire.tir: line 206: …`), which serde
+/// would report at the tyre object. Paths are relative to the set-up.
+///
+/// The tyre objects are read here and again when the set-up is deserialised: a file is
+/// read twice per request (tens of µs), never per solve.
+pub(crate) fn precheck_setup(value: &serde_json::Value) -> Result<(), FieldError> {
+    let structure = |e| match e {
+        SetUpError::Structure(e) => e,
+        other => FieldError::new("", other.to_string()),
+    };
+    precheck_shape(value).map_err(structure)?;
+    let tyres =
+        ["front", "rear"].map(|axle| (axle, value.get(axle).and_then(|a| a.get("tire")).cloned()));
+    match tyre_problems(tyres) {
+        Some(SetUpError::Invalid(errors)) => errors.into_iter().next().map_or(Ok(()), Err),
+        Some(other) => Err(structure(other)),
+        None => Ok(()),
     }
+}
+
+/// An array anywhere, or keys of a differential without parameters.
+fn precheck_shape(value: &serde_json::Value) -> Result<(), SetUpError> {
+    reject_arrays(value, "")?;
+    check_differential_keys(value)
+}
+
+/// The problems of the tyre objects `(axle, object)` read on their own (model.md
+/// section 12), at their paths: the first shape error as such, else every problem of
+/// both; `None` when both read.
+fn tyre_problems(tyres: [(&str, Option<serde_json::Value>); 2]) -> Option<SetUpError> {
     let mut invalid = Vec::new();
     for (axle, value) in tyres {
         let prefix = format!("{axle}.tire");

@@ -13,3 +13,4 @@ mod patch;
 mod robustness;
 mod schema_bounds;
 mod service;
+mod tyres;
