@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::setup;
+use common::{all_points, default_grid, map, reevaluate, setup};
 use gripmap::map::line::{LineRequest, speed_line};
 use gripmap::map::{Point, SpeedLine};
 use gripmap::model::Vehicle;
@@ -132,4 +132,32 @@ fn symmetry_holds_with_mirroring_and_fails_without() {
         without > 1e-3,
         "unmirrored tyres must break symmetry: gap {without}"
     );
+}
+
+/// Every point of every Magic Formula preset's default MAP, re-evaluated with the
+/// model alone (no solver), satisfies the residuals, and its numbers are finite.
+#[test]
+fn every_point_of_every_mf_preset_map_is_a_verified_solution() {
+    for id in ["formula-mf", "gp2-mf", "fsae-mf"] {
+        let s = setup(id);
+        assert!(s.rear.tyre.magic_formula().is_some(), "{id} runs MF tyres");
+        let m = map(&s, &default_grid(id), 0.0);
+        assert_eq!(m.stats.failures, 0, "{id}: no requested point fails");
+        let points = all_points(&m);
+        assert!(points.len() > 1000, "{id}: {} points", points.len());
+        for p in points {
+            let r = reevaluate(&s, 0.0, p);
+            assert!(
+                r <= 1e-9,
+                "{id}: residual {r} at u {} δ {}",
+                p.u,
+                p.delta_deg
+            );
+            assert!(p.ay.is_finite() && p.r.is_finite() && p.v.is_finite());
+        }
+        // The MF tyre makes a different car from the section 4 one.
+        let base = map(&setup(id.trim_end_matches("-mf")), &default_grid(id), 0.0);
+        let top = |m: &gripmap::map::Map| m.constant_speed[0].limit.as_ref().map(|p| p.ay);
+        assert_ne!(top(&m), top(&base), "{id}");
+    }
 }

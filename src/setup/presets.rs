@@ -13,7 +13,8 @@ use crate::request::parse_setup;
 /// A built-in car.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Preset {
-    /// Identifier used in URLs and on the command line: `formula`, `gp2`, `fsae`, `road`.
+    /// Identifier used in URLs and on the command line: `formula`, `gp2`, `fsae`, `road`,
+    /// and the Magic Formula variants `formula-mf`, `gp2-mf`, `fsae-mf`.
     pub id: &'static str,
     /// One line saying what the car is.
     pub description: &'static str,
@@ -23,7 +24,8 @@ pub struct Preset {
     pub grid: Grid,
 }
 
-/// All presets, in the order formula, gp2, fsae, road. Built on first use.
+/// All presets, in the order formula, gp2, fsae, road, formula-mf, gp2-mf, fsae-mf.
+/// Built on first use.
 pub fn presets() -> &'static [Preset] {
     &PRESETS
 }
@@ -59,7 +61,7 @@ impl Source {
     }
 }
 
-const SOURCES: [Source; 4] = [
+const SOURCES: [Source; 7] = [
     Source {
         id: "formula",
         description: "2013-like Formula car: high downforce, open differential",
@@ -85,6 +87,27 @@ const SOURCES: [Source; 4] = [
         description: "Rear-drive road car: no wings, locked differential",
         json: include_str!("../../presets/road.json"),
         grid: road_grid,
+    },
+    Source {
+        id: "formula-mf",
+        description: "The formula car on the race_slick Magic Formula tyre (all four \
+                      wheels, the file's pressure)",
+        json: include_str!("../../presets/formula-mf.json"),
+        grid: formula_grid,
+    },
+    Source {
+        id: "gp2-mf",
+        description: "The GP2-like car on the race_slick Magic Formula tyre (all four \
+                      wheels, the file's pressure)",
+        json: include_str!("../../presets/gp2-mf.json"),
+        grid: gp2_grid,
+    },
+    Source {
+        id: "fsae-mf",
+        description: "The Formula Student car on the fsae_slick Magic Formula tyre (all \
+                      four wheels, the file's pressure)",
+        json: include_str!("../../presets/fsae-mf.json"),
+        grid: fsae_grid,
     },
 ];
 
@@ -152,7 +175,7 @@ mod tests {
                 .unwrap_or_else(|err| panic!("preset {}: {err}", source.id));
             assert_eq!(validate(&setup), Ok(()), "{}", source.id);
         }
-        assert_eq!(presets().len(), 4);
+        assert_eq!(presets().len(), 7);
     }
 
     #[test]
@@ -223,7 +246,7 @@ mod tests {
 
     #[test]
     fn default_grids_fit_each_car() {
-        let expected: [(&str, Shape); 4] = [
+        let expected: [(&str, Shape); 7] = [
             (
                 "formula",
                 ((20.0, 80.0, 31), (15.0, 0.05, 301), 15, (2.0, 40.0, 20)),
@@ -239,6 +262,18 @@ mod tests {
             (
                 "road",
                 ((9.0, 54.0, 16), (20.0, 0.1, 201), 20, (1.0, 10.0, 10)),
+            ),
+            (
+                "formula-mf",
+                ((20.0, 80.0, 31), (15.0, 0.05, 301), 15, (2.0, 40.0, 20)),
+            ),
+            (
+                "gp2-mf",
+                ((20.0, 80.0, 31), (12.0, 0.05, 241), 12, (2.0, 40.0, 20)),
+            ),
+            (
+                "fsae-mf",
+                ((5.0, 35.0, 31), (25.0, 0.1, 251), 25, (2.0, 30.0, 15)),
             ),
         ];
         for (id, want) in expected {
@@ -268,6 +303,27 @@ mod tests {
                 matches!(diff(id), Differential::LimitedSlip { efficiency, .. } if *efficiency == 0.4),
                 "{id}: torque bias ratio 1/0.4 = 2.5"
             );
+        }
+        // Each MF variant is its car with only the tyres changed, on all four wheels.
+        for (mf, base, tyre) in [
+            ("formula-mf", "formula", "race_slick"),
+            ("gp2-mf", "gp2", "race_slick"),
+            ("fsae-mf", "fsae", "fsae_slick"),
+        ] {
+            let (mf, base) = (
+                &preset(mf).expect("exists").setup,
+                &preset(base).expect("exists").setup,
+            );
+            for axle in [&mf.front, &mf.rear] {
+                let fields = axle.tyre.magic_formula().expect("an MF tyre").fields();
+                assert_eq!(fields.tir_id.as_deref(), Some(tyre));
+                assert_eq!(fields.pressure, None, "the file's pressure");
+            }
+            let mut same = mf.clone();
+            same.name.clone_from(&base.name);
+            same.front.tyre = base.front.tyre.clone();
+            same.rear.tyre = base.rear.tyre.clone();
+            assert_eq!(&same, base);
         }
         let road = &preset("road").expect("exists").setup.aero;
         assert_eq!(
