@@ -2134,6 +2134,7 @@ components:
       - alpha2_deg
       - drive_force
       - wheel_lift
+      - tire_outside_range
       - residual
       - wheels
       properties:
@@ -2215,6 +2216,12 @@ components:
           type: number
           format: double
           description: Steering-wheel angle δ_v = δ/τ1, deg.
+        tire_outside_range:
+          type: boolean
+          description: |-
+            Some wheel's tyre is used outside its file's FZMIN–FZMAX, KPUMIN–KPUMAX,
+            ALPMIN–ALPMAX or CAMMIN–CAMMAX (model.md section 12): the forces are
+            extrapolated. Always false for the section 4 tyre.
         u:
           type: number
           format: double
@@ -2254,6 +2261,7 @@ components:
       - alpha2_deg
       - drive_force
       - wheel_lift
+      - tire_outside_range
       - residual
       properties:
         alpha1_deg:
@@ -2372,6 +2380,14 @@ components:
             type: number
             format: double
           description: Steering-wheel angle δ_v = δ/τ1, deg.
+        tire_outside_range:
+          type: array
+          items:
+            type: boolean
+          description: |-
+            Some wheel's tyre is used outside its file's FZMIN–FZMAX, KPUMIN–KPUMAX,
+            ALPMIN–ALPMAX or CAMMIN–CAMMAX (model.md section 12): the forces are
+            extrapolated. Always false for the section 4 tyre.
         u:
           type: array
           items:

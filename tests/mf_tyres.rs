@@ -8,7 +8,7 @@ use gripmap::map::line::{LineRequest, speed_line};
 use gripmap::map::{Point, SpeedLine};
 use gripmap::model::Vehicle;
 use gripmap::model::tyre::tir::TirFile;
-use gripmap::model::tyre::{AnyTyre, MagicFormula6, MfOptions};
+use gripmap::model::tyre::{AnyTyre, MagicFormula6, MfOptions, WheelSide};
 use gripmap::solve::continuation::End;
 use serde_json::json;
 
@@ -160,4 +160,58 @@ fn every_point_of_every_mf_preset_map_is_a_verified_solution() {
         let top = |m: &gripmap::map::Map| m.constant_speed[0].limit.as_ref().map(|p| p.ay);
         assert_ne!(top(&m), top(&base), "{id}");
     }
+}
+
+/// `tire_outside_range` on every point: false with the section 4 tyre; with an MF
+/// tyre, exactly whether some wheel's Z⁺, κ, α or γ (file frame) leaves the file's
+/// ranges, recomputed here from the point's own wheel data and the tyre alone.
+#[test]
+fn tire_outside_range_is_reported_on_every_point() {
+    let grid = gripmap::setup::Grid {
+        speeds: vec![30.0, 50.0],
+        steer_deg: gripmap::setup::StepRange {
+            from: 0.0,
+            to: 6.0,
+            step: 0.25,
+        },
+        steer_lines_deg: vec![],
+        ay_levels: vec![],
+    };
+    let plain = map(&setup("formula"), &grid, 0.0);
+    assert!(all_points(&plain).iter().all(|p| !p.tire_outside_range));
+
+    // The sample with a slip-angle range of ±0.03 rad, so larger steer leaves it.
+    let text = MF61
+        .replace("ALPMIN                   =    -0.96", "ALPMIN = -0.03")
+        .replace("ALPMAX                   =    0.96", "ALPMAX = 0.03");
+    let tyre_object = json!({"model": "magic_formula", "tir": text});
+    let mut car = setup("formula");
+    car.front.tyre = serde_json::from_value(tyre_object.clone()).expect("a tyre object");
+    car.rear.tyre = serde_json::from_value(tyre_object).expect("a tyre object");
+    let mf = car.rear.tyre.magic_formula().expect("MF").tyre().clone();
+    let m = map(&car, &grid, 0.0);
+    let points = all_points(&m);
+    let (mut inside, mut outside) = (0, 0);
+    for p in &points {
+        let w = &p.wheels;
+        let wheels = [
+            (WheelSide::Left, &w.fl),
+            (WheelSide::Right, &w.fr),
+            (WheelSide::Left, &w.rl),
+            (WheelSide::Right, &w.rr),
+        ];
+        let want = wheels.iter().any(|(side, w)| {
+            mf.tyre_outside_range(*side, w.z, w.gamma_deg.to_radians(), w.sigma_x, w.sigma_y)
+        });
+        assert_eq!(p.tire_outside_range, want, "u {} δ {}", p.u, p.delta_deg);
+        if want {
+            outside += 1;
+        } else {
+            inside += 1;
+        }
+    }
+    assert!(
+        inside > 0 && outside > 0,
+        "{inside} inside, {outside} outside"
+    );
 }

@@ -129,6 +129,10 @@ point_fields! {
     drive_force: f64,
     /// Some wheel load Z_ij < 0.
     wheel_lift: bool,
+    /// Some wheel's tyre is used outside its file's FZMIN–FZMAX, KPUMIN–KPUMAX,
+    /// ALPMIN–ALPMAX or CAMMIN–CAMMAX (model.md section 12): the forces are
+    /// extrapolated. Always false for the section 4 tyre.
+    tire_outside_range: bool,
     /// Largest scaled residual (dimensionless, ≤ 1e-9).
     residual: f64,
 }
@@ -231,6 +235,7 @@ impl Point {
             alpha2_deg: (-(v - r * vehicle.a2) / u).to_degrees(),
             drive_force: w[2].fx + w[3].fx,
             wheel_lift: w.iter().any(|w| w.z < 0.0),
+            tire_outside_range: vehicle.tyre_outside_range(&eq.wheels),
             residual: solution.residual,
             wheels: Wheels {
                 fl: w[0],

@@ -128,6 +128,20 @@ impl<T: Tyre> Vehicle<T> {
         }
     }
 
+    /// Whether some wheel of a solved state uses its tyre outside the range the tyre
+    /// was fitted on (model.md section 12's `tire_outside_range`; wheels in the order
+    /// of [`Equilibrium::wheels`]).
+    pub fn tyre_outside_range(&self, wheels: &[WheelState<f64>; 4]) -> bool {
+        wheels.iter().enumerate().any(|(k, w)| {
+            let side = if k % 2 == 0 {
+                WheelSide::Left
+            } else {
+                WheelSide::Right
+            };
+            self.tyres[k / 2].outside_range(side, w.z, w.gamma, w.sigma_x, w.sigma_y)
+        })
+    }
+
     /// m g, N: the force scale of the residuals.
     pub fn weight(&self) -> f64 {
         self.mass * GRAVITY

@@ -421,6 +421,17 @@ impl Tyre for MagicFormula6 {
         let (fz, kappa, alpha) = self.inputs(z, sigma_x, sigma_y);
         self.forces_on_side(side, fz, kappa, alpha, gamma)
     }
+
+    fn outside_range(
+        &self,
+        side: WheelSide,
+        z: f64,
+        gamma: f64,
+        sigma_x: f64,
+        sigma_y: f64,
+    ) -> bool {
+        self.tyre_outside_range(side, z, gamma, sigma_x, sigma_y)
+    }
 }
 
 #[cfg(test)]

@@ -29,6 +29,21 @@ pub trait Tyre: Send + Sync {
     /// (dimensionless, (7.10)), on a wheel on `side` (a tyre measured on one side is
     /// mirrored on the other; the section 4 tyre ignores it).
     fn forces<D: Scalar>(&self, side: WheelSide, z: D, gamma: D, sigma_x: D, sigma_y: D) -> (D, D);
+
+    /// Whether the tyre is used outside the range its model was fitted on, for the
+    /// same inputs as [`Tyre::forces`] (model.md section 12's `tire_outside_range`). A
+    /// model without a fitted range (the section 4 tyre) never is.
+    fn outside_range(
+        &self,
+        side: WheelSide,
+        z: f64,
+        gamma: f64,
+        sigma_x: f64,
+        sigma_y: f64,
+    ) -> bool {
+        let _ = (side, z, gamma, sigma_x, sigma_y);
+        false
+    }
 }
 
 /// The tyre models behind one type, so front and rear axles may carry different ones.
@@ -45,6 +60,20 @@ impl Tyre for AnyTyre {
         match self {
             Self::TheoreticalSlip(t) => t.forces(side, z, gamma, sigma_x, sigma_y),
             Self::MagicFormula(t) => t.forces(side, z, gamma, sigma_x, sigma_y),
+        }
+    }
+
+    fn outside_range(
+        &self,
+        side: WheelSide,
+        z: f64,
+        gamma: f64,
+        sigma_x: f64,
+        sigma_y: f64,
+    ) -> bool {
+        match self {
+            Self::TheoreticalSlip(t) => t.outside_range(side, z, gamma, sigma_x, sigma_y),
+            Self::MagicFormula(t) => t.outside_range(side, z, gamma, sigma_x, sigma_y),
         }
     }
 }
