@@ -647,6 +647,218 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+  /v1/tires:
+    get:
+      tags:
+      - tires
+      summary: 'The built-in tyres: id, display name, FITTYP, FNOMIN and side of each.'
+      operationId: list
+      responses:
+        '200':
+          description: The built-in tyres
+          content:
+            application/json:
+              schema:
+                type: array
+                items:
+                  $ref: '#/components/schemas/TireSummary'
+        '403':
+          description: '`host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+  /v1/tires/curves:
+    post:
+      tags:
+      - tires
+      summary: |-
+        The curves of a tyre object: F_y(α) and F_x(κ) at each load (default 0.5, 1 and
+        1.5 × FNOMIN or `nominal_load`; α over ±ALPMAX or ±15°, κ over KPUMIN–KPUMAX or
+        ±0.3), the combined-slip envelope at each load and the peak μ_y against load, at
+        zero camber in the tyre's own frame; `pressure` (Pa) overrides the object's.
+      operationId: post_curves
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/CurvesBody'
+        required: true
+      responses:
+        '200':
+          description: The curves
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/TireCurves'
+        '400':
+          description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '413':
+          description: '`body_too_large`: the body is over the size limit (`GET /v1/limits`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+  /v1/tires/forces:
+    post:
+      tags:
+      - tires
+      summary: |-
+        F_x, F_y and whether each point lies within the file's ranges, for a tyre object
+        (Magic Formula or theoretical slip) at up to 100 000 points given as columns
+        (`fz` N, `kappa`, `alpha_deg`, `gamma_deg`, optional `pressure` Pa overriding the
+        object's). `side` (left or right) mirrors a file measured on the other side; by
+        default the file's own side, nothing mirrored.
+      operationId: post_forces
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/ForcesBody'
+        required: true
+      responses:
+        '200':
+          description: The forces
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ForcesAnswer'
+        '400':
+          description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '413':
+          description: '`body_too_large`: the body is over the size limit (`GET /v1/limits`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+  /v1/tires/{id}:
+    get:
+      tags:
+      - tires
+      summary: 'One built-in tyre: its summary, its attribution and its file''s text under `tir`.'
+      operationId: get
+      parameters:
+      - name: id
+        in: path
+        description: Tyre id, as listed by GET /v1/tires
+        required: true
+        schema:
+          type: string
+      responses:
+        '200':
+          description: The tyre
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/TireDetail'
+        '400':
+          description: '`invalid_path`: a path segment could not be decoded'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: '`not_found`: no such route'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
 components:
   schemas:
     Aero:
@@ -1290,6 +1502,32 @@ components:
           type: integer
           description: Fewest (count).
           minimum: 0
+    CurvesBody:
+      type: object
+      description: Body of `POST /v1/tires/curves`.
+      required:
+      - tire
+      properties:
+        fz:
+          type:
+          - array
+          - 'null'
+          items:
+            type: number
+            format: double
+          description: |-
+            Loads of the curves, N (at most 20); default 0.5, 1 and 1.5 × FNOMIN (or
+            `nominal_load`).
+        pressure:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Inflation pressure, Pa, overriding the tyre object's (Magic Formula tyres only).
+        tire:
+          $ref: '#/components/schemas/Tire'
+          description: A tyre object, as on an axle.
+      additionalProperties: false
     Difference:
       type: object
       description: Per-speed differences of one entry to the baseline; null where a line has no value.
@@ -1408,6 +1646,33 @@ components:
           maximum: 1
           minimum: 0.1
       additionalProperties: false
+    Ellipse:
+      type: object
+      description: |-
+        The combined-slip envelope at one load: the forces along the ellipse in slip space
+        whose semi-axes are the slips of the pure-slip peaks (κ of peak F_x, α of peak
+        |F_y| at this load), a closed loop.
+      required:
+      - fz
+      - fx
+      - fy
+      properties:
+        fx:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Longitudinal force, N.
+        fy:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Lateral force, N.
+        fz:
+          type: number
+          format: double
+          description: Vertical load, N.
     EntryOut:
       type: object
       description: One entry's MAP.
@@ -1547,6 +1812,153 @@ components:
           description: |-
             Range errors: the unit of `min`, `max` and `got` (`kg`, `m/s²`, `deg`,
             `N m/rad`), `""` when dimensionless.
+    ForceColumns:
+      type: object
+      description: 'The forces at each point: columns.'
+      required:
+      - fx
+      - fy
+      - inside_range
+      properties:
+        fx:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Longitudinal forces F_x, N.
+        fy:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Lateral forces F_y, N.
+        inside_range:
+          type: array
+          items:
+            type: boolean
+          description: |-
+            Whether each point lies within the file's FZ, κ, α and γ ranges (in the file's
+            frame); always true for a theoretical_slip tyre.
+    ForcePoints:
+      type: object
+      description: 'The points of `/v1/tires/forces`: columns of equal length.'
+      required:
+      - fz
+      - kappa
+      - alpha_deg
+      - gamma_deg
+      properties:
+        alpha_deg:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Slip angles α, deg.
+        fz:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Vertical loads F_z, N (each > 0).
+        gamma_deg:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Inclinations γ, deg (ISO-W, model.md section 1's sign).
+        kappa:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Practical longitudinal slips κ (dimensionless).
+        pressure:
+          type:
+          - array
+          - 'null'
+          items:
+            type: number
+            format: double
+          description: |-
+            Inflation pressures, Pa, overriding the tyre object's (Magic Formula tyres
+            only; each within the file's range).
+      additionalProperties: false
+    ForcesAnswer:
+      type: object
+      description: The answer of `POST /v1/tires/forces`.
+      required:
+      - points
+      properties:
+        points:
+          $ref: '#/components/schemas/ForceColumns'
+          description: One entry per point.
+    ForcesBody:
+      type: object
+      description: Body of `POST /v1/tires/forces`.
+      required:
+      - tire
+      - points
+      properties:
+        points:
+          $ref: '#/components/schemas/ForcePoints'
+          description: The points, at most 100 000.
+        side:
+          oneOf:
+          - $ref: '#/components/schemas/Side'
+            description: The wheel's side; default the file's own (nothing mirrored).
+          - type: 'null'
+        tire:
+          $ref: '#/components/schemas/Tire'
+          description: A tyre object, as on an axle.
+      additionalProperties: false
+    FxKappa:
+      type: object
+      description: F_x against κ at one load.
+      required:
+      - fz
+      - kappa
+      - fx
+      properties:
+        fx:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Longitudinal force, N.
+        fz:
+          type: number
+          format: double
+          description: Vertical load, N.
+        kappa:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Practical longitudinal slip κ (dimensionless).
+    FyAlpha:
+      type: object
+      description: F_y against α at one load.
+      required:
+      - fz
+      - alpha_deg
+      - fy
+      properties:
+        alpha_deg:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Slip angle α, deg.
+        fy:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Lateral force, N.
+        fz:
+          type: number
+          format: double
+          description: Vertical load, N.
     Grid:
       type: object
       description: The requested grid of one MAP.
@@ -2072,6 +2484,25 @@ components:
           type: number
           format: double
           description: Wall time of the computation, ms.
+    MuYLoad:
+      type: object
+      description: Peak lateral friction coefficient against load.
+      required:
+      - fz
+      - mu_y
+      properties:
+        fz:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Vertical loads, N.
+        mu_y:
+          type: array
+          items:
+            type: number
+            format: double
+          description: max over α of |F_y|/F_z (pure lateral slip, dimensionless).
     NoDownforce:
       type: object
       description: The limit of the same car with no downforce, at the lowest requested speed.
@@ -2638,6 +3069,12 @@ components:
         `{"rear": {"roll_stiffness": 120000}}`: its members replace the preset's, `null`
         removes a member (its default applies), and an object that changes
         `driveline.differential.type` replaces the differential whole.
+    Side:
+      type: string
+      description: The side of the car a tyre is evaluated on.
+      enum:
+      - left
+      - right
     SolveBody:
       allOf:
       - type: object
@@ -2933,6 +3370,49 @@ components:
         An axle's tyre, tagged by `model` (model.md section 12). JSON: the theoretical-slip
         tyre's members (with `"model": "theoretical_slip"` or no `model`), or a
         `"model": "magic_formula"` object.
+    TireCurves:
+      type: object
+      description: Every curve of a tyre.
+      required:
+      - fy_alpha
+      - fx_kappa
+      - ellipse
+      - mu_y_load
+      properties:
+        ellipse:
+          type: array
+          items:
+            $ref: '#/components/schemas/Ellipse'
+          description: Combined-slip envelope, one per load.
+        fx_kappa:
+          type: array
+          items:
+            $ref: '#/components/schemas/FxKappa'
+          description: F_x(κ), one per load.
+        fy_alpha:
+          type: array
+          items:
+            $ref: '#/components/schemas/FyAlpha'
+          description: F_y(α), one per load.
+        mu_y_load:
+          $ref: '#/components/schemas/MuYLoad'
+          description: μ_y against load.
+    TireDetail:
+      allOf:
+      - $ref: '#/components/schemas/TireSummary'
+        description: Its summary.
+      - type: object
+        required:
+        - attribution
+        - tir
+        properties:
+          attribution:
+            type: string
+            description: Where the file comes from and under which licence.
+          tir:
+            type: string
+            description: The `.tir` file's text.
+      description: One built-in tyre in full.
     TireParams:
       type: object
       description: 'Parameters of the v1 tyre: a Magic Formula on the theoretical slip (model.md section 4).'
@@ -3001,6 +3481,34 @@ components:
           maximum: 20
           minimum: 0.5
       additionalProperties: false
+    TireSummary:
+      type: object
+      description: One built-in tyre of the list.
+      required:
+      - id
+      - name
+      - fittyp
+      - fnomin
+      - side
+      properties:
+        fittyp:
+          type: integer
+          format: int32
+          description: FITTYP (61 or 62).
+          minimum: 0
+        fnomin:
+          type: number
+          format: double
+          description: FNOMIN, N.
+        id:
+          type: string
+          description: Identifier, for `tir_id`.
+        name:
+          type: string
+          description: Display name.
+        side:
+          type: string
+          description: 'TYRESIDE: `left`, `right` or `symmetric`.'
     Wheel:
       type: object
       description: One wheel of a solved point.

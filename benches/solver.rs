@@ -1,6 +1,7 @@
 //! Speed of the solver: (a) one solve from a continuation predictor, (b) one
 //! constant-speed line at 40 m/s, (c) the reference MAP of the solver issue; (a) and
-//! (b) also with the Magic Formula 6.1 sample tyre on all four wheels (`_mf61`).
+//! (b) also with the Magic Formula 6.1 sample tyre on all four wheels (`_mf61`), (c)
+//! also for the `formula-mf` preset (race_slick on all four wheels).
 //!
 //! Run with `cargo bench --bench solver`.
 
@@ -111,16 +112,19 @@ fn line<T: Tyre>(c: &mut Criterion, vehicle: &Vehicle<T>, suffix: &str) {
 }
 
 fn reference_map(c: &mut Criterion) {
-    let request = MapRequest {
-        setup: formula(),
-        grid: reference_grid(),
-        ax_pseudo: 0.0,
-    };
     let mut group = c.benchmark_group("c_reference_map");
     group.sample_size(20);
-    group.bench_function("formula", |b| {
-        b.iter(|| compute(black_box(&request), &|_, _| {}, &|| false).expect("not cancelled"))
-    });
+    // The section 4 tyre, and the `formula-mf` preset (race_slick on all four wheels).
+    for id in ["formula", "formula-mf"] {
+        let request = MapRequest {
+            setup: preset(id).expect("ships").setup.clone(),
+            grid: reference_grid(),
+            ax_pseudo: 0.0,
+        };
+        group.bench_function(id, |b| {
+            b.iter(|| compute(black_box(&request), &|_, _| {}, &|| false).expect("not cancelled"))
+        });
+    }
     group.finish();
 }
 

@@ -524,6 +524,17 @@ error_set!(
     PresetErrors = [InvalidPath, HostNotAllowed, UnknownPreset, Internal]
 );
 error_set!(
+    /// Errors of `GET /v1/tires/{id}`.
+    TyreErrors = [InvalidPath, HostNotAllowed, NotFound, Internal]
+);
+error_set!(
+    /// Errors of `POST /v1/tires/forces` and `POST /v1/tires/curves`.
+    TyreComputeErrors = [
+        MalformedJson, UnreadableBody, CrossSiteRequest, HostNotAllowed, BodyTooLarge,
+        UnsupportedMediaType, InvalidInput, Internal, QueueFull, DeadlineExceeded, Cancelled,
+    ]
+);
+error_set!(
     /// Errors every route may answer (`GET` routes without their own list).
     CommonErrors = [HostNotAllowed, Internal]
 );

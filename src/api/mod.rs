@@ -19,6 +19,7 @@ pub mod presets;
 pub mod server;
 pub mod solve;
 pub mod stream;
+pub mod tyres;
 
 pub use error::{AppError, ErrorCode};
 pub use pool::{ComputePool, JobContext, PoolConfig, PoolStatus};
@@ -151,6 +152,10 @@ fn routes() -> OpenApiRouter<AppState> {
         .routes(routes!(limits))
         .routes(routes!(presets::list))
         .routes(routes!(presets::get))
+        .routes(routes!(tyres::list))
+        .routes(routes!(tyres::get))
+        .routes(routes!(tyres::post_forces))
+        .routes(routes!(tyres::post_curves))
         .routes(routes!(map::post_map))
         .routes(routes!(map::post_map_stream))
         .routes(routes!(solve::post_solve))

@@ -28,6 +28,7 @@ pub mod rules;
 pub mod setup_rules;
 pub mod solve;
 pub mod tyre;
+pub mod tyres;
 pub mod validate;
 
 pub use body::{ResolvedSetUp, parse_body};

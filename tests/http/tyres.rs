@@ -138,3 +138,163 @@ async fn the_schema_describes_the_tagged_tyre() {
         "#/components/schemas/Tire"
     );
 }
+
+async fn get(base: &str, path: &str) -> (u16, Value) {
+    let response = reqwest::get(format!("{base}{path}"))
+        .await
+        .expect("request");
+    let status = response.status().as_u16();
+    (status, response.json().await.expect("JSON"))
+}
+
+#[tokio::test]
+async fn the_built_in_tyres_are_listed_and_served() {
+    let base = start(Config::default()).await;
+    let (status, list) = get(&base, "/v1/tires").await;
+    assert_eq!(status, 200);
+    let ids: Vec<&str> = list
+        .as_array()
+        .expect("a list")
+        .iter()
+        .map(|t| t["id"].as_str().expect("id"))
+        .collect();
+    assert_eq!(
+        ids,
+        ["mf61_sample", "mf62_sample", "race_slick", "fsae_slick"]
+    );
+    assert_eq!(
+        list[0],
+        json!({"id": "mf61_sample", "name": list[0]["name"], "fittyp": 61, "fnomin": 6752.0,
+               "side": "right"})
+    );
+    assert_eq!(list[2]["side"], "symmetric");
+    let (status, one) = get(&base, "/v1/tires/mf61_sample").await;
+    assert_eq!(status, 200);
+    assert_eq!(one["tir"], MF61);
+    assert!(
+        one["attribution"]
+            .as_str()
+            .expect("attribution")
+            .contains("Marco Furlan")
+    );
+    let (status, missing) = get(&base, "/v1/tires/soft").await;
+    assert_eq!(status, 404);
+    assert!(
+        missing["error"]["message"]
+            .as_str()
+            .expect("message")
+            .contains("race_slick")
+    );
+}
+
+#[tokio::test]
+async fn forces_are_the_section_12_table() {
+    let base = start(Config::default()).await;
+    // Rows 1–3 of the table (α* on, p = NOMPRES, the file's own side).
+    let body = json!({
+        "tire": {"model": "magic_formula", "tir_id": "mf61_sample", "alpha_star": true},
+        "points": {
+            "fz": [6752, 6752, 6752],
+            "kappa": [0.05, 0.0, -0.10],
+            "alpha_deg": [0.0, 0.05f64.to_degrees(), 0.10f64.to_degrees()],
+            "gamma_deg": [0.0, 0.05f64.to_degrees(), 0.0]
+        }
+    });
+    let (status, answer) = post(&base, "/v1/tires/forces", &body).await;
+    assert_eq!(status, 200, "{answer}");
+    let want = [
+        (7471.078083, 33.037361),
+        (43.354098, -5663.850081),
+        (-5046.736297, -4646.385678),
+    ];
+    for (k, (fx, fy)) in want.into_iter().enumerate() {
+        let got_x = answer["points"]["fx"][k].as_f64().expect("fx");
+        let got_y = answer["points"]["fy"][k].as_f64().expect("fy");
+        assert!((got_x - fx).abs() <= 1e-6 * fx.abs(), "{k}: {got_x}");
+        assert!((got_y - fy).abs() <= 1e-6 * fy.abs(), "{k}: {got_y}");
+    }
+    assert_eq!(answer["points"]["inside_range"], json!([true, true, true]));
+    // A per-point pressure overrides the object's, and must lie in the file's range.
+    let mut at_pressure = body.clone();
+    at_pressure["points"]["pressure"] = json!([220000, 260000, 500000]);
+    let (status, refused) = post(&base, "/v1/tires/forces", &at_pressure).await;
+    assert_eq!(status, 422);
+    assert_eq!(refused["error"]["fields"][0]["path"], "points.pressure[2]");
+    // Mirroring: a left wheel sees F_y(κ, α, γ) = −F_y,file(κ, −α, −γ).
+    let mut left = body.clone();
+    left["side"] = json!("left");
+    left["points"]["alpha_deg"] = json!([0.0, -(0.05f64.to_degrees()), -(0.10f64.to_degrees())]);
+    left["points"]["gamma_deg"] = json!([0.0, -(0.05f64.to_degrees()), 0.0]);
+    let (_, mirrored) = post(&base, "/v1/tires/forces", &left).await;
+    for k in 0..3 {
+        let (a, b) = (&mirrored["points"]["fy"][k], &answer["points"]["fy"][k]);
+        assert!((a.as_f64().expect("fy") + b.as_f64().expect("fy")).abs() < 1e-6);
+    }
+    // A theoretical_slip tyre is accepted, always inside its range.
+    let theoretical = json!({
+        "tire": {"nominal_load": 3000.0, "friction": 1.6, "slip_stiffness": 9e4},
+        "points": {"fz": [3000, 9e5], "kappa": [0, 0.1], "alpha_deg": [2, 0], "gamma_deg": [0, 0]}
+    });
+    let (status, answer) = post(&base, "/v1/tires/forces", &theoretical).await;
+    assert_eq!(status, 200, "{answer}");
+    assert_eq!(answer["points"]["inside_range"], json!([true, true]));
+    // Columns of unequal length, a load ≤ 0.
+    let bad = json!({"tire": {"model": "magic_formula", "tir_id": "race_slick"},
+                     "points": {"fz": [0, 1000], "kappa": [0], "alpha_deg": [0, 0], "gamma_deg": [0, 0]}});
+    let (status, refused) = post(&base, "/v1/tires/forces", &bad).await;
+    assert_eq!(status, 422);
+    assert_eq!(refused["error"]["fields"][0]["path"], "points.kappa");
+}
+
+#[tokio::test]
+async fn curves_have_the_documented_shape() {
+    let base = start(Config::default()).await;
+    let (status, c) = post(
+        &base,
+        "/v1/tires/curves",
+        &json!({"tire": {"model": "magic_formula", "tir_id": "race_slick"}}),
+    )
+    .await;
+    assert_eq!(status, 200, "{c}");
+    let loads: Vec<f64> = c["fy_alpha"]
+        .as_array()
+        .expect("fy_alpha")
+        .iter()
+        .map(|l| l["fz"].as_f64().expect("fz"))
+        .collect();
+    assert_eq!(loads, [1850.0, 3700.0, 5550.0], "0.5, 1, 1.5 × FNOMIN");
+    let alpha = c["fy_alpha"][0]["alpha_deg"].as_array().expect("α");
+    assert!(
+        (alpha[0].as_f64().expect("α") + 0.35f64.to_degrees()).abs() < 1e-9,
+        "±ALPMAX"
+    );
+    assert!(
+        c["fx_kappa"][1]["kappa"][0].as_f64() == Some(-0.5),
+        "KPUMIN"
+    );
+    assert!(c["ellipse"][2]["fx"].is_array() && c["mu_y_load"]["mu_y"].is_array());
+    // A pressure outside the file's range, and a tyre file that does not read.
+    let (status, refused) = post(
+        &base,
+        "/v1/tires/curves",
+        &json!({"tire": {"model": "magic_formula", "tir_id": "race_slick"}, "pressure": 1e6}),
+    )
+    .await;
+    assert_eq!(status, 422);
+    assert_eq!(refused["error"]["fields"][0]["path"], "pressure");
+    let (status, refused) = post(
+        &base,
+        "/v1/tires/curves",
+        &json!({"tire": {"model": "magic_formula", "tir": "[MODEL]\nFITTYP = 5"}}),
+    )
+    .await;
+    assert_eq!(status, 422);
+    assert_eq!(refused["error"]["fields"][0]["path"], "tire.tir");
+    assert!(
+        refused["error"]["fields"][0]["message"]
+            .as_str()
+            .expect("message")
+            .contains("FITTYP"),
+        "{refused}"
+    );
+}

@@ -11,7 +11,7 @@ const SAMPLES: usize = 61;
 const MU_LOADS: usize = 19;
 
 /// F_y against α at one load.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, utoipa::ToSchema)]
 pub struct FyAlpha {
     /// Vertical load, N.
     pub fz: f64,
@@ -22,7 +22,7 @@ pub struct FyAlpha {
 }
 
 /// F_x against κ at one load.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, utoipa::ToSchema)]
 pub struct FxKappa {
     /// Vertical load, N.
     pub fz: f64,
@@ -35,7 +35,7 @@ pub struct FxKappa {
 /// The combined-slip envelope at one load: the forces along the ellipse in slip space
 /// whose semi-axes are the slips of the pure-slip peaks (κ of peak F_x, α of peak
 /// |F_y| at this load), a closed loop.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, utoipa::ToSchema)]
 pub struct Ellipse {
     /// Vertical load, N.
     pub fz: f64,
@@ -46,7 +46,7 @@ pub struct Ellipse {
 }
 
 /// Peak lateral friction coefficient against load.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, utoipa::ToSchema)]
 pub struct MuYLoad {
     /// Vertical loads, N.
     pub fz: Vec<f64>,
@@ -55,7 +55,8 @@ pub struct MuYLoad {
 }
 
 /// Every curve of a tyre.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, utoipa::ToSchema)]
+#[schema(as = TireCurves)]
 pub struct Curves {
     /// F_y(α), one per load.
     pub fy_alpha: Vec<FyAlpha>,

@@ -276,7 +276,7 @@ impl MagicFormula6 {
     }
 
     /// Whether a wheel on `side` sees the file's tyre mirrored.
-    fn mirrored(&self, side: WheelSide) -> bool {
+    pub fn mirrored(&self, side: WheelSide) -> bool {
         matches!(
             (self.side, side),
             (TyreSide::Left, WheelSide::Right) | (TyreSide::Right, WheelSide::Left)
@@ -404,6 +404,20 @@ impl MagicFormula6 {
         sigma_y: f64,
     ) -> bool {
         let (fz, kappa, alpha) = self.inputs(z, sigma_x, sigma_y);
+        self.inputs_outside_range(side, fz, kappa, alpha, gamma)
+    }
+
+    /// Whether MF inputs (load `fz` in N, practical slip `kappa`, slip angle `alpha`
+    /// and inclination `gamma` in rad) of a wheel on `side` lie outside the file's
+    /// ranges, checked in the file's own frame (after mirroring).
+    pub fn inputs_outside_range(
+        &self,
+        side: WheelSide,
+        fz: f64,
+        kappa: f64,
+        alpha: f64,
+        gamma: f64,
+    ) -> bool {
         let (alpha, gamma) = if self.mirrored(side) {
             (-alpha, -gamma)
         } else {
