@@ -1,42 +1,71 @@
 //! What the command line's subcommands do besides serving: turn their options into
-//! the same request bodies the service takes, so both give identical results.
+//! the same typed request bodies the service deserialises, so both validate and
+//! compute alike.
 
-use serde_json::{Map, Value, json};
+use crate::request::analyze::AnalyzeBody;
+use crate::request::body::{SpeedRange, Speeds, SteerRange};
+use crate::request::map::MapBody;
+use crate::setup::SetUp;
 
-/// A list `a,b,c` or a range `from:to:step` of numbers, as JSON (a list, or a
-/// `{"from", "to", "step"}` object).
-pub fn numbers(text: &str) -> Result<Value, String> {
-    let parse = |s: &str| {
-        s.trim()
-            .parse::<f64>()
-            .map_err(|e| format!("`{s}` is not a number: {e}"))
+/// The car of a command: a preset id, or a set-up read from a file.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Car {
+    /// A preset id.
+    Preset(String),
+    /// A complete set-up.
+    SetUp(Box<SetUp>),
+}
+
+/// A number of an option's text.
+fn number(s: &str) -> Result<f64, String> {
+    s.trim()
+        .parse::<f64>()
+        .map_err(|e| format!("`{}` is not a number: {e}", s.trim()))
+}
+
+/// A list `a,b,c` of numbers.
+pub fn list(text: &str) -> Result<Vec<f64>, String> {
+    text.split(',')
+        .filter(|s| !s.trim().is_empty())
+        .map(number)
+        .collect()
+}
+
+/// A range `from:to:step`.
+fn triple(text: &str) -> Result<(f64, f64, f64), String> {
+    let parts: Vec<&str> = text.split(':').collect();
+    let [from, to, step] = parts.as_slice() else {
+        return Err(format!("`{text}`: a range is from:to:step"));
     };
+    Ok((number(from)?, number(to)?, number(step)?))
+}
+
+/// Speeds, m/s: a list `a,b,c` or a range `from:to:step`.
+pub fn speeds(text: &str) -> Result<Speeds, String> {
     if text.contains(':') {
-        let parts: Vec<&str> = text.split(':').collect();
-        let [from, to, step] = parts.as_slice() else {
-            return Err(format!("`{text}`: a range is from:to:step"));
-        };
-        Ok(json!({"from": parse(from)?, "to": parse(to)?, "step": parse(step)?}))
+        let (from, to, step) = triple(text)?;
+        Ok(Speeds::Range(SpeedRange { from, to, step }))
     } else {
-        let values = text
-            .split(',')
-            .filter(|s| !s.trim().is_empty())
-            .map(parse)
-            .collect::<Result<Vec<_>, _>>()?;
-        Ok(json!(values))
+        list(text).map(Speeds::List)
     }
 }
 
-/// The grid and condition options of `gripmap map`, as members of a request body.
+/// A steer grid `from:to:step`, deg.
+pub fn steer_range(text: &str) -> Result<SteerRange, String> {
+    let (from, to, step) = triple(text)?;
+    Ok(SteerRange { from, to, step })
+}
+
+/// The grid and condition options of `gripmap map`.
 #[derive(Clone, Debug, Default)]
 pub struct GridOptions {
-    /// `--speeds`.
+    /// `--speeds`, m/s: a list or a range.
     pub speeds: Option<String>,
-    /// `--steer-deg`, a range.
+    /// `--steer-deg`, a range, deg.
     pub steer_deg: Option<String>,
-    /// `--steer-lines-deg`, a list.
+    /// `--steer-lines-deg`, a list, deg.
     pub steer_lines_deg: Option<String>,
-    /// `--ay-levels`, a list.
+    /// `--ay-levels`, a list, m/s².
     pub ay_levels: Option<String>,
     /// `--longitudinal-acceleration`, m/s².
     pub longitudinal_acceleration: Option<f64>,
@@ -44,30 +73,58 @@ pub struct GridOptions {
     pub wheels: bool,
 }
 
-/// The body of a `/v1/map` request for a car (`"preset"` or `"setup"`) and options.
-pub fn map_body(car: (&str, Value), grid: &GridOptions) -> Result<Value, String> {
-    let mut body = Map::new();
-    body.insert(car.0.to_owned(), car.1);
-    for (key, text) in [
-        ("speeds", &grid.speeds),
-        ("steer_deg", &grid.steer_deg),
-        ("steer_lines_deg", &grid.steer_lines_deg),
-        ("ay_levels", &grid.ay_levels),
-    ] {
-        if let Some(text) = text {
-            body.insert(
-                key.to_owned(),
-                numbers(text).map_err(|e| format!("--{}: {e}", key.replace('_', "-")))?,
-            );
-        }
+/// Adds the option's name to an error about its text.
+fn option<T>(
+    name: &str,
+    text: &Option<String>,
+    read: fn(&str) -> Result<T, String>,
+) -> Result<Option<T>, String> {
+    text.as_deref()
+        .map(read)
+        .transpose()
+        .map_err(|e| format!("--{name}: {e}"))
+}
+
+/// The `/v1/map` body of a car and options (only what was given).
+pub fn map_body(car: Car, grid: &GridOptions) -> Result<MapBody, String> {
+    let (setup, preset) = match car {
+        Car::Preset(id) => (None, Some(id)),
+        Car::SetUp(setup) => (Some(*setup), None),
+    };
+    Ok(MapBody {
+        setup,
+        preset,
+        patch: None,
+        speeds: option("speeds", &grid.speeds, speeds)?,
+        steer_deg: option("steer-deg", &grid.steer_deg, steer_range)?,
+        steer_lines_deg: option("steer-lines-deg", &grid.steer_lines_deg, list)?,
+        ay_levels: option("ay-levels", &grid.ay_levels, list)?,
+        ax_pseudo: grid.longitudinal_acceleration,
+        wheels: grid.wheels.then_some(true),
+    })
+}
+
+/// The `/v1/setup/analyze` body of a car, speeds (m/s and km/h) and a lateral load.
+pub fn analyze_body(
+    car: Car,
+    speeds: Vec<f64>,
+    speeds_kmh: Vec<f64>,
+    lateral_acceleration: Option<f64>,
+    lateral_force: Option<f64>,
+) -> AnalyzeBody {
+    let (setup, preset) = match car {
+        Car::Preset(id) => (None, Some(id)),
+        Car::SetUp(setup) => (Some(*setup), None),
+    };
+    AnalyzeBody {
+        setup,
+        preset,
+        patch: None,
+        speeds: Some(speeds),
+        speeds_kmh: Some(speeds_kmh),
+        lateral_acceleration,
+        lateral_force,
     }
-    if let Some(ax) = grid.longitudinal_acceleration {
-        body.insert("longitudinal_acceleration".to_owned(), json!(ax));
-    }
-    if grid.wheels {
-        body.insert("wheels".to_owned(), json!(true));
-    }
-    Ok(Value::Object(body))
 }
 
 #[cfg(test)]
@@ -76,16 +133,26 @@ mod tests {
 
     #[test]
     fn lists_and_ranges() {
+        assert_eq!(list("20, 30,40").expect("list"), [20.0, 30.0, 40.0]);
         assert_eq!(
-            numbers("20, 30,40").expect("list"),
-            json!([20.0, 30.0, 40.0])
+            speeds("10:40:10").expect("range"),
+            Speeds::Range(SpeedRange {
+                from: 10.0,
+                to: 40.0,
+                step: 10.0
+            })
         );
         assert_eq!(
-            numbers("0:12:0.05").expect("range"),
-            json!({"from": 0.0, "to": 12.0, "step": 0.05})
+            steer_range("0:12:0.05").expect("range"),
+            SteerRange {
+                from: 0.0,
+                to: 12.0,
+                step: 0.05
+            }
         );
-        assert!(numbers("0:12").is_err());
-        assert!(numbers("a,b").expect_err("not numbers").contains("`a`"));
+        assert!(steer_range("0:12").is_err());
+        assert!(steer_range("1,2").is_err());
+        assert!(list("a,b").expect_err("not numbers").contains("`a`"));
     }
 
     #[test]
@@ -95,17 +162,25 @@ mod tests {
             wheels: true,
             ..GridOptions::default()
         };
-        let body = map_body(("preset", json!("gp2")), &grid).expect("body");
+        let body = map_body(Car::Preset("gp2".into()), &grid).expect("body");
+        assert_eq!(body.preset.as_deref(), Some("gp2"));
+        assert_eq!(body.speeds, Some(Speeds::List(vec![30.0, 50.0])));
+        assert_eq!(body.wheels, Some(true));
         assert_eq!(
-            body,
-            json!({"preset": "gp2", "speeds": [30.0, 50.0], "wheels": true})
+            (
+                body.steer_deg,
+                body.steer_lines_deg,
+                body.ay_levels,
+                body.ax_pseudo
+            ),
+            (None, None, None, None)
         );
         let bad = GridOptions {
             ay_levels: Some("x".into()),
             ..GridOptions::default()
         };
         assert!(
-            map_body(("preset", json!("gp2")), &bad)
+            map_body(Car::Preset("gp2".into()), &bad)
                 .expect_err("bad")
                 .starts_with("--ay-levels")
         );

@@ -276,20 +276,9 @@ fn main() -> ExitCode {
     }
 }
 
-/// `gripmap map`: the request body from the options, computed as the service would,
-/// with a progress bar on a terminal.
+/// `gripmap map`: the typed request body from the options, validated and computed
+/// as the service would, with a progress bar on a terminal.
 fn map(args: &MapArgs, max_solves: u64) -> Result<(), String> {
-    let car = match (&args.preset, &args.setup) {
-        (Some(id), _) => ("preset", serde_json::Value::String(id.clone())),
-        (None, Some(path)) => {
-            let text =
-                std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-            let value =
-                serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
-            ("setup", value)
-        }
-        (None, None) => return Err("give --preset or --setup".to_owned()),
-    };
     let grid = gripmap::cli::GridOptions {
         speeds: args.speeds.clone(),
         steer_deg: args.steer_deg.clone(),
@@ -298,25 +287,20 @@ fn map(args: &MapArgs, max_solves: u64) -> Result<(), String> {
         longitudinal_acceleration: args.longitudinal_acceleration,
         wheels: args.wheels,
     };
-    let body = gripmap::cli::map_body(car, &grid)?;
+    let body = gripmap::cli::map_body(car(&args.preset, &args.setup)?, &grid)?;
+    let parsed = body.validate(max_solves).map_err(|e| describe(&e))?;
     // Hidden when standard error is not a terminal.
     let bar = indicatif::ProgressBar::new(0).with_message("speed lines");
     let progress = |done: usize, total: usize| {
         bar.set_length(total as u64);
         bar.set_position(done as u64);
     };
-    let json =
-        gripmap::api::map::compute_json(body, max_solves, &progress).map_err(|e| describe(&e))?;
+    let map = gripmap::map::compute(&parsed.request, &progress, &|| false)
+        .map_err(|_| "the computation was cancelled".to_owned())?;
     bar.finish_and_clear();
-    match &args.out {
-        Some(path) => std::fs::write(path, &json).map_err(|e| format!("{}: {e}", path.display())),
-        None => {
-            use std::io::Write;
-            std::io::stdout()
-                .write_all(&json)
-                .map_err(|e| e.to_string())
-        }
-    }
+    let json = gripmap::api::map::render_json(&parsed.request, &map, parsed.wheels)
+        .map_err(|e| format!("writing the MAP: {e}"))?;
+    write_out(&args.out, &json)
 }
 
 /// Exit code 0, or the error on standard error and exit code 2.
@@ -330,19 +314,20 @@ fn report(command: &str, result: Result<(), String>) -> ExitCode {
     }
 }
 
-/// `(member, value)` of the car of a request: a preset id or a set-up file's JSON.
+/// The car of a command: a preset id, or a set-up file read and validated (its
+/// errors name the file and the field).
 fn car(
     preset: &Option<String>,
     setup: &Option<std::path::PathBuf>,
-) -> Result<(&'static str, serde_json::Value), String> {
+) -> Result<gripmap::cli::Car, String> {
     match (preset, setup) {
-        (Some(id), _) => Ok(("preset", serde_json::Value::String(id.clone()))),
+        (Some(id), _) => Ok(gripmap::cli::Car::Preset(id.clone())),
         (None, Some(path)) => {
             let text =
                 std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-            let value =
-                serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
-            Ok(("setup", value))
+            let setup = gripmap::request::parse_setup(&text)
+                .map_err(|e| format!("{}: {e}", path.display()))?;
+            Ok(gripmap::cli::Car::SetUp(Box::new(setup)))
         }
         (None, None) => Err("give --preset or --setup".to_owned()),
     }
@@ -363,16 +348,14 @@ fn write_out(out: &Option<std::path::PathBuf>, bytes: &[u8]) -> Result<(), Strin
 
 /// `gripmap analyze`: the request body from the options, analysed as the service would.
 fn analyze(args: &AnalyzeArgs) -> Result<(), String> {
-    let (member, value) = car(&args.preset, &args.setup)?;
-    let mut body =
-        serde_json::json!({ member: value, "speeds": args.speeds, "speeds_kmh": args.speeds_kmh });
-    if let Some(a) = args.lateral_acceleration {
-        body["lateral_acceleration"] = a.into();
-    }
-    if let Some(f) = args.lateral_force {
-        body["lateral_force"] = f.into();
-    }
-    let analysis = gripmap::request::analyze::analyze_json(body).map_err(|e| describe(&e))?;
+    let body = gripmap::cli::analyze_body(
+        car(&args.preset, &args.setup)?,
+        args.speeds.clone(),
+        args.speeds_kmh.clone(),
+        args.lateral_acceleration,
+        args.lateral_force,
+    );
+    let analysis = body.analyze().map_err(|e| describe(&e))?;
     let mut json = serde_json::to_vec_pretty(&analysis).map_err(|e| e.to_string())?;
     json.push(b'\n');
     write_out(&None, &json)

@@ -116,6 +116,33 @@ fn map_reports_every_bad_option_and_exits_2() {
     assert!(String::from_utf8_lossy(&unknown.stderr).contains("kart"));
 }
 
+/// A set-up file is read as a typed set-up: its errors name the file and the field.
+#[test]
+fn a_bad_set_up_file_names_the_file_and_the_field() {
+    let setup = gripmap::setup::preset("formula")
+        .expect("formula")
+        .setup
+        .clone();
+    let mut value = serde_json::to_value(&setup).expect("JSON");
+    value["rear"]["roll_stiffness"] = json!(-1);
+    let path = std::env::temp_dir().join(format!("gripmap-cli-setup-{}.json", std::process::id()));
+    std::fs::write(&path, value.to_string()).expect("written");
+    let run = gripmap(&[
+        "map",
+        "--setup",
+        path.to_str().expect("utf-8"),
+        "--speeds",
+        "30",
+    ]);
+    std::fs::remove_file(&path).ok();
+    assert_eq!(run.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&run.stderr);
+    assert!(
+        err.contains("rear.roll_stiffness") && err.contains(path.to_str().expect("utf-8")),
+        "{err}"
+    );
+}
+
 #[test]
 fn presets_and_openapi_print_what_the_service_serves() {
     let presets = gripmap(&["presets"]);

@@ -23,8 +23,15 @@ use crate::request::kinematics::{KinematicsBody, KinematicsQuery, parse_kinemati
 #[utoipa::path(post, path = "/v1/setup/analyze", tag = "analysis", request_body = AnalyzeBody, responses(
     (status = 200, description = "The analysis", body = SetUpAnalysis),
     AnalyzeErrors))]
-pub async fn post_analyze(JsonBody(body): JsonBody) -> Result<Json<SetUpAnalysis>, AppError> {
-    Ok(Json(crate::request::analyze::analyze_json(body)?))
+pub async fn post_analyze(
+    State(state): State<AppState>,
+    body: JsonBody,
+) -> Result<Json<SetUpAnalysis>, AppError> {
+    let analysis = compute(&state, move |_| {
+        Ok(crate::request::analyze::analyze_json(body.value()?)?)
+    })
+    .await?;
+    Ok(Json(analysis))
 }
 
 /// A kinematics upload: the raw body (up to `max_upload_bytes`) and its type.

@@ -1,6 +1,6 @@
-//! The extractors of the service: [`JsonBody`] (size limit, JSON syntax) and
-//! [`Query`], whose rejections are JSON errors. Taking a body apart is
-//! [`crate::request::fields`]'s job.
+//! The extractors of the service: [`JsonBody`] (size limit; the JSON is parsed later,
+//! in the compute pool) and [`Query`], whose rejections are JSON errors. Reading a
+//! body into its type is [`crate::request::body`]'s job.
 
 use axum::body::Bytes;
 use axum::extract::rejection::{BytesRejection, FailedToBufferBody};
@@ -14,10 +14,20 @@ use super::error::{AppError, ErrorCode};
 use crate::request::FieldError;
 use crate::request::parse::message_without_position;
 
-/// A request body parsed as JSON. Rejections are [`AppError`]s: 413 `body_too_large`
-/// over [`super::Config::max_body_bytes`], 400 `malformed_json` with line and column.
+/// A request body of at most [`super::Config::max_body_bytes`] (else 413
+/// `body_too_large`), not yet parsed: [`JsonBody::value`] parses it, in the compute
+/// pool, so a large body never costs the async workers more than its reading.
 #[derive(Clone, Debug, PartialEq)]
-pub struct JsonBody(pub Value);
+pub struct JsonBody(pub Bytes);
+
+impl JsonBody {
+    /// The body as JSON, or 400 `malformed_json` with line and column.
+    pub fn value(&self) -> Result<Value, AppError> {
+        serde_json::from_slice(&self.0).map_err(|err| {
+            AppError::malformed_json(err.line(), err.column(), &message_without_position(&err))
+        })
+    }
+}
 
 impl FromRequest<AppState> for JsonBody {
     type Rejection = AppError;
@@ -32,9 +42,7 @@ impl FromRequest<AppState> for JsonBody {
                 }
                 other => AppError::new(ErrorCode::UnreadableBody, other.body_text()),
             })?;
-        serde_json::from_slice(&bytes).map(JsonBody).map_err(|err| {
-            AppError::malformed_json(err.line(), err.column(), &message_without_position(&err))
-        })
+        Ok(JsonBody(bytes))
     }
 }
 

@@ -181,13 +181,14 @@ fn body<'a>(parsed: &'a ValidatedComparison, maps: &'a [Map]) -> CompareResponse
 ))]
 pub async fn post_compare(
     State(state): State<AppState>,
-    JsonBody(body): JsonBody,
+    body: JsonBody,
 ) -> Result<Response, AppError> {
-    let parsed = parse_compare(body, state.config.max_solves)?;
-    let solves = Solves(planned_solves(&parsed));
-    let bytes = compute(&state, move |job| {
+    let max_solves = state.config.max_solves;
+    let (solves, bytes) = compute(&state, move |job| {
+        let parsed = parse_compare(body.value()?, max_solves)?;
+        let solves = Solves(planned_solves(&parsed));
         let maps = compute_all(&parsed, job, &|_, _| {})?;
-        render(&parsed, &maps)
+        Ok((solves, render(&parsed, &maps)?))
     })
     .await?;
     Ok((
@@ -206,11 +207,15 @@ pub async fn post_compare(
 ))]
 pub async fn post_compare_stream(
     State(state): State<AppState>,
-    JsonBody(body): JsonBody,
+    body: JsonBody,
 ) -> Result<Response, AppError> {
-    let parsed = parse_compare(body, state.config.max_solves)?;
-    let solves = planned_solves(&parsed);
-    stream::respond(&state, solves, move |job, progress, out| {
+    let max_solves = state.config.max_solves;
+    let prepare = move || {
+        let parsed = parse_compare(body.value()?, max_solves)?;
+        let solves = planned_solves(&parsed);
+        Ok((parsed, solves))
+    };
+    stream::respond(&state, prepare, move |parsed, job, progress, out| {
         let maps = compute_all(&parsed, job, progress)?;
         render_into(&parsed, &maps, out)
     })

@@ -40,6 +40,7 @@ const COMPUTE_PATHS: &[&str] = &[
     "/v1/compare",
     "/v1/compare/stream",
     "/v1/kinematics",
+    "/v1/setup/analyze",
 ];
 
 /// How long a request refused by load shedding waits before its 503.

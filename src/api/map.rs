@@ -12,7 +12,6 @@ use super::error::MapErrors;
 use super::openapi::StreamLine;
 use super::{AppState, Solves, compute, stream};
 use crate::map::{self, Map, MapRequest, Point, PointColumns};
-use crate::request::RequestError;
 use crate::request::map::MapBody;
 use crate::request::map::parse_map;
 use crate::setup::{Grid, SetUp};
@@ -104,9 +103,14 @@ pub(crate) struct Provenance<'a> {
     version: &'static str,
 }
 
-/// The response body of a computed MAP, compact JSON.
-fn render(request: &MapRequest, map: &Map, wheels: bool) -> Result<Vec<u8>, AppError> {
+/// The response body of a computed MAP, compact JSON: what `/v1/map` answers and
+/// `gripmap map` writes.
+pub fn render_json(request: &MapRequest, map: &Map, wheels: bool) -> serde_json::Result<Vec<u8>> {
     serde_json::to_vec(&map_body(request, map, wheels))
+}
+
+fn render(request: &MapRequest, map: &Map, wheels: bool) -> Result<Vec<u8>, AppError> {
+    render_json(request, map, wheels)
         .map_err(|e| AppError::internal(format!("serialising the MAP: {e}")))
 }
 
@@ -159,20 +163,6 @@ pub(crate) fn map_body<'a>(request: &'a MapRequest, map: &'a Map, wheels: bool) 
     }
 }
 
-/// A MAP request body computed on the calling thread, as `/v1/map` answers it: the
-/// command line's `gripmap map` writes exactly what the service would.
-pub fn compute_json(
-    body: serde_json::Value,
-    max_solves: u64,
-    progress: &(dyn Fn(usize, usize) + Sync),
-) -> Result<Vec<u8>, RequestError> {
-    let parsed = parse_map(body, max_solves)?;
-    let map = map::compute(&parsed.request, progress, &|| false).map_err(|_| {
-        RequestError::Internal("a computation that cannot be cancelled was".to_owned())
-    })?;
-    render(&parsed.request, &map, parsed.wheels).map_err(|e| RequestError::Internal(e.message))
-}
-
 /// The whole MAP as one JSON body: constant-speed lines (each with its limit and why
 /// it ends), constant-steer and constant-ã_y lines (columnar points), the handling
 /// surface, the physical-grip read-off, counts and provenance.
@@ -180,16 +170,14 @@ pub fn compute_json(
         (status = 200, description = "The MAP", body = MapResponse),
         MapErrors,
 ))]
-pub async fn post_map(
-    State(state): State<AppState>,
-    JsonBody(body): JsonBody,
-) -> Result<Response, AppError> {
-    let parsed = parse_map(body, state.config.max_solves)?;
-    let solves = Solves(parsed.request.grid.solve_count(false));
-    let bytes = compute(&state, move |job| {
+pub async fn post_map(State(state): State<AppState>, body: JsonBody) -> Result<Response, AppError> {
+    let max_solves = state.config.max_solves;
+    let (solves, bytes) = compute(&state, move |job| {
+        let parsed = parse_map(body.value()?, max_solves)?;
+        let solves = Solves(parsed.request.grid.solve_count(false));
         let map = map::compute(&parsed.request, &|_, _| {}, &|| job.cancelled())
             .map_err(|_| job.stop_reason())?;
-        render(&parsed.request, &map, parsed.wheels)
+        Ok((solves, render(&parsed.request, &map, parsed.wheels)?))
     })
     .await?;
     Ok((
@@ -209,11 +197,15 @@ pub async fn post_map(
 ))]
 pub async fn post_map_stream(
     State(state): State<AppState>,
-    JsonBody(body): JsonBody,
+    body: JsonBody,
 ) -> Result<Response, AppError> {
-    let parsed = parse_map(body, state.config.max_solves)?;
-    let solves = parsed.request.grid.solve_count(false);
-    stream::respond(&state, solves, move |job, progress, out| {
+    let max_solves = state.config.max_solves;
+    let prepare = move || {
+        let parsed = parse_map(body.value()?, max_solves)?;
+        let solves = parsed.request.grid.solve_count(false);
+        Ok((parsed, solves))
+    };
+    stream::respond(&state, prepare, move |parsed, job, progress, out| {
         let map = map::compute(&parsed.request, progress, &|| job.cancelled())
             .map_err(|_| job.stop_reason())?;
         stream::write_json(out, &map_body(&parsed.request, &map, parsed.wheels))

@@ -20,15 +20,15 @@ use crate::request::solve::{ValidatedSolve, parse_solve};
 ))]
 pub async fn post_solve(
     State(state): State<AppState>,
-    JsonBody(body): JsonBody,
+    body: JsonBody,
 ) -> Result<(Extension<Solves>, Json<Point>), AppError> {
-    let ValidatedSolve {
-        setup,
-        u,
-        ax,
-        target,
-    } = parse_solve(body)?;
     let point = compute(&state, move |job| {
+        let ValidatedSolve {
+            setup,
+            u,
+            ax,
+            target,
+        } = parse_solve(body.value()?)?;
         solve_point(&setup, u, ax, target, &|| job.cancelled()).map_err(|e| match e {
             SinglePointError::Cancelled(_) => job.stop_reason(),
             other => solve_error(other),

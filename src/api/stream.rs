@@ -80,13 +80,18 @@ pub fn write_json<T: Serialize>(out: &mut ResultWriter, value: &T) -> Result<(),
     })
 }
 
-/// Admits `work` to the pool (a full queue, or `max_streams` streams already open, is
-/// a plain 503 `queue_full` before any streaming) and streams its progress and its
-/// result, which `work` writes with [`write_json`] into the [`ResultWriter`] it gets.
-/// `solves` is reported in the response's extensions.
-pub async fn respond<F>(state: &AppState, solves: u64, work: F) -> Result<Response, AppError>
+/// Admits a job to the pool (a full queue, or `max_streams` streams already open, is
+/// a plain 503 `queue_full` before any streaming) that first runs `prepare` (reading
+/// and validating the request, in the pool: its error is the plain answer, before any
+/// streaming; its value comes with the solves it plans, reported in the response's
+/// extensions), then streams the progress and the result of `work`, which writes it
+/// with [`write_json`] into the [`ResultWriter`] it gets.
+pub async fn respond<T, P, F>(state: &AppState, prepare: P, work: F) -> Result<Response, AppError>
 where
+    T: Send + 'static,
+    P: FnOnce() -> Result<(T, u64), AppError> + Send + 'static,
     F: FnOnce(
+            T,
             &JobContext,
             &(dyn Fn(usize, usize) + Sync),
             &mut ResultWriter,
@@ -99,7 +104,21 @@ where
         .map_err(|_| too_many_streams(state.config.max_streams))?;
     let slot = state.pool.admit().await?;
     let (sender, receiver) = mpsc::channel::<Bytes>(CHANNEL_PIECES);
+    let (prepared, ready) = tokio::sync::oneshot::channel::<Result<u64, AppError>>();
     let handle = state.pool.spawn(slot, move |job| {
+        let input = match prepare() {
+            Ok((input, solves)) => {
+                // The handler may have gone (client gone): then so is the stream.
+                if prepared.send(Ok(solves)).is_err() {
+                    return;
+                }
+                input
+            }
+            Err(e) => {
+                let _ = prepared.send(Err(e));
+                return;
+            }
+        };
         let progress_sender = sender.clone();
         let progress = move |done: usize, total: usize| {
             let line = format!("{{\"progress\":{{\"done\":{done},\"total\":{total}}}}}\n");
@@ -111,7 +130,7 @@ where
             buffer: Vec::with_capacity(CHUNK + 1024),
             started: false,
         };
-        let outcome = work(job, &progress, &mut out);
+        let outcome = work(input, job, &progress, &mut out);
         let last = match outcome {
             Ok(()) if out.started => {
                 out.buffer.extend_from_slice(b"}\n");
@@ -136,6 +155,12 @@ where
         // The reader may have gone; then nobody wants the line.
         let _ = out.send(last);
     });
+    let solves = match ready.await {
+        Ok(Ok(solves)) => solves,
+        Ok(Err(e)) => return Err(e),
+        // The job ended without a word: it panicked (the pool logs it).
+        Err(_) => return Err(AppError::internal("the computation failed unexpectedly")),
+    };
     // The job's handle and the stream permit live as long as the body stream:
     // dropping it (client gone, write timeout) cancels the job and frees the permit.
     let body = ReceiverStream::new(receiver)

@@ -495,6 +495,33 @@ async fn a_full_pool_refuses_before_reading_the_body() {
     busy.abort();
 }
 
+/// B.1: a body is parsed and validated in the pool, not on the async workers: with
+/// the pool busy, even a body that will be refused waits in the queue for its turn.
+#[tokio::test]
+async fn bodies_are_read_and_validated_in_the_pool() {
+    let addr = start(pool(1, 1)).await;
+    let busy = tokio::spawn(async move {
+        reqwest::Client::new()
+            .post(url(addr, "/v1/map"))
+            .json(&heavy())
+            .send()
+            .await
+    });
+    until(addr, |h| h["in_flight"] == 1).await;
+    let refused = tokio::spawn(async move {
+        reqwest::Client::new()
+            .post(url(addr, "/v1/map"))
+            .json(&json!({"preset": "formula", "speeds": [-1]}))
+            .send()
+            .await
+    });
+    until(addr, |h| h["queued"] == 1).await;
+    assert!(!refused.is_finished(), "validated before the pool had room");
+    busy.abort();
+    let answer = refused.await.expect("joined").expect("answered");
+    assert_eq!(answer.status(), 422);
+}
+
 // ---------------------------------------------------------------------------------
 // B.2 kinematics: deadline and answer size
 
