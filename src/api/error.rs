@@ -17,9 +17,9 @@ use crate::request::FieldError;
 /// Most field errors one answer lists; the number left out is `more_fields`.
 pub const MAX_FIELD_ERRORS: usize = 20;
 
-/// The stable, machine-readable code of an error, each with one HTTP status.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
-#[serde(rename_all = "snake_case")]
+/// The stable, machine-readable code of an error, each with one HTTP status;
+/// serialised as [`ErrorCode::as_str`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum ErrorCode {
     /// 400: the body is not JSON (line and column in the message).
     MalformedJson,
@@ -65,6 +65,12 @@ pub enum ErrorCode {
     DeadlineExceeded,
     /// 503: the computation was stopped before it finished.
     Cancelled,
+}
+
+impl Serialize for ErrorCode {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.serialize_str(self.as_str())
+    }
 }
 
 impl ErrorCode {
@@ -115,7 +121,8 @@ impl ErrorCode {
         }
     }
 
-    /// The code as it is serialised (`malformed_json`).
+    /// The code as it is serialised (`malformed_json`): its one spelling, used by
+    /// `Serialize`, the log and the OpenAPI document alike.
     pub fn as_str(self) -> &'static str {
         match self {
             Self::MalformedJson => "malformed_json",
