@@ -11,7 +11,7 @@ pub mod suspension;
 pub mod tyre;
 pub mod vehicle;
 
-pub use vehicle::{Equilibrium, Vehicle, WheelState};
+pub use vehicle::{Equilibrium, Rates, Vehicle, WheelState};
 
 use num_dual::DualNum;
 

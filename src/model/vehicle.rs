@@ -26,6 +26,8 @@ pub struct Vehicle<T = MagicFormulaV1> {
     pub(crate) wheelbase: f64,
     /// h, m.
     pub(crate) cg_height: f64,
+    /// J_z, kg m² (only transients need it: model.md section 13).
+    pub(crate) yaw_inertia: f64,
     /// t_i, m.
     pub(crate) track: [f64; 2],
     /// 1 − t_i/(2 c_i): camber change per radian of suspension roll (1 for c_i = ∞).
@@ -73,6 +75,26 @@ pub struct WheelState<D> {
     pub fy: D,
 }
 
+/// The accelerations of a transient at constant forward speed (model.md section 13):
+/// the steady state has both 0.
+#[derive(Clone, Copy, Debug)]
+pub struct Rates<D> {
+    /// v̇, m/s².
+    pub v_dot: D,
+    /// ṙ, rad/s².
+    pub r_dot: D,
+}
+
+impl<D: Scalar> Rates<D> {
+    /// The steady state's: v̇ = ṙ = 0.
+    pub fn zero() -> Self {
+        Self {
+            v_dot: D::from(0.0),
+            r_dot: D::from(0.0),
+        }
+    }
+}
+
 /// Everything evaluated at one trial state.
 #[derive(Clone, Copy, Debug)]
 pub struct Equilibrium<D> {
@@ -107,6 +129,7 @@ impl<T: Tyre> Vehicle<T> {
             a2,
             wheelbase: l,
             cg_height: setup.cg_height,
+            yaw_inertia: setup.yaw_inertia,
             track: axles.map(|a| a.track),
             // (7.15): Δγ_i = −((t_i/2 − c_i)/c_i) φ_i^s + φ_i^p = (1 − t_i/(2 c_i)) φ_i^s + φ_i^p
             camber_gain: axles.map(|a| a.camber_arm.map_or(1.0, |c| 1.0 - a.track / (2.0 * c))),
@@ -177,6 +200,7 @@ impl<T: Tyre> Vehicle<T> {
     /// Evaluates the model at SI unknowns `x = [v, r, ω_h, Δω, N_X]`, forward speed `u`
     /// (m/s), pseudo longitudinal acceleration `ax_pseudo` (m/s²) and road-wheel steer
     /// `delta` (rad).
+    #[inline]
     pub fn equilibrium<D: Scalar>(
         &self,
         u: f64,
@@ -184,15 +208,33 @@ impl<T: Tyre> Vehicle<T> {
         x: [D; 5],
         delta: D,
     ) -> Equilibrium<D> {
+        self.transient(u, ax_pseudo, x, delta, Rates::zero())
+    }
+
+    /// The residuals of the transient at constant forward speed `u` (model.md section
+    /// 13): as [`Self::equilibrium`], with the lateral acceleration a_y = v̇ + u r in R2
+    /// and in the axle forces, and J_z ṙ in R3 and in the axle-force split. With
+    /// zero rates it is the steady state, to the last bit.
+    pub fn transient<D: Scalar>(
+        &self,
+        u: f64,
+        ax_pseudo: f64,
+        x: [D; 5],
+        delta: D,
+        rates: Rates<D>,
+    ) -> Equilibrium<D> {
         let [v, r, omega_h, delta_omega, n_x] = x;
+        let Rates { v_dot, r_dot } = rates;
         let m = self.mass;
         let l = self.wheelbase;
-        // 1. accelerations
+        let j_z = self.yaw_inertia;
+        // 1. accelerations (ã_y = u r; the transient adds v̇ to a_y)
         let ay = r * u;
         let ax = -(v * r) + ax_pseudo;
-        // 2. axle lateral forces from equilibrium (7.7) with ṙ = 0
-        let y1 = (ay * (m * self.a2) - n_x) / l;
-        let y2 = (ay * (m * self.a1) + n_x) / l;
+        // 2. axle lateral forces from equilibrium (7.7): Y1 = (m a2 a_y + J_z ṙ − N_X)/l,
+        // Y2 = (m a1 a_y − J_z ṙ + N_X)/l, the transient terms added apart
+        let y1 = (ay * (m * self.a2) - n_x) / l + (v_dot * (m * self.a2) + r_dot * j_z) / l;
+        let y2 = (ay * (m * self.a1) + n_x) / l + (v_dot * (m * self.a1) - r_dot * j_z) / l;
         // 3. roll and lateral load transfer (section 5)
         let roll = self.roll.at([y1, y2]);
         // 4. vertical loads (7.17)
@@ -275,8 +317,8 @@ impl<T: Tyre> Vehicle<T> {
         let locked_scale = self.weight() * self.rolling_radius;
         let residual = [
             fx_total - drag - ax * m,
-            fy_total - r * (m * u),
-            yaw,
+            fy_total - r * (m * u) - v_dot * m,
+            yaw - r_dot * j_z,
             n_x - yaw_longitudinal,
             self.differential
                 .residual(wheels[2].fx, wheels[3].fx, delta_omega, locked_scale),

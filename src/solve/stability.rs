@@ -1,0 +1,189 @@
+//! Stability of a steady state (model.md section 13): the transient equations at
+//! constant forward speed, linearised exactly (dual numbers through the same generic
+//! residual as the steady state, no finite differences), and the eigenvalues of their
+//! state matrix.
+//!
+//! At constant speed the states are x = (v, r) and the algebraic unknowns
+//! w = (v̇, ṙ, ω_h, Δω, N_X), with G(x, w) = R1–R5 = 0. The state matrix is the
+//! (v̇, ṙ) rows of dw/dx = −(∂G/∂w)⁻¹ ∂G/∂x.
+
+use nalgebra::{SMatrix, SVector};
+use num_dual::{DualSVec64, jacobian};
+
+use crate::model::tyre::Tyre;
+use crate::model::{Rates, Vehicle};
+
+/// One eigenvalue λ of a state matrix, 1/s.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Eigenvalue {
+    /// Re λ, 1/s (negative: the mode decays).
+    pub re: f64,
+    /// Im λ, rad/s (non-zero: the mode oscillates).
+    pub im: f64,
+}
+
+impl Eigenvalue {
+    /// |λ|/2π, Hz, for a complex eigenvalue; `None` for a real one.
+    pub fn natural_frequency_hz(&self) -> Option<f64> {
+        (self.im != 0.0).then(|| self.re.hypot(self.im) / std::f64::consts::TAU)
+    }
+
+    /// −Re λ/|λ| (dimensionless), for a complex eigenvalue; `None` for a real one.
+    pub fn damping_ratio(&self) -> Option<f64> {
+        (self.im != 0.0).then(|| -self.re / self.re.hypot(self.im))
+    }
+}
+
+/// The modes of a steady state held at constant forward speed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ConstantSpeedModes {
+    /// λ1, λ2, 1/s, by decreasing real part, then decreasing imaginary part.
+    pub eigenvalues: [Eigenvalue; 2],
+}
+
+impl ConstantSpeedModes {
+    /// Both real parts < 0: a small disturbance dies out.
+    pub fn stable(&self) -> bool {
+        self.eigenvalues.iter().all(|l| l.re < 0.0)
+    }
+
+    /// Whether the eigenvalues are a complex pair (then a loss of stability is
+    /// oscillatory, else real).
+    pub fn oscillatory(&self) -> bool {
+        self.eigenvalues[0].im != 0.0
+    }
+}
+
+/// Why no eigenvalues could be computed.
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+pub enum StabilityError {
+    /// ∂G/∂w is singular (or not finite): the accelerations are not defined by the
+    /// state.
+    #[error("the accelerations are not determined at this state (∂G/∂w is singular)")]
+    Singular,
+}
+
+/// The state matrix (1/s, rows and columns v, r) at constant forward speed `u` (m/s)
+/// of the steady state `x = [v, r, ω_h, Δω, N_X]` (SI) at road-wheel steer `delta`
+/// (rad) and pseudo longitudinal acceleration `ax_pseudo` (m/s²).
+pub fn constant_speed_matrix<T: Tyre>(
+    vehicle: &Vehicle<T>,
+    u: f64,
+    ax_pseudo: f64,
+    x: [f64; 5],
+    delta: f64,
+) -> Result<SMatrix<f64, 2, 2>, StabilityError> {
+    // z = (v, r | v̇, ṙ, ω_h, Δω, N_X); the residuals scaled as the solver scales them.
+    let [v, r, omega_h, delta_omega, n_x] = x;
+    let z = SVector::<f64, 7>::from([v, r, 0.0, 0.0, omega_h, delta_omega, n_x]);
+    let scale = vehicle.residual_scale();
+    let (_, jac) = jacobian(
+        |z: SVector<DualSVec64<7>, 7>| {
+            let rates = Rates {
+                v_dot: z[2],
+                r_dot: z[3],
+            };
+            let residual = vehicle
+                .transient(
+                    u,
+                    ax_pseudo,
+                    [z[0], z[1], z[4], z[5], z[6]],
+                    delta.into(),
+                    rates,
+                )
+                .residual;
+            SVector::<DualSVec64<7>, 5>::from([0, 1, 2, 3, 4].map(|k| residual[k] / scale[k]))
+        },
+        &z,
+    );
+    let g_x: SMatrix<f64, 5, 2> = jac.fixed_columns::<2>(0).into_owned();
+    let g_w: SMatrix<f64, 5, 5> = jac.fixed_columns::<5>(2).into_owned();
+    let dw_dx = g_w.lu().solve(&g_x).ok_or(StabilityError::Singular)?;
+    let a = -dw_dx.fixed_rows::<2>(0).into_owned();
+    if a.iter().all(|x| x.is_finite()) {
+        Ok(a)
+    } else {
+        Err(StabilityError::Singular)
+    }
+}
+
+/// The two constant-speed modes of a steady state (arguments as
+/// [`constant_speed_matrix`]).
+pub fn constant_speed<T: Tyre>(
+    vehicle: &Vehicle<T>,
+    u: f64,
+    ax_pseudo: f64,
+    x: [f64; 5],
+    delta: f64,
+) -> Result<ConstantSpeedModes, StabilityError> {
+    let a = constant_speed_matrix(vehicle, u, ax_pseudo, x, delta)?;
+    Ok(ConstantSpeedModes {
+        eigenvalues: eigenvalues_2x2(&a),
+    })
+}
+
+/// The eigenvalues of a real 2×2 matrix, by decreasing real part, then decreasing
+/// imaginary part.
+pub fn eigenvalues_2x2(a: &SMatrix<f64, 2, 2>) -> [Eigenvalue; 2] {
+    let half_trace = 0.5 * (a[(0, 0)] + a[(1, 1)]);
+    // (λ − half_trace)² = half_trace² − det = ((a − d)/2)² + b c, written with the
+    // difference of the diagonal so that a near-double root keeps its digits.
+    let half_gap = 0.5 * (a[(0, 0)] - a[(1, 1)]);
+    let disc = half_gap * half_gap + a[(0, 1)] * a[(1, 0)];
+    if disc >= 0.0 {
+        let root = disc.sqrt();
+        [
+            Eigenvalue {
+                re: half_trace + root,
+                im: 0.0,
+            },
+            Eigenvalue {
+                re: half_trace - root,
+                im: 0.0,
+            },
+        ]
+    } else {
+        let root = (-disc).sqrt();
+        [
+            Eigenvalue {
+                re: half_trace,
+                im: root,
+            },
+            Eigenvalue {
+                re: half_trace,
+                im: -root,
+            },
+        ]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn matrix(a: f64, b: f64, c: f64, d: f64) -> SMatrix<f64, 2, 2> {
+        SMatrix::<f64, 2, 2>::new(a, b, c, d)
+    }
+
+    #[test]
+    fn eigenvalues_of_known_matrices() {
+        // Real: diag(−1, −3) rotated keeps its eigenvalues.
+        let l = eigenvalues_2x2(&matrix(-2.0, 1.0, 1.0, -2.0));
+        assert_relative_eq!(l[0].re, -1.0, max_relative = 1e-15);
+        assert_relative_eq!(l[1].re, -3.0, max_relative = 1e-15);
+        assert_eq!((l[0].im, l[1].im), (0.0, 0.0));
+        // Complex: −1 ± 2j, the positive imaginary part first.
+        let l = eigenvalues_2x2(&matrix(-1.0, -2.0, 2.0, -1.0));
+        assert_eq!(
+            (l[0].re, l[0].im, l[1].re, l[1].im),
+            (-1.0, 2.0, -1.0, -2.0)
+        );
+        assert_relative_eq!(
+            l[0].natural_frequency_hz().expect("complex"),
+            5.0_f64.sqrt() / std::f64::consts::TAU
+        );
+        assert_relative_eq!(l[0].damping_ratio().expect("complex"), 1.0 / 5.0_f64.sqrt());
+        assert_eq!(Eigenvalue { re: -1.0, im: 0.0 }.damping_ratio(), None);
+    }
+}
