@@ -54,3 +54,28 @@ fn gp2_at_50_m_s_loses_stability_at_its_fold() {
     let expected = l1.re * ((fold - 2.1617) / (fold - 2.16_f64)).sqrt();
     assert_relative_eq!(near.eigenvalues[0].re, expected, max_relative = 0.1);
 }
+
+/// The gradients of section 14 at `formula`, 40 m/s, δ = 1°.
+#[test]
+fn formula_gradients_at_40_m_s_and_1_deg() {
+    use gripmap::solve::gradients::gradients;
+    let setup = &preset("formula").expect("preset").setup;
+    let point = solve_point(setup, 40.0, 0.0, Target::SteerDeg(1.0), &|| false).expect("point");
+    let x = [
+        point.v,
+        point.r,
+        point.omega_h,
+        point.delta_omega,
+        point.n_x,
+    ];
+    let vehicle = Vehicle::new(setup);
+    let g = gradients(&vehicle, 40.0, 0.0, x, 1.0_f64.to_radians()).expect("gradients");
+    assert_relative_eq!(g.rho_ay, -1.21067e-4, max_relative = 1e-5);
+    assert_relative_eq!(g.rho_delta_v, 0.0276284, max_relative = 1e-5);
+    assert_relative_eq!(g.beta_ay, -1.32325e-3, max_relative = 1e-5);
+    assert_relative_eq!(g.beta_delta_v, 0.0187686, max_relative = 1e-5);
+    assert_relative_eq!(g.handling_ay, 4.38196e-4, max_relative = 1e-5);
+    assert_relative_eq!(g.handling_lrho, 0.0645478, max_relative = 1e-5);
+    // Null at δ = 0, where ã_y does not change with u.
+    assert_eq!(gradients(&vehicle, 40.0, 0.0, [0.0; 5], 0.0), None);
+}

@@ -75,10 +75,12 @@ pub struct WheelState<D> {
     pub fy: D,
 }
 
-/// The accelerations of a transient at constant forward speed (model.md section 13):
-/// the steady state has both 0.
+/// The accelerations of a transient (model.md section 13): the steady state has all
+/// three 0.
 #[derive(Clone, Copy, Debug)]
 pub struct Rates<D> {
+    /// u̇, m/s² (0 at constant speed).
+    pub u_dot: D,
     /// v̇, m/s².
     pub v_dot: D,
     /// ṙ, rad/s².
@@ -86,9 +88,10 @@ pub struct Rates<D> {
 }
 
 impl<D: Scalar> Rates<D> {
-    /// The steady state's: v̇ = ṙ = 0.
+    /// The steady state's: u̇ = v̇ = ṙ = 0.
     pub fn zero() -> Self {
         Self {
+            u_dot: D::from(0.0),
             v_dot: D::from(0.0),
             r_dot: D::from(0.0),
         }
@@ -208,29 +211,34 @@ impl<T: Tyre> Vehicle<T> {
         x: [D; 5],
         delta: D,
     ) -> Equilibrium<D> {
-        self.transient(u, ax_pseudo, x, delta, Rates::zero())
+        self.transient(D::from(u), ax_pseudo, x, delta, Rates::zero())
     }
 
-    /// The residuals of the transient at constant forward speed `u` (model.md section
-    /// 13): as [`Self::equilibrium`], with the lateral acceleration a_y = v̇ + u r in R2
-    /// and in the axle forces, and J_z ṙ in R3 and in the axle-force split. With
-    /// zero rates it is the steady state, to the last bit.
+    /// The residuals of a transient (model.md section 13) at forward speed `u` (m/s,
+    /// a scalar so that derivatives with respect to it are exact): as
+    /// [`Self::equilibrium`], with a_x = u̇ − v r + a_x^p, the lateral acceleration
+    /// a_y = v̇ + u r in R2 and in the axle forces, and J_z ṙ in R3 and in the
+    /// axle-force split. With zero rates it is the steady state, to the last bit.
     pub fn transient<D: Scalar>(
         &self,
-        u: f64,
+        u: D,
         ax_pseudo: f64,
         x: [D; 5],
         delta: D,
         rates: Rates<D>,
     ) -> Equilibrium<D> {
         let [v, r, omega_h, delta_omega, n_x] = x;
-        let Rates { v_dot, r_dot } = rates;
+        let Rates {
+            u_dot,
+            v_dot,
+            r_dot,
+        } = rates;
         let m = self.mass;
         let l = self.wheelbase;
         let j_z = self.yaw_inertia;
         // 1. accelerations (ã_y = u r; the transient adds v̇ to a_y)
         let ay = r * u;
-        let ax = -(v * r) + ax_pseudo;
+        let ax = -(v * r) + ax_pseudo + u_dot;
         // 2. axle lateral forces from equilibrium (7.7): Y1 = (m a2 a_y + J_z ṙ − N_X)/l,
         // Y2 = (m a1 a_y − J_z ṙ + N_X)/l, the transient terms added apart
         let y1 = (ay * (m * self.a2) - n_x) / l + (v_dot * (m * self.a2) + r_dot * j_z) / l;
@@ -241,8 +249,8 @@ impl<T: Tyre> Vehicle<T> {
         let static_axle = self.static_wheel_load().map(|z| 2.0 * z);
         let longitudinal = ax * (m * self.cg_height / l);
         let half = [
-            (-longitudinal + static_axle[0] + self.downforce[0] * u * u) * 0.5,
-            (longitudinal + static_axle[1] + self.downforce[1] * u * u) * 0.5,
+            (-longitudinal + static_axle[0] + u * self.downforce[0] * u) * 0.5,
+            (longitudinal + static_axle[1] + u * self.downforce[1] * u) * 0.5,
         ];
         // 5. camber (7.15), (6.17')
         let camber_change =
@@ -313,11 +321,11 @@ impl<T: Tyre> Vehicle<T> {
             };
         }
         // 11. drag
-        let drag = self.drag * u * u;
+        let drag = u * self.drag * u;
         let locked_scale = self.weight() * self.rolling_radius;
         let residual = [
             fx_total - drag - ax * m,
-            fy_total - r * (m * u) - v_dot * m,
+            fy_total - r * (u * m) - v_dot * m,
             yaw - r_dot * j_z,
             n_x - yaw_longitudinal,
             self.differential

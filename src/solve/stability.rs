@@ -80,12 +80,13 @@ pub fn constant_speed_matrix<T: Tyre>(
     let (_, jac) = jacobian(
         |z: SVector<DualSVec64<7>, 7>| {
             let rates = Rates {
+                u_dot: 0.0.into(),
                 v_dot: z[2],
                 r_dot: z[3],
             };
             let residual = vehicle
                 .transient(
-                    u,
+                    u.into(),
                     ax_pseudo,
                     [z[0], z[1], z[4], z[5], z[6]],
                     delta.into(),
