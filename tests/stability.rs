@@ -31,6 +31,32 @@ fn formula_at_40_m_s_and_1_deg_is_an_oscillatory_stable_pair() {
     assert_relative_eq!(l2.re, -18.4953, max_relative = 1e-4);
     assert_relative_eq!(l2.im, -6.2895, max_relative = 1e-4);
     assert!(m.stable() && m.oscillatory());
+    // With the housing speed held, a third (real) mode in u.
+    let setup = &preset("formula").expect("preset").setup;
+    let point = solve_point(setup, 40.0, 0.0, Target::SteerDeg(1.0), &|| false).expect("point");
+    let x = [
+        point.v,
+        point.r,
+        point.omega_h,
+        point.delta_omega,
+        point.n_x,
+    ];
+    let h = gripmap::solve::stability::housing_speed(
+        &Vehicle::new(setup),
+        40.0,
+        0.0,
+        x,
+        1.0_f64.to_radians(),
+    )
+    .expect("modes");
+    let [l1, l2, l3] = h.eigenvalues;
+    assert_relative_eq!(l1.re, -8.2270, max_relative = 1e-4);
+    assert_eq!(l1.im, 0.0);
+    assert_relative_eq!(l2.re, -18.4764, max_relative = 1e-4);
+    assert_relative_eq!(l2.im, 6.2197, max_relative = 1e-4);
+    assert_relative_eq!(l3.re, -18.4764, max_relative = 1e-4);
+    assert_relative_eq!(l3.im, -6.2197, max_relative = 1e-4);
+    assert!(h.stable() && !h.oscillatory());
 }
 
 #[test]

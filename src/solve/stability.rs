@@ -34,23 +34,34 @@ impl Eigenvalue {
     }
 }
 
-/// The modes of a steady state held at constant forward speed.
+/// The `N` modes of a steady state: its eigenvalues, 1/s, by decreasing real part,
+/// then decreasing imaginary part.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ConstantSpeedModes {
-    /// λ1, λ2, 1/s, by decreasing real part, then decreasing imaginary part.
-    pub eigenvalues: [Eigenvalue; 2],
+pub struct Modes<const N: usize> {
+    /// λ1 … λN, 1/s.
+    pub eigenvalues: [Eigenvalue; N],
 }
 
-impl ConstantSpeedModes {
-    /// Both real parts < 0: a small disturbance dies out.
+/// The two modes at constant forward speed (states v, r).
+pub type ConstantSpeedModes = Modes<2>;
+/// The three modes with the differential housing speed held (states u, v, r).
+pub type HousingSpeedModes = Modes<3>;
+
+impl<const N: usize> Modes<N> {
+    /// Every real part < 0: a small disturbance dies out.
     pub fn stable(&self) -> bool {
         self.eigenvalues.iter().all(|l| l.re < 0.0)
     }
 
-    /// Whether the eigenvalues are a complex pair (then a loss of stability is
-    /// oscillatory, else real).
+    /// Whether the least stable eigenvalue (the first) is one of a complex pair: a
+    /// loss of stability there is oscillatory, else real.
     pub fn oscillatory(&self) -> bool {
         self.eigenvalues[0].im != 0.0
+    }
+
+    fn sorted(mut eigenvalues: [Eigenvalue; N]) -> Self {
+        eigenvalues.sort_by(|a, b| b.re.total_cmp(&a.re).then(b.im.total_cmp(&a.im)));
+        Self { eigenvalues }
     }
 }
 
@@ -118,9 +129,76 @@ pub fn constant_speed<T: Tyre>(
     delta: f64,
 ) -> Result<ConstantSpeedModes, StabilityError> {
     let a = constant_speed_matrix(vehicle, u, ax_pseudo, x, delta)?;
-    Ok(ConstantSpeedModes {
-        eigenvalues: eigenvalues_2x2(&a),
-    })
+    Ok(Modes::sorted(eigenvalues_2x2(&a)))
+}
+
+/// The state matrix (1/s, rows and columns u, v, r) with the differential housing
+/// speed ω_h held at the steady state's (the chapter's inputs ω_h and δ_v): states
+/// (u, v, r), algebraic unknowns (u̇, v̇, ṙ, Δω, N_X). Arguments as
+/// [`constant_speed_matrix`].
+pub fn housing_speed_matrix<T: Tyre>(
+    vehicle: &Vehicle<T>,
+    u: f64,
+    ax_pseudo: f64,
+    x: [f64; 5],
+    delta: f64,
+) -> Result<SMatrix<f64, 3, 3>, StabilityError> {
+    // z = (u, v, r | u̇, v̇, ṙ, Δω, N_X).
+    let [v, r, omega_h, delta_omega, n_x] = x;
+    let z = SVector::<f64, 8>::from([u, v, r, 0.0, 0.0, 0.0, delta_omega, n_x]);
+    let scale = vehicle.residual_scale();
+    let (_, jac) = jacobian(
+        |z: SVector<DualSVec64<8>, 8>| {
+            let rates = Rates {
+                u_dot: z[3],
+                v_dot: z[4],
+                r_dot: z[5],
+            };
+            let residual = vehicle
+                .transient(
+                    z[0],
+                    ax_pseudo,
+                    [z[1], z[2], omega_h.into(), z[6], z[7]],
+                    delta.into(),
+                    rates,
+                )
+                .residual;
+            SVector::<DualSVec64<8>, 5>::from([0, 1, 2, 3, 4].map(|k| residual[k] / scale[k]))
+        },
+        &z,
+    );
+    let g_x: SMatrix<f64, 5, 3> = jac.fixed_columns::<3>(0).into_owned();
+    let g_w: SMatrix<f64, 5, 5> = jac.fixed_columns::<5>(3).into_owned();
+    let dw_dx = g_w.lu().solve(&g_x).ok_or(StabilityError::Singular)?;
+    let a = -dw_dx.fixed_rows::<3>(0).into_owned();
+    if a.iter().all(|x| x.is_finite()) {
+        Ok(a)
+    } else {
+        Err(StabilityError::Singular)
+    }
+}
+
+/// The three modes with the housing speed held (arguments as
+/// [`constant_speed_matrix`]).
+pub fn housing_speed<T: Tyre>(
+    vehicle: &Vehicle<T>,
+    u: f64,
+    ax_pseudo: f64,
+    x: [f64; 5],
+    delta: f64,
+) -> Result<HousingSpeedModes, StabilityError> {
+    let a = housing_speed_matrix(vehicle, u, ax_pseudo, x, delta)?;
+    let eigenvalues = a.complex_eigenvalues();
+    Ok(Modes::sorted([0, 1, 2].map(|k| {
+        let l = eigenvalues[k];
+        // A real eigenvalue of a real matrix: an exact 0 imaginary part.
+        let im = if l.im.abs() <= 1e-12 * l.norm() {
+            0.0
+        } else {
+            l.im
+        };
+        Eigenvalue { re: l.re, im }
+    })))
 }
 
 /// The eigenvalues of a real 2×2 matrix, by decreasing real part, then decreasing
