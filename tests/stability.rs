@@ -105,3 +105,114 @@ fn formula_gradients_at_40_m_s_and_1_deg() {
     // Null at δ = 0, where ã_y does not change with u.
     assert_eq!(gradients(&vehicle, 40.0, 0.0, [0.0; 5], 0.0), None);
 }
+
+/// The stability loss of a constant-speed line, and a fine scan of the modes along it.
+fn loss_and_scan(id: &str, u: f64, delta_end_deg: f64) {
+    use gripmap::solve::Problem;
+    use gripmap::solve::continuation::{End, trace};
+    use gripmap::solve::refine::at_delta;
+    use gripmap::solve::stability::{LossKind, stability_loss};
+    let setup = &preset(id).expect("preset").setup;
+    let vehicle = Vehicle::new(setup);
+    let problem = Problem {
+        vehicle: &vehicle,
+        u,
+        ax_pseudo: 0.0,
+    };
+    let branch = trace(&problem, delta_end_deg.to_radians(), &|| false).expect("traced");
+    let loss = stability_loss(&problem, &branch);
+    let stable_at = |delta_deg: f64| {
+        at_delta(&problem, &branch, delta_deg.to_radians())
+            .ok()
+            .map(|s| {
+                let (x, delta) = problem.si(&s.y);
+                constant_speed(&vehicle, u, 0.0, x, delta)
+                    .expect("modes")
+                    .stable()
+            })
+    };
+    // Every scanned point before the loss is stable; just after it (when on the
+    // branch) the modes are unstable.
+    let end = loss.map_or(delta_end_deg, |l| l.delta.to_degrees());
+    let step = 0.01;
+    let mut delta_deg = step;
+    while delta_deg < end - step {
+        if let Some(stable) = stable_at(delta_deg) {
+            assert!(
+                stable,
+                "{id} {u} m/s: unstable at {delta_deg}° before the loss at {end}°"
+            );
+        }
+        delta_deg += step;
+    }
+    match loss {
+        Some(l)
+            if branch.end == End::Fold
+                && (l.delta - branch.points.last().expect("fold").y[5]).abs() < 1e-12 =>
+        {
+            assert_eq!(l.kind, LossKind::Real, "a loss at the fold is real");
+        }
+        Some(l) => {
+            let after = stable_at(l.delta.to_degrees() + 1e-5);
+            assert_ne!(
+                after,
+                Some(true),
+                "{id} {u} m/s: stable just past the loss {l:?}"
+            );
+        }
+        None => assert_ne!(
+            branch.end,
+            End::Fold,
+            "a line ending at a fold loses stability"
+        ),
+    }
+}
+
+#[test]
+fn gp2_at_50_m_s_loses_stability_at_the_fold() {
+    use gripmap::solve::Problem;
+    use gripmap::solve::continuation::trace;
+    use gripmap::solve::stability::{LossKind, stability_loss};
+    let setup = &preset("gp2").expect("preset").setup;
+    let vehicle = Vehicle::new(setup);
+    let problem = Problem {
+        vehicle: &vehicle,
+        u: 50.0,
+        ax_pseudo: 0.0,
+    };
+    let branch = trace(&problem, 12.0_f64.to_radians(), &|| false).expect("traced");
+    let loss = stability_loss(&problem, &branch).expect("a loss");
+    assert_eq!(loss.kind, LossKind::Real);
+    assert_relative_eq!(loss.delta.to_degrees(), 2.16179, max_relative = 1e-5);
+    loss_and_scan("gp2", 50.0, 12.0);
+}
+
+/// Every preset over a range of speeds: stable lines, losses at the fold, a line
+/// unstable from straight running (fsae at 80 m/s) and an oscillatory loss before the
+/// fold (road at 45 m/s, δ ≈ 7.14°).
+#[test]
+fn stability_losses_agree_with_a_scan_of_the_modes() {
+    for id in ["formula", "gp2", "fsae", "road"] {
+        for u in [10.0, 20.0, 30.0, 45.0, 60.0, 80.0] {
+            loss_and_scan(id, u, 40.0);
+        }
+    }
+    use gripmap::solve::Problem;
+    use gripmap::solve::continuation::trace;
+    use gripmap::solve::stability::{LossKind, stability_loss};
+    let setup = &preset("road").expect("preset").setup;
+    let vehicle = Vehicle::new(setup);
+    let problem = Problem {
+        vehicle: &vehicle,
+        u: 45.0,
+        ax_pseudo: 0.0,
+    };
+    let branch = trace(&problem, 40.0_f64.to_radians(), &|| false).expect("traced");
+    let loss = stability_loss(&problem, &branch).expect("a loss");
+    assert_eq!(loss.kind, LossKind::Oscillatory);
+    let fold = branch.points.last().expect("points").y[5];
+    assert!(
+        loss.delta < fold - 1e-3,
+        "{loss:?} before the fold at {fold}"
+    );
+}

@@ -10,6 +10,9 @@
 use nalgebra::{SMatrix, SVector};
 use num_dual::{DualSVec64, jacobian};
 
+use super::continuation::{Branch, End, PointRole};
+use super::problem::{DELTA, Problem, Y};
+use super::refine;
 use crate::model::tyre::Tyre;
 use crate::model::{Rates, Vehicle};
 
@@ -265,4 +268,85 @@ mod tests {
         assert_relative_eq!(l[0].damping_ratio().expect("complex"), 1.0 / 5.0_f64.sqrt());
         assert_eq!(Eigenvalue { re: -1.0, im: 0.0 }.damping_ratio(), None);
     }
+}
+
+/// How stability is lost along a constant-speed line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LossKind {
+    /// A real eigenvalue crosses zero (at the fold, or before it).
+    Real,
+    /// A complex pair crosses the imaginary axis: the car starts to oscillate.
+    Oscillatory,
+}
+
+impl LossKind {
+    /// The name used at the API: `real`, `oscillatory`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Real => "real",
+            Self::Oscillatory => "oscillatory",
+        }
+    }
+}
+
+/// Where a constant-speed line first stops being stable.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StabilityLoss {
+    /// Road-wheel steer δ, rad (located to 1e-6° or better).
+    pub delta: f64,
+    /// ã_y = u r there, m/s².
+    pub ay: f64,
+    /// Real or oscillatory.
+    pub kind: LossKind,
+}
+
+/// Width in δ to which a loss of stability is located, rad (1e-6°).
+const LOSS_TOLERANCE: f64 = 1e-6 * std::f64::consts::PI / 180.0;
+
+/// The first steer along the traced primary `branch` of `problem` where the
+/// constant-speed modes stop being stable, or `None` if the whole branch is stable and
+/// does not end at a fold. A fold reached while still stable is a real loss at the
+/// fold (its real eigenvalue is zero there). Between two branch points the steer is
+/// bisected with solves at fixed δ.
+pub fn stability_loss<T: Tyre>(problem: &Problem<'_, T>, branch: &Branch) -> Option<StabilityLoss> {
+    let modes_at = |y: &Y| {
+        let (x, delta) = problem.si(y);
+        constant_speed(problem.vehicle, problem.u, problem.ax_pseudo, x, delta).ok()
+    };
+    let stable_at = |y: &Y| modes_at(y).is_some_and(|m| m.stable());
+    let loss = |y: &Y, kind| StabilityLoss {
+        delta: y[DELTA],
+        ay: problem.ay(y),
+        kind,
+    };
+    let points = &branch.points;
+    let first_unstable = points.iter().position(|p| !stable_at(&p.y));
+    let Some(k) = first_unstable else {
+        return match (branch.end, points.last()) {
+            (End::Fold, Some(fold)) => Some(loss(&fold.y, LossKind::Real)),
+            _ => None,
+        };
+    };
+    let kind = |y: &Y| match modes_at(y) {
+        Some(m) if m.oscillatory() => LossKind::Oscillatory,
+        _ => LossKind::Real,
+    };
+    if k == 0 || points[k].role == PointRole::Fold {
+        // Unstable from straight running on, or only at the fold itself.
+        return Some(loss(&points[k].y, kind(&points[k].y)));
+    }
+    // Bisect (stable, unstable] in δ with true solutions at fixed δ.
+    let (mut lo, mut hi) = (points[k - 1].y, points[k].y);
+    while (hi[DELTA] - lo[DELTA]).abs() > LOSS_TOLERANCE {
+        let mid = 0.5 * (lo[DELTA] + hi[DELTA]);
+        let Ok(s) = refine::at_delta(problem, branch, mid) else {
+            break;
+        };
+        if stable_at(&s.y) {
+            lo = s.y;
+        } else {
+            hi = s.y;
+        }
+    }
+    Some(loss(&hi, kind(&hi)))
 }
