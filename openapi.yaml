@@ -900,7 +900,7 @@ components:
           description: Suspension and tyres in series, 1/k_φi = 1/k_φi^s + 1/k_φi^p, N m/rad.
     AyLineOut:
       type: object
-      description: A constant-ã_y line.
+      description: 'A constant-ã_y line: on each speed''s primary branch, the first point with u r = ay.'
       required:
       - ay
       - points
@@ -1210,30 +1210,8 @@ components:
             $ref: '#/components/schemas/EntryOut'
           description: Every entry's MAP, in request order.
         stats:
-          $ref: '#/components/schemas/CompareStats'
-          description: Counts over all entries.
-    CompareStats:
-      type: object
-      description: Counts over all entries.
-      required:
-      - solves
-      - failures
-      - time_ms
-      properties:
-        failures:
-          type: integer
-          format: int64
-          description: Unverified requested points over all entries.
-          minimum: 0
-        solves:
-          type: integer
-          format: int64
-          description: Newton solves over all entries.
-          minimum: 0
-        time_ms:
-          type: number
-          format: double
-          description: Sum of the entries' computation times, ms.
+          $ref: '#/components/schemas/MapStats'
+          description: Counts over all entries (the sum of their computation times).
     CountRange:
       type: object
       description: An inclusive range of counts.
@@ -1921,7 +1899,7 @@ components:
           description: Counts of the computation.
     MapStats:
       type: object
-      description: Counts of the computation.
+      description: Counts of the computation (of one MAP, or summed over a comparison's).
       required:
       - solves
       - failures
@@ -2541,7 +2519,7 @@ components:
       additionalProperties: false
     SpeedLineOut:
       type: object
-      description: A constant-speed line.
+      description: A constant-speed line (a slowly increasing steer test at speed `u`).
       required:
       - u
       - end
@@ -2622,7 +2600,7 @@ components:
       description: 'Forward speeds, m/s: a list, or evenly spaced values.'
     SteerLineOut:
       type: object
-      description: A constant-steer line.
+      description: 'A constant-steer line: the primary-branch points at one δ across the speeds.'
       required:
       - delta_deg
       - points

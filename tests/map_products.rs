@@ -64,7 +64,7 @@ fn lines_hit_the_requested_values_exactly() {
     let m = preset_map("gp2");
     let grid = default_grid("gp2");
     let deltas = grid.steer_deg.values();
-    for line in &m.constant_speed {
+    for line in &m.lines.constant_speed {
         assert_eq!(line.grid.len(), deltas.len());
         for (k, at) in line.grid.iter().enumerate() {
             if let Some(at) = at {
@@ -85,13 +85,13 @@ fn lines_hit_the_requested_values_exactly() {
             );
         }
     }
-    for steer in &m.constant_steer {
+    for steer in &m.lines.constant_steer {
         assert!(!steer.points.is_empty());
         for p in &steer.points {
             assert!((p.delta_deg - steer.delta_deg).abs() < 1e-12);
         }
     }
-    for level in &m.constant_ay {
+    for level in &m.lines.constant_ay {
         for p in &level.points {
             assert!(
                 (p.ay - level.ay).abs() <= 1e-9 * level.ay,
@@ -106,8 +106,9 @@ fn lines_hit_the_requested_values_exactly() {
 #[test]
 fn ay_levels_cross_exactly_the_speeds_whose_limit_reaches_them() {
     let m = preset_map("formula");
-    for level in &m.constant_ay {
+    for level in &m.lines.constant_ay {
         let reaching: Vec<f64> = m
+            .lines
             .constant_speed
             .iter()
             .filter(|l| l.limit.as_ref().is_some_and(|p| p.ay >= level.ay))
@@ -118,6 +119,7 @@ fn ay_levels_cross_exactly_the_speeds_whose_limit_reaches_them() {
         // the first crossing: no earlier grid point of that speed line reaches the level
         for p in &level.points {
             let line = m
+                .lines
                 .constant_speed
                 .iter()
                 .find(|l| l.u == p.u)
@@ -131,9 +133,15 @@ fn ay_levels_cross_exactly_the_speeds_whose_limit_reaches_them() {
         }
     }
     // low levels cross every speed, the highest only the fast ones (the physical grip)
-    assert_eq!(m.constant_ay[0].points.len(), m.constant_speed.len());
-    let top = m.constant_ay.last().expect("levels");
-    assert!(top.points.len() < m.constant_speed.len() / 2 && top.points.iter().all(|p| p.u > 50.0));
+    assert_eq!(
+        m.lines.constant_ay[0].points.len(),
+        m.lines.constant_speed.len()
+    );
+    let top = m.lines.constant_ay.last().expect("levels");
+    assert!(
+        top.points.len() < m.lines.constant_speed.len() / 2
+            && top.points.iter().all(|p| p.u > 50.0)
+    );
 }
 
 /// The limit is the largest ã_y on the primary branch to 1e-4 relative: scan the branch
@@ -165,7 +173,7 @@ fn limits_are_located_to_1e_4_relative() {
             },
             0.0,
         );
-        let line = &m.constant_speed[0];
+        let line = &m.lines.constant_speed[0];
         let limit = line.limit.as_ref().expect("a limit");
         let reach = line.points.last().expect("points").delta_deg;
         let mut best = f64::NEG_INFINITY;
@@ -195,6 +203,7 @@ fn handling_surface_joins_neighbouring_grid_points() {
     let m = preset_map("formula");
     let s = &m.handling_surface;
     let vertices: usize = m
+        .lines
         .constant_speed
         .iter()
         .map(|l| l.grid.iter().flatten().count())
@@ -202,6 +211,7 @@ fn handling_surface_joins_neighbouring_grid_points() {
     assert_eq!(s.x.len(), vertices);
     assert!(s.y.len() == vertices && s.z.len() == vertices);
     let cells: usize = m
+        .lines
         .constant_speed
         .windows(2)
         .map(|w| {
@@ -224,8 +234,12 @@ fn handling_surface_joins_neighbouring_grid_points() {
             .all(|&v| (v as usize) < vertices)
     );
     // vertices are (ã_y, lρ, handling_deg) of the grid points
-    let first = &m.constant_speed[0].points[m.constant_speed[0].grid[10].expect("solved")];
-    let v = m.constant_speed[0].grid[..10].iter().flatten().count();
+    let first =
+        &m.lines.constant_speed[0].points[m.lines.constant_speed[0].grid[10].expect("solved")];
+    let v = m.lines.constant_speed[0].grid[..10]
+        .iter()
+        .flatten()
+        .count();
     assert_eq!(
         (s.x[v], s.y[v], s.z[v]),
         (first.ay, first.l_over_r, first.handling_deg)
@@ -238,6 +252,7 @@ fn physical_grip_read_off() {
     let g = &m.physical_grip;
     let all = g.reached_by_all.as_ref().expect("every line has a limit");
     let min = m
+        .lines
         .constant_speed
         .iter()
         .map(|l| l.limit.as_ref().expect("limit").ay)
@@ -326,9 +341,9 @@ fn limit_of_a_line_that_turns_away_is_straight_running() {
         ..default_grid("fsae")
     };
     let m = map(&s, &grid, 0.0);
-    let slow = &m.constant_speed[0];
+    let slow = &m.lines.constant_speed[0];
     assert!(slow.limit.as_ref().expect("limit").ay > 5.0);
-    let fast = &m.constant_speed[1];
+    let fast = &m.lines.constant_speed[1];
     assert_eq!(fast.end, End::Fold);
     let limit = fast.limit.as_ref().expect("limit");
     assert_eq!((limit.ay, limit.delta_deg), (0.0, 0.0));

@@ -82,7 +82,7 @@ proptest! {
         // valid by construction: the strategies stay inside model.md's ranges
         prop_assert_eq!(validate(&s), Ok(()));
         let m = map(&s, &grid, ax);
-        prop_assert_eq!(m.constant_speed.len(), grid.speeds.len());
+        prop_assert_eq!(m.lines.constant_speed.len(), grid.speeds.len());
         let points = all_points(&m);
         prop_assert!(!points.is_empty());
         for p in points {

@@ -13,8 +13,9 @@ use super::error::MapErrors;
 use super::map::{MapResponse, map_body};
 use super::openapi::{CompareBody, StreamLine};
 use super::{AppState, JobContext, Solves, compute, stream};
-use crate::map::{self, Map, MapRequest, line_count};
-use crate::request::compare::{ValidatedComparison, parse_compare};
+use crate::map::compare::Entry;
+use crate::map::{self, Difference, Map, Stats, line_count};
+use crate::request::compare::{ComparisonEntry, ValidatedComparison, parse_compare};
 
 /// The MAPs of every entry, in order, with progress over all their lines.
 fn compute_all(
@@ -47,9 +48,9 @@ pub(crate) struct CompareResponse<'a> {
     /// Every entry's MAP, in request order.
     entries: Vec<EntryOut<'a>>,
     /// One per entry after the first.
-    differences: Vec<Difference<'a>>,
-    /// Counts over all entries.
-    stats: CompareStats,
+    differences: Vec<Difference>,
+    /// Counts over all entries (the sum of their computation times).
+    stats: Stats,
 }
 
 /// One entry's MAP.
@@ -61,62 +62,6 @@ pub(crate) struct EntryOut<'a> {
     longitudinal_acceleration: f64,
     /// Its MAP (the body of `/v1/map`).
     map: MapResponse<'a>,
-}
-
-/// Per-speed differences of one entry to the baseline; null where a line has no value.
-#[derive(Serialize, utoipa::ToSchema)]
-pub(crate) struct Difference<'a> {
-    /// This entry's label.
-    label: &'a str,
-    /// The baseline's label.
-    baseline: &'a str,
-    /// Speeds, m/s.
-    u: Vec<f64>,
-    /// This entry's limit ã_y per speed, m/s².
-    limit_ay: Vec<Option<f64>>,
-    /// Its limit ã_y minus the baseline's, m/s².
-    limit_ay_diff: Vec<Option<f64>>,
-    /// Its curvature gain ρ/δ at the grid's first non-zero δ, 1/(m rad).
-    curvature_gain: Vec<Option<f64>>,
-    /// Its curvature gain minus the baseline's, 1/(m rad).
-    curvature_gain_diff: Vec<Option<f64>>,
-}
-
-/// Counts over all entries.
-#[derive(Serialize, utoipa::ToSchema)]
-pub(crate) struct CompareStats {
-    /// Newton solves over all entries.
-    solves: u64,
-    /// Unverified requested points over all entries.
-    failures: u64,
-    /// Sum of the entries' computation times, ms.
-    time_ms: f64,
-}
-
-/// Limit ã_y (m/s²) of every speed line.
-fn limits(map: &Map) -> Vec<Option<f64>> {
-    map.constant_speed
-        .iter()
-        .map(|l| l.limit.as_ref().map(|p| p.ay))
-        .collect()
-}
-
-/// Curvature gain ρ/δ (1/(m rad)) of every speed line at the grid's first non-zero δ.
-fn curvature_gains(map: &Map, request: &MapRequest) -> Vec<Option<f64>> {
-    let deltas = request.grid.steer_deg.values();
-    let first = deltas.iter().position(|&d| d != 0.0);
-    map.constant_speed
-        .iter()
-        .map(|l| {
-            let j = first?;
-            let p = &l.points[(*l.grid.get(j)?)?];
-            Some(p.rho / deltas[j].to_radians())
-        })
-        .collect()
-}
-
-fn minus(a: &[Option<f64>], b: &[Option<f64>]) -> Vec<Option<f64>> {
-    a.iter().zip(b).map(|(a, b)| Some((*a)? - (*b)?)).collect()
 }
 
 fn render(parsed: &ValidatedComparison, maps: &[Map]) -> Result<Vec<u8>, AppError> {
@@ -135,24 +80,17 @@ fn render_into(
 
 /// The body of `/v1/compare`.
 fn body<'a>(parsed: &'a ValidatedComparison, maps: &'a [Map]) -> CompareResponse<'a> {
-    let base = (&parsed.entries[0], &maps[0]);
-    let base_limits = limits(base.1);
-    let base_gains = curvature_gains(base.1, &base.0.request);
-    let differences = parsed.entries.iter().zip(maps).skip(1).map(|(entry, m)| {
-        let limit_ay = limits(m);
-        let curvature_gain = curvature_gains(m, &entry.request);
-        Difference {
-            label: &entry.label,
-            baseline: &base.0.label,
-            u: entry.request.grid.speeds.clone(),
-            limit_ay_diff: minus(&limit_ay, &base_limits),
-            curvature_gain_diff: minus(&curvature_gain, &base_gains),
-            limit_ay,
-            curvature_gain,
-        }
-    });
+    let entry = |(e, map): (&'a ComparisonEntry, &'a Map)| Entry {
+        label: &e.label,
+        request: &e.request,
+        map,
+    };
+    let mut entries = parsed.entries.iter().zip(maps).map(entry);
+    let baseline = entries.next();
     CompareResponse {
-        differences: differences.collect(),
+        differences: baseline
+            .map(|b| entries.map(|e| Difference::new(e, b)).collect())
+            .unwrap_or_default(),
         entries: parsed
             .entries
             .iter()
@@ -163,11 +101,7 @@ fn body<'a>(parsed: &'a ValidatedComparison, maps: &'a [Map]) -> CompareResponse
                 map: map_body(&e.request, m, parsed.wheels),
             })
             .collect(),
-        stats: CompareStats {
-            solves: maps.iter().map(|m| m.stats.solves).sum(),
-            failures: maps.iter().map(|m| m.stats.failures).sum(),
-            time_ms: maps.iter().map(|m| m.stats.time_ms).sum(),
-        },
+        stats: Stats::total(maps.iter().map(|m| &m.stats)),
     }
 }
 

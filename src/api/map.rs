@@ -11,83 +11,26 @@ use super::error::AppError;
 use super::error::MapErrors;
 use super::openapi::{MapBody, StreamLine};
 use super::{AppState, Solves, compute, stream};
-use crate::map::{self, Map, MapRequest, Point, PointColumns};
+use crate::map::{self, Columns, Map, MapRequest};
 use crate::request::RequestError;
 use crate::request::map::parse_map;
 use crate::setup::{Grid, SetUp};
 
+// The domain's products, the lines' points transposed to columns, and the envelope.
 /// The body of a computed MAP.
 #[derive(Serialize, utoipa::ToSchema)]
 pub(crate) struct MapResponse<'a> {
     /// Constant-speed, constant-steer and constant-ã_y lines.
-    lines: Lines,
+    #[schema(value_type = map::Lines)]
+    lines: map::Lines<Columns<'a>>,
     /// Vertices (ã_y m/s², lρ, handling_deg deg) at the grid points and triangles.
     handling_surface: &'a map::HandlingSurface,
     /// The physical-grip read-off (model.md section 8).
     physical_grip: &'a map::PhysicalGrip,
     /// Counts of the computation.
-    stats: MapStats,
+    stats: &'a map::Stats,
     /// What the MAP was computed from.
     provenance: Provenance<'a>,
-}
-
-/// The lines of a MAP.
-#[derive(Serialize, utoipa::ToSchema)]
-pub(crate) struct Lines {
-    /// One line per requested speed, in increasing speed.
-    constant_speed: Vec<SpeedLineOut>,
-    /// One line per requested steer line.
-    constant_steer: Vec<SteerLineOut>,
-    /// One line per requested ã_y level.
-    constant_ay: Vec<AyLineOut>,
-}
-
-/// A constant-speed line.
-#[derive(Serialize, utoipa::ToSchema)]
-pub(crate) struct SpeedLineOut {
-    /// Forward speed, m/s.
-    u: f64,
-    /// Why the primary branch ends: `fold` (the car cannot hold a larger steer),
-    /// `range` (end of the steer grid) or `no_solution`.
-    end: &'static str,
-    /// The point of largest ã_y on the primary branch, located to 1e-4 relative;
-    /// null only when not even straight running solves.
-    limit: Option<Point>,
-    /// The limit is a lower bound: ã_y was still rising where the line ended.
-    limit_is_bound: bool,
-    /// The grid points reached, with the limit (and the fold) inserted in δ order.
-    points: PointColumns,
-}
-
-/// A constant-steer line.
-#[derive(Serialize, utoipa::ToSchema)]
-pub(crate) struct SteerLineOut {
-    /// Road-wheel steer, deg.
-    delta_deg: f64,
-    /// The primary-branch points at this δ, in increasing speed (speeds whose branch
-    /// does not reach δ are absent).
-    points: PointColumns,
-}
-
-/// A constant-ã_y line.
-#[derive(Serialize, utoipa::ToSchema)]
-pub(crate) struct AyLineOut {
-    /// Lateral acceleration level, m/s².
-    ay: f64,
-    /// On each speed's primary branch the first point with u r = ay, in increasing
-    /// speed (only speeds whose limit reaches the level).
-    points: PointColumns,
-}
-
-/// Counts of the computation.
-#[derive(Serialize, utoipa::ToSchema)]
-pub(crate) struct MapStats {
-    /// Newton solves made (continuation, refinement, requested points).
-    solves: u64,
-    /// Requested points on a branch that could not be verified (absent).
-    failures: u64,
-    /// Wall time of the computation, ms.
-    time_ms: f64,
 }
 
 /// What the MAP was computed from.
@@ -111,44 +54,11 @@ fn render(request: &MapRequest, map: &Map, wheels: bool) -> Result<Vec<u8>, AppE
 
 /// The body of `/v1/map` for a computed MAP (also each entry of `/v1/compare`).
 pub(crate) fn map_body<'a>(request: &'a MapRequest, map: &'a Map, wheels: bool) -> MapResponse<'a> {
-    let lines = Lines {
-        constant_speed: map
-            .constant_speed
-            .iter()
-            .map(|line| SpeedLineOut {
-                u: line.u,
-                end: line.end.as_str(),
-                limit: line.limit.clone(),
-                limit_is_bound: line.limit_is_bound,
-                points: PointColumns::new(&line.points, wheels),
-            })
-            .collect(),
-        constant_steer: map
-            .constant_steer
-            .iter()
-            .map(|line| SteerLineOut {
-                delta_deg: line.delta_deg,
-                points: PointColumns::new(&line.points, wheels),
-            })
-            .collect(),
-        constant_ay: map
-            .constant_ay
-            .iter()
-            .map(|line| AyLineOut {
-                ay: line.ay,
-                points: PointColumns::new(&line.points, wheels),
-            })
-            .collect(),
-    };
     MapResponse {
-        lines,
+        lines: map.lines.columns(wheels),
         handling_surface: &map.handling_surface,
         physical_grip: &map.physical_grip,
-        stats: MapStats {
-            solves: map.stats.solves,
-            failures: map.stats.failures,
-            time_ms: map.stats.time_ms,
-        },
+        stats: &map.stats,
         provenance: Provenance {
             setup: &request.setup,
             grid: &request.grid,

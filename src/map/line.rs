@@ -1,32 +1,50 @@
 //! One constant-speed line and everything read off its branch: grid points, the limit,
 //! the constant-steer and constant-ã_y points at that speed.
 
-use super::point::Point;
+use super::point::{Columns, Point, PointColumns};
 use crate::model::Vehicle;
 use crate::model::tyre::Tyre;
 use crate::solve::continuation::{self, Branch, BranchPoint, Cancelled, End, PointRole};
 use crate::solve::problem::DELTA;
 use crate::solve::refine::{self, RefineError};
 use crate::solve::{Problem, Solution};
+use serde::Serialize;
 
 /// A constant-speed line (a slowly increasing steer test at speed `u`).
-#[derive(Clone, Debug, PartialEq)]
-pub struct SpeedLine {
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
+#[schema(as = SpeedLineOut, bound = "")]
+pub struct SpeedLine<P = Vec<Point>> {
     /// Forward speed, m/s.
     pub u: f64,
-    /// Why the primary branch ends.
+    /// Why the primary branch ends: `fold` (the car cannot hold a larger steer),
+    /// `range` (end of the steer grid) or `no_solution`.
+    #[schema(value_type = String)]
     pub end: End,
-    /// Point of largest ã_y on the primary branch; `None` only when not even straight
-    /// running could be solved.
+    /// The point of largest ã_y on the primary branch, located to 1e-4 relative;
+    /// null only when not even straight running solves.
     pub limit: Option<Point>,
-    /// The limit is the last point of a branch on which ã_y was still rising: the true
-    /// limit is at least this.
+    /// The limit is a lower bound: ã_y was still rising where the line ended.
     pub limit_is_bound: bool,
-    /// Grid points reached, with the limit (and the fold, if different) inserted, in δ
-    /// order.
-    pub points: Vec<Point>,
-    /// For each grid δ, the index of its point in `points`, if solved.
+    /// The grid points reached, with the limit (and the fold) inserted in δ order.
+    #[schema(value_type = PointColumns)]
+    pub points: P,
+    /// For each grid δ, the index of its point in `points`, if solved (not reported).
+    #[serde(skip)]
     pub grid: Vec<Option<usize>>,
+}
+
+impl SpeedLine {
+    /// The line as reported: its points as columns, per-wheel ones when `wheels`.
+    pub fn columns(&self, wheels: bool) -> SpeedLine<Columns<'_>> {
+        SpeedLine {
+            u: self.u,
+            end: self.end,
+            limit: self.limit.clone(),
+            limit_is_bound: self.limit_is_bound,
+            points: Columns::new(&self.points, wheels),
+            grid: self.grid.clone(),
+        }
+    }
 }
 
 /// A speed line with the constant-steer and constant-ã_y points at its speed.

@@ -4,16 +4,23 @@
 //!
 //! Progress and cancellation cross this boundary as plain callbacks, so a caller can
 //! stream progress and stop work without this crate knowing about async.
+//!
+//! The products serialise as the API reports them. The lines are generic over how they
+//! hold their points: rows (`Vec<Point>`, the default) as computed, or [`Columns`]
+//! (the rows borrowed and written as one array per field while serialised) as
+//! reported; [`Lines::columns`] turns the one into the other without copying a point.
 
+pub mod compare;
 pub mod grip;
 pub mod line;
 pub mod point;
 pub mod single;
 pub mod surface;
 
+pub use compare::Difference;
 pub use grip::PhysicalGrip;
 pub use line::SpeedLine;
-pub use point::{Point, PointColumns};
+pub use point::{Columns, Point, PointColumns};
 pub use single::{SinglePointError, Target, solve_point};
 pub use surface::HandlingSurface;
 
@@ -22,6 +29,7 @@ use crate::setup::{Grid, SetUp};
 use crate::solve::continuation::Cancelled;
 use line::{LineRequest, SpeedResult, speed_line};
 use rayon::prelude::*;
+use serde::Serialize;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
@@ -38,43 +46,102 @@ pub struct MapRequest {
 }
 
 /// A constant-steer line: the primary-branch points at one δ across the speeds.
-#[derive(Clone, Debug, PartialEq)]
-pub struct SteerLine {
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
+#[schema(as = SteerLineOut, bound = "")]
+pub struct SteerLine<P = Vec<Point>> {
     /// Road-wheel steer, deg.
     pub delta_deg: f64,
-    /// Points in increasing speed (speeds whose branch does not reach δ are absent).
-    pub points: Vec<Point>,
+    /// The primary-branch points at this δ, in increasing speed (speeds whose branch
+    /// does not reach δ are absent).
+    #[schema(value_type = PointColumns)]
+    pub points: P,
 }
 
 /// A constant-ã_y line: on each speed's primary branch, the first point with u r = ay.
-#[derive(Clone, Debug, PartialEq)]
-pub struct AyLine {
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
+#[schema(as = AyLineOut, bound = "")]
+pub struct AyLine<P = Vec<Point>> {
     /// Lateral acceleration level, m/s².
     pub ay: f64,
-    /// Points in increasing speed (only speeds whose limit reaches the level).
-    pub points: Vec<Point>,
+    /// On each speed's primary branch the first point with u r = ay, in increasing
+    /// speed (only speeds whose limit reaches the level).
+    #[schema(value_type = PointColumns)]
+    pub points: P,
 }
 
-/// Counts of the computation.
-#[derive(Clone, Debug, PartialEq)]
+/// The lines of a MAP.
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
+#[schema(bound = "")]
+pub struct Lines<P = Vec<Point>> {
+    /// One line per requested speed, in increasing speed.
+    #[schema(value_type = Vec<SpeedLine>)]
+    pub constant_speed: Vec<SpeedLine<P>>,
+    /// One line per requested steer line.
+    #[schema(value_type = Vec<SteerLine>)]
+    pub constant_steer: Vec<SteerLine<P>>,
+    /// One line per requested ã_y level.
+    #[schema(value_type = Vec<AyLine>)]
+    pub constant_ay: Vec<AyLine<P>>,
+}
+
+impl Lines {
+    /// The lines as reported: points as columns, per-wheel ones when `wheels`. The
+    /// columns borrow the points, so this copies no point but each line's limit.
+    pub fn columns(&self, wheels: bool) -> Lines<Columns<'_>> {
+        Lines {
+            constant_speed: self
+                .constant_speed
+                .iter()
+                .map(|line| line.columns(wheels))
+                .collect(),
+            constant_steer: self
+                .constant_steer
+                .iter()
+                .map(|line| SteerLine {
+                    delta_deg: line.delta_deg,
+                    points: Columns::new(&line.points, wheels),
+                })
+                .collect(),
+            constant_ay: self
+                .constant_ay
+                .iter()
+                .map(|line| AyLine {
+                    ay: line.ay,
+                    points: Columns::new(&line.points, wheels),
+                })
+                .collect(),
+        }
+    }
+}
+
+/// Counts of the computation (of one MAP, or summed over a comparison's).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, utoipa::ToSchema)]
+#[schema(as = MapStats)]
 pub struct Stats {
-    /// Newton solves made (continuation correctors, refinements, requested points).
+    /// Newton solves made (continuation, refinement, requested points).
     pub solves: u64,
-    /// Requested points on a branch that could not be solved (absent from the lines).
+    /// Requested points on a branch that could not be verified (absent).
     pub failures: u64,
-    /// Wall time, ms.
+    /// Wall time of the computation, ms.
     pub time_ms: f64,
+}
+
+impl Stats {
+    /// The counts of several computations together (times added), count and ms.
+    pub fn total<'a>(all: impl IntoIterator<Item = &'a Stats>) -> Self {
+        all.into_iter().fold(Self::default(), |sum, s| Self {
+            solves: sum.solves + s.solves,
+            failures: sum.failures + s.failures,
+            time_ms: sum.time_ms + s.time_ms,
+        })
+    }
 }
 
 /// Every MAP product.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Map {
-    /// Constant-speed lines, in the order of the requested speeds.
-    pub constant_speed: Vec<SpeedLine>,
-    /// Constant-steer lines, in the order of the requested steer lines.
-    pub constant_steer: Vec<SteerLine>,
-    /// Constant-ã_y lines, in the order of the requested levels.
-    pub constant_ay: Vec<AyLine>,
+    /// Constant-speed, constant-steer and constant-ã_y lines.
+    pub lines: Lines,
     /// The handling surface mesh.
     pub handling_surface: HandlingSurface,
     /// The physical-grip read-off.
@@ -175,9 +242,11 @@ fn assemble(
     let handling_surface = HandlingSurface::new(&constant_speed);
     let physical_grip = PhysicalGrip::new(&constant_speed, Some(&grip_line.line));
     Map {
-        constant_speed,
-        constant_steer,
-        constant_ay,
+        lines: Lines {
+            constant_speed,
+            constant_steer,
+            constant_ay,
+        },
         handling_surface,
         physical_grip,
         stats: Stats {

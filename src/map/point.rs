@@ -1,11 +1,13 @@
 //! One solved steady state as the API reports it (model.md section 7), in rows
 //! ([`Point`]) and in columns ([`PointColumns`]: one array per field, as lines carry
-//! them).
+//! them). [`Columns`] writes the columns of borrowed rows while it is serialised, so
+//! reporting a line copies none of its points.
 
 use crate::model::Vehicle;
 use crate::model::tyre::Tyre;
 use crate::solve::{Problem, Solution};
-use serde::Serialize;
+use serde::ser::SerializeStruct;
+use serde::{Serialize, Serializer};
 
 /// One wheel of a solved point.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, utoipa::ToSchema)]
@@ -83,7 +85,119 @@ macro_rules! point_fields {
                 self.u.is_empty()
             }
         }
+
+        impl Serialize for Columns<'_> {
+            fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+                let fields = [$(stringify!($name)),*].len() + usize::from(self.wheels);
+                let mut s = serializer.serialize_struct("PointColumns", fields)?;
+                $(s.serialize_field(
+                    stringify!($name),
+                    &Seq(self.points.iter().map(|p| p.$name.clone())),
+                )?;)*
+                if self.wheels {
+                    s.serialize_field("wheels", &WheelsView(self.points))?;
+                }
+                s.end()
+            }
+        }
     };
+}
+
+/// The points of a line as columns, written while serialised: the JSON of
+/// [`PointColumns::new`] (whose schema documents it) without building its arrays.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Columns<'a> {
+    points: &'a [Point],
+    wheels: bool,
+}
+
+impl<'a> Columns<'a> {
+    /// The columns of `points`, with per-wheel columns when `wheels` is set.
+    pub fn new(points: &'a [Point], wheels: bool) -> Self {
+        Self { points, wheels }
+    }
+}
+
+impl utoipa::PartialSchema for Columns<'_> {
+    fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+        <PointColumns as utoipa::PartialSchema>::schema()
+    }
+}
+
+impl utoipa::ToSchema for Columns<'_> {
+    fn name() -> std::borrow::Cow<'static, str> {
+        <PointColumns as utoipa::ToSchema>::name()
+    }
+
+    fn schemas(
+        schemas: &mut Vec<(
+            String,
+            utoipa::openapi::RefOr<utoipa::openapi::schema::Schema>,
+        )>,
+    ) {
+        <PointColumns as utoipa::ToSchema>::schemas(schemas);
+    }
+}
+
+/// A JSON array of the items of an iterator (cloned for each serialisation).
+struct Seq<I>(I);
+
+impl<I> Serialize for Seq<I>
+where
+    I: Iterator + Clone,
+    I::Item: Serialize,
+{
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_seq(self.0.clone())
+    }
+}
+
+/// One wheel of the four.
+type PickWheel = fn(&Wheels) -> Wheel;
+
+/// One field of a wheel.
+type WheelField = fn(&Wheel) -> f64;
+
+/// The per-wheel columns of borrowed points, as [`WheelColumns`] serialises them.
+struct WheelsView<'a>(&'a [Point]);
+
+impl Serialize for WheelsView<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let wheels: [(&'static str, PickWheel); 4] = [
+            ("fl", |w| w.fl),
+            ("fr", |w| w.fr),
+            ("rl", |w| w.rl),
+            ("rr", |w| w.rr),
+        ];
+        let mut s = serializer.serialize_struct("WheelColumns", wheels.len())?;
+        for (name, pick) in wheels {
+            s.serialize_field(name, &WheelView(self.0, pick))?;
+        }
+        s.end()
+    }
+}
+
+/// One wheel's columns of borrowed points, as [`WheelColumn`] serialises them.
+struct WheelView<'a>(&'a [Point], PickWheel);
+
+impl Serialize for WheelView<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let fields: [(&'static str, WheelField); 7] = [
+            ("z", |w| w.z),
+            ("gamma_deg", |w| w.gamma_deg),
+            ("delta_deg", |w| w.delta_deg),
+            ("sigma_x", |w| w.sigma_x),
+            ("sigma_y", |w| w.sigma_y),
+            ("fx", |w| w.fx),
+            ("fy", |w| w.fy),
+        ];
+        let Self(points, pick) = *self;
+        let mut s = serializer.serialize_struct("WheelColumn", fields.len())?;
+        for (name, field) in fields {
+            s.serialize_field(name, &Seq(points.iter().map(|p| field(&pick(&p.wheels)))))?;
+        }
+        s.end()
+    }
 }
 
 point_fields! {
@@ -239,5 +353,39 @@ impl Point {
                 rr: w[3],
             },
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::map::{Target, solve_point};
+    use crate::setup::presets::preset;
+
+    /// Points at a few steers of the road car, wheels differing from each other.
+    fn points() -> Vec<Point> {
+        let setup = &preset("road").expect("the road preset").setup;
+        [0.0, 1.0, -2.0]
+            .into_iter()
+            .map(|d| solve_point(setup, 20.0, 0.5, Target::SteerDeg(d), &|| false))
+            .collect::<Result<_, _>>()
+            .expect("solved")
+    }
+
+    /// The borrowed columns write exactly the owned ones, field for field and value
+    /// for value, with and without the per-wheel columns, and for an empty line.
+    #[test]
+    fn borrowed_columns_serialise_as_the_owned_columns() {
+        let points = points();
+        for rows in [&points[..], &[]] {
+            for wheels in [false, true] {
+                let owned = serde_json::to_string(&PointColumns::new(rows, wheels));
+                let borrowed = serde_json::to_string(&Columns::new(rows, wheels));
+                assert_eq!(borrowed.expect("serialises"), owned.expect("serialises"));
+            }
+        }
+        let json = serde_json::to_value(Columns::new(&points, true)).expect("serialises");
+        assert_eq!(json["wheels"]["rr"]["fy"][2], points[2].wheels.rr.fy);
+        assert_eq!(json["radius"][0], serde_json::Value::Null);
     }
 }

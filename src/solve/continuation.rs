@@ -46,8 +46,9 @@ impl BranchPoint {
     }
 }
 
-/// Why the primary branch ends.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// Why the primary branch ends; serialised as `fold`, `range` or `no_solution`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum End {
     /// First turning point in δ: the car cannot hold the turn at a larger steer.
     Fold,
@@ -319,4 +320,18 @@ fn hermite_basis(l: f64) -> [f64; 4] {
         -2.0 * l3 + 3.0 * l2,
         l3 - l2,
     ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::End;
+
+    /// The JSON name of each end is the one the API documents and messages use.
+    #[test]
+    fn an_end_serialises_as_its_api_name() {
+        for end in [End::Fold, End::Range, End::NoSolution] {
+            let json = serde_json::to_value(end).expect("serialises");
+            assert_eq!(json, end.as_str());
+        }
+    }
 }

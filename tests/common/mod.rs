@@ -61,14 +61,14 @@ pub fn reevaluate(setup: &SetUp, ax: f64, p: &Point) -> f64 {
 /// Every point a MAP reports: line points, limits, constant-steer and constant-ã_y.
 pub fn all_points(map: &Map) -> Vec<&Point> {
     let mut v: Vec<&Point> = Vec::new();
-    for l in &map.constant_speed {
+    for l in &map.lines.constant_speed {
         v.extend(l.points.iter());
         v.extend(l.limit.iter());
     }
-    for l in &map.constant_steer {
+    for l in &map.lines.constant_steer {
         v.extend(l.points.iter());
     }
-    for l in &map.constant_ay {
+    for l in &map.lines.constant_ay {
         v.extend(l.points.iter());
     }
     v
