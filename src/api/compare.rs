@@ -11,10 +11,11 @@ use super::body::JsonBody;
 use super::error::AppError;
 use super::error::MapErrors;
 use super::map::{MapResponse, map_body};
-use super::openapi::{CompareBody, StreamLine};
+use super::openapi::StreamLine;
 use super::{AppState, JobContext, Solves, compute, stream};
 use crate::map::compare::Entry;
 use crate::map::{self, Difference, Map, Stats, line_count};
+use crate::request::compare::CompareBody;
 use crate::request::compare::{ComparisonEntry, ValidatedComparison, parse_compare};
 
 /// The MAPs of every entry, in order, with progress over all their lines.
