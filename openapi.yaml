@@ -219,11 +219,14 @@ paths:
         required: true
       responses:
         '200':
-          description: The channels, columnar (or CSV when asked)
+          description: 'The channels: columnar JSON, or with `Accept: text/csv` CSV (a header row naming the channels, one row per sample, undefined cells empty)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/Channels'
+            text/csv:
+              schema:
+                type: string
         '400':
           description: '`malformed_json`: the body is not JSON (line and column in the message); `malformed_csv`: the CSV upload is not UTF-8 or not CSV; `unreadable_body`: the request body could not be read'
           content:

@@ -69,7 +69,9 @@ fn wants_csv(headers: &HeaderMap) -> bool {
         (KinematicsBody = "application/json"),
         (String = "text/csv", example = "t,u,beta_hat_deg,r,ax,ay\n0,20,0,0.5,0,10\n0.01,20,0,0.5,0,10\n"))),
     responses(
-        (status = 200, description = "The channels, columnar (or CSV when asked)", body = Channels),
+        (status = 200, description = "The channels: columnar JSON, or with `Accept: text/csv` \
+            CSV (a header row naming the channels, one row per sample, undefined cells empty)",
+            content((Channels = "application/json"), (String = "text/csv"))),
         KinematicsErrors))]
 pub async fn post_kinematics(
     State(state): State<AppState>,

@@ -175,6 +175,30 @@ async fn kinematics_from_csv_in_and_out() {
     assert_eq!(text.lines().count(), 6);
 }
 
+/// B.10: both answers `/v1/kinematics` gives (JSON, and CSV for `Accept: text/csv`) are
+/// documented content types of its 200.
+#[tokio::test]
+async fn kinematics_answers_are_in_documented_content_types() {
+    let base = start(Config::default()).await;
+    let doc: Value = reqwest::get(format!("{base}/openapi.json"))
+        .await
+        .expect("document")
+        .json()
+        .await
+        .expect("json");
+    let content = &doc["paths"]["/v1/kinematics"]["post"]["responses"]["200"]["content"];
+    for accept in ["application/json", "text/csv"] {
+        let out = post_csv(&base, "/v1/kinematics", csv_rows(5), accept).await;
+        assert_eq!(out.status().as_u16(), 200);
+        let sent = out.headers()["content-type"].to_str().expect("ascii");
+        let media = sent.split(';').next().expect("a media type").trim();
+        assert!(
+            content.get(media).is_some(),
+            "{media} (asked {accept}) is not documented: {content}"
+        );
+    }
+}
+
 #[tokio::test]
 async fn kinematics_csv_errors_name_the_column_and_row() {
     let base = start(Config::default()).await;
