@@ -11,7 +11,7 @@
 #   tests/schemathesis/run.sh            what CI runs
 #   SCHEMATHESIS_EXAMPLES=100 ...        more examples per operation
 #   SCHEMATHESIS_BINARY=target/debug/gripmap ...   another build (not built here)
-# Reports and the server log go to target/schemathesis/.
+# Reports, the server log and schemathesis' own cache stay in target/schemathesis/.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
@@ -19,7 +19,7 @@ version=4.32.5
 examples=${SCHEMATHESIS_EXAMPLES:-25}
 negative_examples=${SCHEMATHESIS_NEGATIVE_EXAMPLES:-10}
 goal=30
-out=target/schemathesis
+out=$PWD/target/schemathesis
 venv=$out/venv
 bin=${SCHEMATHESIS_BINARY:-target/release/gripmap}
 mkdir -p "$out"
@@ -46,23 +46,23 @@ for _ in $(seq 100); do curl -sf "$base/healthz" >/dev/null && break; sleep 0.1;
 curl -sf "$base/healthz" >/dev/null || { echo "the server did not start"; cat "$log"; exit 1; }
 
 export PYTHONPATH="$PWD/tests/schemathesis" SCHEMATHESIS_HOOKS=hooks
-common=(--no-color --seed 1 --workers 1 --continue-on-failure --request-timeout 60
+common=(--no-color --seed 1 --workers 1 --continue-on-failure --request-timeout 60 --generation-database none
   --phases examples,coverage,fuzzing --suppress-health-check too_slow,filter_too_much)
 status=0
 
 echo "-- schema-valid requests: $examples examples per operation"
 first=$(wc -l <"$log")
-timeout 900 "$venv/bin/schemathesis" run "$base/openapi.json" "${common[@]}" --mode positive \
+(cd "$out" && timeout 900 "$venv/bin/schemathesis" run "$base/openapi.json" "${common[@]}" --mode positive \
   --max-examples "$examples" --checks all \
   --exclude-checks ignored_auth,use_after_free,ensure_resource_availability \
-  --report junit --report-junit-path "$out/positive.xml" | tee "$out/positive.txt" || status=1
+  --report junit --report-junit-path "$out/positive.xml") | tee "$out/positive.txt" || status=1
 last=$(wc -l <"$log")
 
 echo "-- schema-invalid requests: $negative_examples examples per operation"
-timeout 600 "$venv/bin/schemathesis" run "$base/openapi.json" "${common[@]}" --mode negative \
+(cd "$out" && timeout 600 "$venv/bin/schemathesis" run "$base/openapi.json" "${common[@]}" --mode negative \
   --max-examples "$negative_examples" \
   --checks not_a_server_error,status_code_conformance,content_type_conformance,response_headers_conformance,response_schema_conformance,negative_data_rejection \
-  --report junit --report-junit-path "$out/negative.xml" | tee "$out/negative.txt" || status=1
+  --report junit --report-junit-path "$out/negative.xml") | tee "$out/negative.txt" || status=1
 
 echo "-- accepted schema-valid compute requests (server log, lines $first to $last)"
 head -n "$last" "$log" >"$out/positive.log"
