@@ -479,6 +479,11 @@ paths:
         required: true
         schema:
           type: string
+          enum:
+          - formula
+          - gp2
+          - fsae
+          - road
       responses:
         '200':
           description: The preset
@@ -711,6 +716,12 @@ components:
             - string
             - 'null'
             description: A preset id.
+            enum:
+            - formula
+            - gp2
+            - fsae
+            - road
+            - null
           setup:
             oneOf:
             - $ref: '#/components/schemas/SetUp'
@@ -758,7 +769,23 @@ components:
           properties:
             preset:
               type: string
+              enum:
+              - formula
+              - gp2
+              - fsae
+              - road
             setup:
+              type: 'null'
+      - anyOf:
+        - type: object
+          title: '`lateral_acceleration`'
+          properties:
+            lateral_force:
+              type: 'null'
+        - type: object
+          title: '`lateral_force`'
+          properties:
+            lateral_acceleration:
               type: 'null'
       description: |-
         Body of `POST /v1/setup/analyze`: a car (exactly one of `setup` and `preset`, the
@@ -1205,6 +1232,12 @@ components:
             - string
             - 'null'
             description: A preset id.
+            enum:
+            - formula
+            - gp2
+            - fsae
+            - road
+            - null
           setup:
             oneOf:
             - $ref: '#/components/schemas/SetUp'
@@ -1230,6 +1263,11 @@ components:
           properties:
             preset:
               type: string
+              enum:
+              - formula
+              - gp2
+              - fsae
+              - road
             setup:
               type: 'null'
       description: |-
@@ -1338,6 +1376,7 @@ components:
             type: string
             enum:
             - open
+        additionalProperties: false
       - type: object
         description: Equal wheel speeds.
         required:
@@ -1347,6 +1386,7 @@ components:
             type: string
             enum:
             - locked
+        additionalProperties: false
       - type: object
         description: Torque bias (7.25)–(7.26).
         required:
@@ -1371,6 +1411,7 @@ components:
             type: string
             enum:
             - limited_slip
+        additionalProperties: false
       description: The differential, tagged by `type`.
     Driveline:
       type: object
@@ -1657,6 +1698,7 @@ components:
             format: double
           description: Longitudinal acceleration a_x of G (vehicle frame), m/s².
           maxItems: 1000000
+          minItems: 1
         ay:
           type: array
           items:
@@ -1664,6 +1706,7 @@ components:
             format: double
           description: Lateral acceleration a_y of G (vehicle frame), m/s².
           maxItems: 1000000
+          minItems: 1
         beta_hat_deg:
           type: array
           items:
@@ -1671,6 +1714,7 @@ components:
             format: double
           description: Measured vehicle slip angle β̂, deg, within (−90, 90).
           maxItems: 1000000
+          minItems: 1
         delta_deg:
           type:
           - array
@@ -1680,6 +1724,7 @@ components:
             format: double
           description: Front wheel steer, deg (optional).
           maxItems: 1000000
+          minItems: 1
         mass:
           type:
           - number
@@ -1695,6 +1740,7 @@ components:
             format: double
           description: Yaw rate r, rad/s.
           maxItems: 1000000
+          minItems: 1
         r_dot:
           type:
           - array
@@ -1704,6 +1750,7 @@ components:
             format: double
           description: Yaw acceleration ṙ, rad/s² (optional; estimated when absent).
           maxItems: 1000000
+          minItems: 1
         r_dot_window_s:
           type:
           - number
@@ -1719,6 +1766,7 @@ components:
             format: double
           description: Time t, s, strictly increasing.
           maxItems: 1000000
+          minItems: 1
         u:
           type: array
           items:
@@ -1726,6 +1774,7 @@ components:
             format: double
           description: Forward speed u of G, m/s.
           maxItems: 1000000
+          minItems: 1
         yaw_inertia:
           type:
           - number
@@ -1890,6 +1939,12 @@ components:
             - string
             - 'null'
             description: A preset id (`GET /v1/presets` lists them).
+            enum:
+            - formula
+            - gp2
+            - fsae
+            - road
+            - null
           setup:
             oneOf:
             - $ref: '#/components/schemas/SetUp'
@@ -1943,6 +1998,11 @@ components:
           properties:
             preset:
               type: string
+              enum:
+              - formula
+              - gp2
+              - fsae
+              - road
             setup:
               type: 'null'
       description: |-
@@ -2586,6 +2646,12 @@ components:
             - string
             - 'null'
             description: A preset id.
+            enum:
+            - formula
+            - gp2
+            - fsae
+            - road
+            - null
           setup:
             oneOf:
             - $ref: '#/components/schemas/SetUp'
@@ -2617,7 +2683,35 @@ components:
           properties:
             preset:
               type: string
+              enum:
+              - formula
+              - gp2
+              - fsae
+              - road
             setup:
+              type: 'null'
+      - oneOf:
+        - type: object
+          title: '`delta_deg`'
+          required:
+          - delta_deg
+          properties:
+            ay:
+              type: 'null'
+            delta_deg:
+              type: number
+        - type: object
+          title: '`ay`'
+          required:
+          - ay
+          properties:
+            ay:
+              oneOf:
+              - type: number
+                exclusiveMaximum: 0
+              - type: number
+                exclusiveMinimum: 0
+            delta_deg:
               type: 'null'
       description: |-
         Body of `POST /v1/solve`: a car (exactly one of `setup` and `preset`, the preset
@@ -2708,7 +2802,7 @@ components:
           format: double
           description: Speed step, m/s.
           maximum: 150
-          exclusiveMinimum: 0
+          minimum: 0.015
         to:
           type: number
           format: double
@@ -2765,7 +2859,7 @@ components:
           format: double
           description: Steer step, deg; at least (`to` − `from`)/10000.
           maximum: 45
-          exclusiveMinimum: 0
+          minimum: 0.0045
         to:
           type: number
           format: double

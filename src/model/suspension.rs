@@ -42,7 +42,17 @@ impl AxleRollStiffness {
         let tyre = axle
             .tyre_radial_stiffness
             .map_or(f64::INFINITY, |p| p * axle.track * axle.track / 2.0);
-        let total = 1.0 / (1.0 / axle.roll_stiffness + 1.0 / tyre);
+        let k = axle.roll_stiffness;
+        // In series, 1/(1/k + 1/k^p); for a stiffness so small that 1/k overflows
+        // (a subnormal k, which the contract's "> 0" allows), the product form, which
+        // does not, so that the axles' shares of the roll stiffness stay defined.
+        let total = if (1.0 / k).is_finite() {
+            1.0 / (1.0 / k + 1.0 / tyre)
+        } else if tyre.is_finite() {
+            k * tyre / (k + tyre)
+        } else {
+            k
+        };
         Self {
             suspension: axle.roll_stiffness,
             tyre,

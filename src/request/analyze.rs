@@ -61,12 +61,14 @@ impl Ruled for AnalyzeBody {
     ];
     const LISTS: &'static [ListRule<Self>] = &[
         ListRule {
+            min_items: 0,
             name: "speeds",
             max_items: MAX_SPEEDS,
             item: SPEED_MS,
             get: |b| b.speeds.as_deref(),
         },
         ListRule {
+            min_items: 0,
             name: "speeds_kmh",
             max_items: MAX_SPEEDS,
             item: SPEED_KMH,

@@ -306,6 +306,10 @@ impl Ruled for SteerRange {
     ];
 }
 
+/// The step of a speed range, m/s: at least 150/10000, so that a range within
+/// (0, 150] never expands to more than 10 000 speeds.
+pub const SPEED_STEP: Range = Range::between(150.0 / 10_000.0, 150.0, "m/s");
+
 /// Evenly spaced speeds, m/s: `from`, `from + step`, … up to `to`.
 #[derive(Clone, Copy, Debug, PartialEq, ToSchema)]
 pub struct SpeedRange {
@@ -343,7 +347,7 @@ impl Ruled for SpeedRange {
         },
         FieldRule {
             name: "step",
-            range: Range::above_to(0.0, 150.0, "m/s"),
+            range: SPEED_STEP,
             get: |r| Some(r.step),
         },
     ];

@@ -110,7 +110,7 @@ impl Ruled for KinematicsBody {
     ];
 }
 
-/// A column of at most [`MAX_SAMPLES`] values.
+/// A column of 1 to [`MAX_SAMPLES`] values.
 const fn column(
     name: &'static str,
     item: Range,
@@ -118,6 +118,7 @@ const fn column(
 ) -> ListRule<KinematicsBody> {
     ListRule {
         name,
+        min_items: 1,
         max_items: MAX_SAMPLES,
         item,
         get,

@@ -60,12 +60,14 @@ impl Ruled for MapBody {
     }];
     const LISTS: &'static [ListRule<Self>] = &[
         ListRule {
+            min_items: 0,
             name: "steer_lines_deg",
             max_items: MAX_STEER_LINES,
             item: STEER_LINE,
             get: |b| b.steer_lines_deg.as_deref(),
         },
         ListRule {
+            min_items: 0,
             name: "ay_levels",
             max_items: MAX_AY_LEVELS,
             item: AY_LEVEL,

@@ -65,9 +65,102 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
         label.min_length = Some(1);
         label.max_length = Some(compare::MAX_LABEL);
     }
+    let presets: Vec<serde_json::Value> = crate::setup::presets()
+        .iter()
+        .map(|p| serde_json::Value::from(p.id))
+        .collect();
     for component in ["MapBody", "SolveBody", "AnalyzeBody", "CompareEntry"] {
-        car_choice(&mut components.schemas, component);
+        if let Some(RefOr::T(Schema::Object(body))) = components.schemas.get_mut(component)
+            && let Some(RefOr::T(Schema::Object(preset))) = body.properties.get_mut("preset")
+        {
+            let mut ids = presets.clone();
+            ids.push(serde_json::Value::Null);
+            preset.enum_values = Some(ids);
+        }
+        car_choice(&mut components.schemas, component, &presets);
     }
+    one_of_members(
+        &mut components.schemas,
+        "SolveBody",
+        ("delta_deg", "ay"),
+        true,
+    );
+    one_of_members(
+        &mut components.schemas,
+        "AnalyzeBody",
+        ("lateral_acceleration", "lateral_force"),
+        false,
+    );
+    preset_path_ids(doc, &presets);
+}
+
+/// The `{id}` of `/v1/presets/{id}` is one of the presets.
+fn preset_path_ids(doc: &mut utoipa::openapi::OpenApi, presets: &[serde_json::Value]) {
+    use utoipa::openapi::RefOr;
+    use utoipa::openapi::schema::Schema;
+    let Some(item) = doc.paths.paths.get_mut("/v1/presets/{id}") else {
+        return;
+    };
+    let Some(get) = item.get.as_mut() else {
+        return;
+    };
+    for parameter in get.parameters.iter_mut().flatten() {
+        if let RefOr::T(parameter) = parameter
+            && parameter.name == "id"
+            && let Some(RefOr::T(Schema::Object(id))) = parameter.schema.as_mut()
+        {
+            id.enum_values = Some(presets.to_vec());
+        }
+    }
+}
+
+/// States "exactly one of `a` and `b`" (or, with `required` false, "at most one") in
+/// `component`'s schema, beside the choice of car: the other is absent or null. For
+/// `/v1/solve`'s `ay`, 0 is refused (straight running is `delta_deg` 0).
+fn one_of_members(
+    schemas: &mut std::collections::BTreeMap<
+        String,
+        utoipa::openapi::RefOr<utoipa::openapi::schema::Schema>,
+    >,
+    component: &str,
+    (a, b): (&str, &str),
+    required: bool,
+) {
+    use utoipa::openapi::RefOr;
+    use utoipa::openapi::schema::{AnyOfBuilder, ObjectBuilder, OneOfBuilder, Schema, Type};
+    let Some(RefOr::T(Schema::AllOf(all))) = schemas.get_mut(component) else {
+        return;
+    };
+    let null = || ObjectBuilder::new().schema_type(Type::Null);
+    let number = |name: &str| {
+        let n = || ObjectBuilder::new().schema_type(Type::Number);
+        if name == "ay" {
+            // ay ≠ 0: a negative or a positive number.
+            RefOr::T(Schema::from(
+                OneOfBuilder::new()
+                    .item(n().exclusive_maximum(Some(0.0)))
+                    .item(n().exclusive_minimum(Some(0.0))),
+            ))
+        } else {
+            RefOr::T(Schema::from(n()))
+        }
+    };
+    let only = |given: &str, other: &str| {
+        let object = ObjectBuilder::new()
+            .property(other, null())
+            .title(Some(format!("`{given}`")));
+        if required {
+            object.required(given).property(given, number(given))
+        } else {
+            object
+        }
+    };
+    let choice: Schema = if required {
+        OneOfBuilder::new().item(only(a, b)).item(only(b, a)).into()
+    } else {
+        AnyOfBuilder::new().item(only(a, b)).item(only(b, a)).into()
+    };
+    all.items.push(RefOr::T(choice));
 }
 
 /// States "exactly one of `setup` and `preset`, `patch` with `preset` only" in
@@ -80,6 +173,7 @@ fn car_choice(
         utoipa::openapi::RefOr<utoipa::openapi::schema::Schema>,
     >,
     component: &str,
+    presets: &[serde_json::Value],
 ) {
     use utoipa::openapi::schema::{AllOfBuilder, ObjectBuilder, OneOfBuilder, Schema, Type};
     use utoipa::openapi::{Ref, RefOr};
@@ -96,7 +190,12 @@ fn car_choice(
     let with_preset = ObjectBuilder::new()
         .title(Some("a preset"))
         .required("preset")
-        .property("preset", ObjectBuilder::new().schema_type(Type::String))
+        .property(
+            "preset",
+            ObjectBuilder::new()
+                .schema_type(Type::String)
+                .enum_values(Some(presets.to_vec())),
+        )
         .property("setup", null());
     let mut object = object.clone();
     let description = object.description.take();

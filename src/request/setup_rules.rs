@@ -28,6 +28,8 @@ pub struct FieldRule<T> {
 pub struct ListRule<T> {
     /// The member's JSON name.
     pub name: &'static str,
+    /// Fewest items (the schema's `minItems`; 0: none asked).
+    pub min_items: usize,
     /// Most items (the schema's `maxItems`); a longer list is one error, reported
     /// before any item is looked at.
     pub max_items: usize,
@@ -263,6 +265,7 @@ impl Ruled for Differential {
 
 /// Writes every set-up rule into the document's component schemas.
 pub fn apply_bounds(doc: &mut OpenApi) {
+    close_differential_variants(doc);
     apply::<SetUp>(doc);
     apply::<Axle>(doc);
     apply::<TyreParams>(doc);
@@ -290,6 +293,9 @@ pub fn apply<T: Ruled>(doc: &mut OpenApi) {
         for rule in T::LISTS {
             if let Some(RefOr::T(Schema::Array(array))) = object.properties.get_mut(rule.name) {
                 set_list_bounds(array, rule.max_items, &rule.item);
+                if rule.min_items > 0 {
+                    array.min_items = Some(rule.min_items);
+                }
             }
         }
     }
@@ -303,6 +309,21 @@ pub fn set_list_bounds(array: &mut utoipa::openapi::schema::Array, max_items: us
         && let RefOr::T(Schema::Object(number)) = schema.as_mut()
     {
         set_bounds(number, item);
+    }
+}
+
+/// Every variant of the differential takes only its own members (the server refuses
+/// others, `efficiency` on an open differential included): `additionalProperties:
+/// false` on each.
+fn close_differential_variants(doc: &mut OpenApi) {
+    use utoipa::openapi::schema::AdditionalProperties;
+    let Some(components) = doc.components.as_mut() else {
+        return;
+    };
+    if let Some(RefOr::T(schema)) = components.schemas.get_mut(Differential::COMPONENT) {
+        for variant in objects_mut(schema) {
+            variant.additional_properties = Some(Box::new(AdditionalProperties::FreeForm(false)));
+        }
     }
 }
 

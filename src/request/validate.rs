@@ -74,8 +74,9 @@ pub const STEER_FROM: Range = Range {
 /// `steer_deg.to` of a MAP grid, deg.
 pub const STEER_TO: Range = Range::above_to(0.0, 45.0, "deg");
 /// `steer_deg.step` of a MAP grid, deg.
-pub const STEER_STEP: Range = Range::above_to(0.0, 45.0, "deg");
-/// A finer step would make one constant-speed line cost more than 10 000 solves.
+pub const STEER_STEP: Range = Range::between(45.0 / MAX_STEER_INTERVALS, 45.0, "deg");
+/// Steer intervals of a line over the largest span at the smallest step: a finer step
+/// would make one constant-speed line cost more than 10 000 solves.
 const MAX_STEER_INTERVALS: f64 = 10_000.0;
 /// Road-wheel steer of a constant-steer line, deg.
 pub const STEER_LINE: Range = Range::between(0.0, 45.0, "deg");
@@ -210,8 +211,8 @@ fn check_speeds(report: &mut Report, speeds: &[f64]) {
 }
 
 fn check_steer_range(report: &mut Report, range: &StepRange) {
-    let from_ok = report.number("steer_deg.from", range.from, STEER_FROM);
-    let to_ok = report.number("steer_deg.to", range.to, STEER_TO);
+    report.number("steer_deg.from", range.from, STEER_FROM);
+    report.number("steer_deg.to", range.to, STEER_TO);
     if range.from.is_finite() && range.to.is_finite() && range.to <= range.from {
         report.push(
             "steer_deg.to",
@@ -222,23 +223,9 @@ fn check_steer_range(report: &mut Report, range: &StepRange) {
             ),
         );
     }
-    let step_ok = report.number("steer_deg.step", range.step, STEER_STEP);
-    if from_ok && to_ok && step_ok && range.to > range.from {
-        let min_step = (range.to - range.from) / MAX_STEER_INTERVALS;
-        if range.step < min_step {
-            report.push(
-                "steer_deg.step",
-                format!(
-                    "must be at least (to − from)/{} = {} deg, at most {} steer values \
-                     per line (got {})",
-                    num(MAX_STEER_INTERVALS),
-                    num(min_step),
-                    num(MAX_STEER_INTERVALS + 1.0),
-                    num(range.step)
-                ),
-            );
-        }
-    }
+    // A step of at least 45/10000 deg over a span of at most 45 deg: at most 10 001
+    // steer values per line, a bound the schema states.
+    report.number("steer_deg.step", range.step, STEER_STEP);
 }
 
 // ---------------------------------------------------------------------------------
@@ -305,6 +292,7 @@ impl Report {
         }
         for ListRule {
             name,
+            min_items,
             max_items,
             item,
             get,
@@ -312,6 +300,13 @@ impl Report {
         {
             let Some(items) = get(value) else { continue };
             let path = join(prefix, name);
+            if items.len() < *min_items {
+                self.push(
+                    path,
+                    format!("must have at least {min_items} items (got {})", items.len()),
+                );
+                continue;
+            }
             if items.len() > *max_items {
                 self.push(path, too_many_items(*max_items, items.len()));
                 continue;
@@ -1184,14 +1179,20 @@ mod tests {
     }
 
     #[test]
-    fn steer_step_at_least_a_ten_thousandth_of_the_span() {
-        // 0–12 deg: the smallest step is 0.0012 deg.
+    fn steer_step_at_least_a_ten_thousandth_of_the_largest_span() {
+        // At most 10 001 steer values per line whatever the span.
         check_grid(
             "steer_deg.step",
             |g, v| g.steer_deg.step = v,
-            &[0.0012],
-            &[0.00119],
+            &[0.0045],
+            &[down(0.0045), 0.0012],
         );
+        let full = StepRange {
+            from: 0.0,
+            to: 45.0,
+            step: STEER_STEP.lo.value().0.expect("a minimum"),
+        };
+        assert_eq!(full.values().len(), 10_001);
     }
 
     #[test]

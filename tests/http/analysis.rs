@@ -290,3 +290,22 @@ async fn a_csv_upload_is_recognised_whatever_the_case_of_its_type() {
     let c: Value = r.json().await.expect("json");
     assert!(close(&c["velocity_center_y"][5], 40.0));
 }
+
+/// The contract allows any roll stiffness > 0: even a subnormal one gives defined
+/// load-transfer coefficients (1/k overflowed to ∞ and made them 0/0, found by
+/// schemathesis).
+#[tokio::test]
+async fn a_subnormal_roll_stiffness_keeps_the_coefficients_defined() {
+    let base = start(Config::default()).await;
+    let body = json!({"preset": "formula", "patch": {"front": {"roll_stiffness": 5e-324},
+        "rear": {"roll_stiffness": 5e-324}}});
+    let (status, r) = post_json(&base, "/v1/setup/analyze", &body).await;
+    assert_eq!(status, 200, "{r}");
+    for xi in ["xi_11", "xi_12", "xi_21", "xi_22"] {
+        assert!(
+            r["load_transfer_coefficients"][xi].is_number(),
+            "{xi}: {}",
+            r["load_transfer_coefficients"]
+        );
+    }
+}

@@ -352,12 +352,8 @@ async fn every_numeric_request_bound_is_the_servers() {
                 (inside(max, max_exclusive, false), true),
                 (outside(max, max_exclusive, false), false),
             ];
-            // A range's step has the listed rule: at most 10 000 steer steps, 10 000
-            // speeds, so the smallest step allowed depends on `from` and `to`.
-            if !(component.ends_with("Range") && name == "step") {
-                cases.push((inside(min, min_exclusive, true), true));
-                cases.push((outside(min, min_exclusive, true), false));
-            }
+            cases.push((inside(min, min_exclusive, true), true));
+            cases.push((outside(min, min_exclusive, true), false));
             for (value, accepted) in cases {
                 let (path, mut body, at) = request_base(component);
                 // solve: one target only; ay = 0 is the listed rule (straight running
@@ -368,6 +364,13 @@ async fn every_numeric_request_bound_is_the_servers() {
                 if component == "SpeedRange" && name == "to" {
                     let from = if value > 0.0 { value.min(1e-3) } else { 1e-3 };
                     body["speeds"]["from"] = json!(from);
+                }
+                // Steps probed on short spans, so that the smallest makes few points.
+                if component == "SpeedRange" && name == "step" {
+                    body["speeds"] = json!({"from": 10, "to": 10.03});
+                }
+                if component == "SteerRange" && name == "step" {
+                    body["steer_deg"] = json!({"from": 0, "to": 0.009});
                 }
                 if component == "SteerRange" && name == "to" {
                     body["steer_deg"]["from"] = json!(0.0_f64.min(value));
