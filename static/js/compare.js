@@ -31,27 +31,27 @@ function baseLimit(entry, u) {
  * Renders `differences` (one per non-baseline entry, as /v1/compare answers) into
  * `container`; `scale` colours the speeds as in the figures.
  */
-export function renderDifferences(container, entries, differences, scale) {
+export function renderDifferences(container, entries, differences, scale, units) {
   if (!differences || !differences.length) {
     container.replaceChildren();
     return;
   }
   const u = differences[0].u;
   const base = entries[0].label;
-  const ad = U.accDigits();
-  const accUnit = U.accLabel();
+  const ad = units.accDigits();
+  const accUnit = units.accLabel();
   const head1 =
-    `<th rowspan="2" class="speed">u (${U.speedLabel()})</th>` +
+    `<th rowspan="2" class="speed">u (${units.speedLabel()})</th>` +
     `<th colspan="${1 + 2 * differences.length}">limit ã<sub>y</sub> (${accUnit})</th>` +
     `<th colspan="${1 + 2 * differences.length}">curvature gain ρ/δ (1/(m·rad))</th>`;
   const group = () => `<th>${esc(base)}</th>` + differences.map((d) => `<th>${esc(d.label)}</th><th>Δ ${esc(d.label)}−${esc(base)}</th>`).join('');
   const rows = u.map((speed, i) => {
     const baseAy = baseLimit(entries[0], speed) ?? baseOf(differences, i, 'limit_ay', 'limit_ay_diff');
     const baseGain = baseOf(differences, i, 'curvature_gain', 'curvature_gain_diff');
-    const ay = differences.map((d) => plain(U.acc(d.limit_ay[i]), ad) + signed(U.acc(d.limit_ay_diff[i]), ad)).join('');
+    const ay = differences.map((d) => plain(units.acc(d.limit_ay[i]), ad) + signed(units.acc(d.limit_ay_diff[i]), ad)).join('');
     const gain = differences.map((d) => plain(d.curvature_gain[i], 3) + signed(d.curvature_gain_diff[i], 3)).join('');
     const swatch = `<span class="swatch" style="background:${scale.color(speed)}"></span>`;
-    return `<tr><td class="speed">${swatch}${U.fmt(U.speed(speed), U.speedDigits())}</td>${plain(U.acc(baseAy), ad)}${ay}${plain(baseGain, 3)}${gain}</tr>`;
+    return `<tr><td class="speed">${swatch}${U.fmt(units.speed(speed), units.speedDigits())}</td>${plain(units.acc(baseAy), ad)}${ay}${plain(baseGain, 3)}${gain}</tr>`;
   });
   container.innerHTML = `<table class="diff"><thead><tr>${head1}</tr><tr>${group()}${group()}</tr></thead><tbody>${rows.join('')}</tbody></table>`;
 }

@@ -5,6 +5,7 @@
 import { ApiError, Latest, isAbort, postJSON, postStream } from './api.js';
 import * as S from './state.js';
 import * as U from './units.js';
+import { thousands } from './units.js';
 import { SetupForm } from './setup-form.js';
 import { JsonEditor } from './json-editor.js';
 import { GridForm } from './grid-form.js';
@@ -100,7 +101,7 @@ function fillUnits() {
 
 function fillGrid() {
   gridForm.fill();
-  $('grid-count').textContent = `≈ ${gridForm.solveCount().toLocaleString('en')} solves per set-up on this grid`;
+  $('grid-count').textContent = `≈ ${thousands(gridForm.solveCount())} solves per set-up on this grid`;
 }
 
 function fillAll() {
@@ -282,7 +283,7 @@ function bindControls() {
       const b = ev.target.closest('button');
       if (!b) return;
       state.units[seg.dataset.unit] = b.dataset.value;
-      U.setUnits(state.units);
+      view.units = panel.units = new U.Units(state.units);
       fillUnits();
       saveSoon();
       panel.refresh();
@@ -355,7 +356,12 @@ function clearErrors() {
 
 // ---------- computing ----------
 
-async function compute() {
+/**
+ * Computes the MAP of the form (or shows why not). `early`: a request already sent
+ * for it (the first visit's, sent before the presets were loaded), used if its answer
+ * is for the same set-up and grid.
+ */
+async function compute(early = null) {
   const problems = inputProblems();
   if (problems.length) {
     // Never computes something else than the form shows.
@@ -374,22 +380,17 @@ async function compute() {
   setBusy(true);
   $('progress').removeAttribute('value');
   setStatus(entries.length > 1 ? `Computing ${entries.length} MAPs…` : 'Computing the MAP…');
-  const started = performance.now();
+  const started = early ? early.started : performance.now();
   try {
     // A MAP still computing is aborted (the server then stops it).
-    const pending = mapping.run((signal) =>
-      postStream(path, body, {
-        signal,
-        onProgress: (done, total) => {
-          $('progress').max = total;
-          $('progress').value = done;
-          setStatus(`Computing: ${done} of ${total} lines…`);
-        },
-      }),
-    );
-    // The first time: Plotly compiles while the server computes.
-    plotly2d().catch(() => {});
-    const raw = await pending;
+    let raw = early ? await early.pending : null;
+    if (raw && !sameRequest(raw, body)) raw = null;
+    if (!raw) {
+      const pending = streamMap(path, body);
+      // The first time: Plotly compiles while the server computes.
+      plotly2d().catch(() => {});
+      raw = await pending;
+    }
     if (computing !== job) return;
     setStatus('Drawing…');
     lastRequest = snapshot;
@@ -423,6 +424,26 @@ async function compute() {
       markStale();
     }
   }
+}
+
+function onProgress(done, total) {
+  $('progress').max = total;
+  $('progress').value = done;
+  setStatus(`Computing: ${done} of ${total} lines…`);
+}
+
+/** Posts a MAP request (aborting the one before); resolves with its result. */
+function streamMap(path, body) {
+  return mapping.run((signal) => postStream(path, body, { signal, onProgress }));
+}
+
+/** Whether a /v1/map answer is for the set-up, condition and grid of `body`. */
+function sameRequest(raw, body) {
+  const p = raw.provenance;
+  if (!p || body.entries) return false;
+  const grid = { speeds: body.speeds, steer_deg: body.steer_deg, steer_lines_deg: body.steer_lines_deg, ay_levels: body.ay_levels };
+  const norm = (x) => JSON.stringify(x, (k, v) => (typeof v === 'number' ? Number(v) : v));
+  return norm(p.setup) === norm(body.setup) && (p.longitudinal_acceleration ?? 0) === (body.longitudinal_acceleration ?? 0) && norm(p.grid) === norm(grid);
 }
 
 const solving = new Latest();
@@ -474,6 +495,14 @@ for (const b of document.querySelectorAll('.tabs button')) b.addEventListener('c
 async function start() {
   document.body.dataset.status = 'loading';
   bindControls();
+  // A first visit (nothing saved) shows the default preset on its own grid: ask for
+  // that MAP at once, while the presets load (the request of the form, once loaded,
+  // is the same; compute checks the answer's provenance).
+  let early = null;
+  if (!S.hasSaved()) {
+    early = { started: performance.now(), pending: streamMap('/v1/map/stream', { preset: S.FIRST_PRESET }).catch(() => null) };
+    plotly2d().catch(() => {});
+  }
   try {
     await Promise.all([S.loadPresets(), loadLimits()]);
   } catch (err) {
@@ -483,11 +512,11 @@ async function start() {
   }
   $('preset').innerHTML = S.presetList.map((p) => `<option value="${esc(p.id)}" title="${esc(p.description)}">${esc(p.name)}</option>`).join('');
   state = S.restore() || S.defaultState();
-  U.setUnits(state.units);
+  view.units = panel.units = new U.Units(state.units);
   fillAll();
   S.save(state);
   window.gripmap = { get state() { return state; }, get result() { return view.result; }, view };
-  await compute();
+  await compute(early);
 }
 
 start();

@@ -16,6 +16,8 @@ export class Panel {
   constructor(root, { onClose = () => {} } = {}) {
     this.root = root;
     this.onClose = onClose;
+    /** The display units (main sets them from the state). */
+    this.units = new U.Units();
     this.title = root.querySelector('#panel-title');
     this.body = root.querySelector('#panel-body');
     root.querySelector('#panel-close').addEventListener('click', () => this.close());
@@ -40,7 +42,7 @@ export class Panel {
   loading(label, u, delta) {
     this.setOpen(true);
     this.title.textContent = `Steady state · ${label}`;
-    this.body.innerHTML = `<p class="loading">Solving u = ${esc(U.fmtSpeed(u))}, δ = ${U.fmt(delta, 2)}°…</p>`;
+    this.body.innerHTML = `<p class="loading">Solving u = ${esc(this.units.fmtSpeed(u))}, δ = ${U.fmt(delta, 2)}°…</p>`;
   }
 
   error(label, message) {
@@ -61,8 +63,8 @@ export class Panel {
     this.title.textContent = `Steady state · ${label}`;
     const p = point;
     const rows = [
-      ['ã<sub>y</sub>', U.fmtAcc(p.ay)],
-      ['a<sub>x</sub>', U.fmtAcc(p.ax)],
+      ['ã<sub>y</sub>', this.units.fmtAcc(p.ay)],
+      ['a<sub>x</sub>', this.units.fmtAcc(p.ax)],
       ['ρ', `${U.fmt(p.rho, 5)} 1/m`],
       ['R', p.radius == null ? '∞' : `${U.fmt(p.radius, 1)} m`],
       ['β', `${U.fmt(p.beta_deg, 3)}°`],
@@ -84,7 +86,7 @@ export class Panel {
     const wheelRow = (name, f, d) => `<tr><td>${name}</td>${WHEELS.map(([k]) => cell(k, f, d)).join('')}</tr>`;
     const condition = ax > 0 ? `power-on, a<sub>x</sub><sup>p</sup> = ${ax} m/s²` : ax < 0 ? `power-off, a<sub>x</sub><sup>p</sup> = ${ax} m/s²` : 'steady state';
     this.body.innerHTML = `
-      <div class="sub">u = ${esc(U.fmtSpeed(p.u))} · δ = ${U.fmt(p.delta_deg, 2)}° (steering wheel ${U.fmt(p.steering_wheel_deg, 1)}°) · ${condition}</div>
+      <div class="sub">u = ${esc(this.units.fmtSpeed(p.u))} · δ = ${U.fmt(p.delta_deg, 2)}° (steering wheel ${U.fmt(p.steering_wheel_deg, 1)}°) · ${condition}</div>
       ${p.wheel_lift ? '<p class="warn">A wheel has lifted off (Z &lt; 0).</p>' : ''}
       <dl>${dl}</dl>
       ${carSvg(p, setup)}

@@ -28,7 +28,7 @@ export function presetEntry(id, label = 'A', ax = 0) {
 }
 
 export function defaultState() {
-  const first = presets.has('formula') ? 'formula' : presetList[0].id;
+  const first = presets.has(FIRST_PRESET) ? FIRST_PRESET : presetList[0].id;
   return {
     entries: [presetEntry(first)],
     active: 0,
@@ -171,6 +171,19 @@ export function save(state) {
     // storage full or disabled: the URL still holds the state
   }
 }
+
+/** Whether the URL or local storage holds a saved state (restore then reads it). */
+export function hasSaved() {
+  if (/(?:^#|&)s=([^&]+)/.test(location.hash)) return true;
+  try {
+    return localStorage.getItem(STORAGE_KEY) != null;
+  } catch {
+    return false;
+  }
+}
+
+/** The preset a first visit starts from (defaultState's). */
+export const FIRST_PRESET = 'formula';
 
 /** The state of the URL fragment, else of local storage, else null. */
 export function restore() {

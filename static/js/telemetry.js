@@ -139,7 +139,7 @@ export class Telemetry {
       error.hidden = true;
       const n = channels.t.length;
       const span = n ? channels.t[n - 1] - channels.t[0] : 0;
-      status.textContent = `${this.name}: ${n.toLocaleString('en')} samples over ${U.fmt(span, 2)} s.`;
+      status.textContent = `${this.name}: ${U.thousands(n)} samples over ${U.fmt(span, 2)} s.`;
       $('tele-download').disabled = false;
       await this.draw();
       document.body.dataset.telemetry = 'ready';

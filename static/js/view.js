@@ -64,6 +64,8 @@ export class View {
   constructor({ onPoint }) {
     this.onPoint = onPoint;
     this.result = null;
+    /** The display units the figures are drawn in. */
+    this.units = new U.Units();
     this.surfaceEntry = 0;
     this.generation = 0;
     /** Ids of the figures not yet drawn with the current result, units and theme. */
@@ -88,8 +90,7 @@ export class View {
 
   context() {
     const m = this.mark;
-    const revision = [this.serial, U.units().speed, U.units().acc, theme().dark, m ? `${m.u}|${m.delta_deg}` : ''].join('|');
-    return { entries: this.result.entries, scale: this.scale, surfaceEntry: this.surfaceEntry, mark: m, revision };
+    return { entries: this.result.entries, scale: this.scale, surfaceEntry: this.surfaceEntry, mark: m, units: this.units };
   }
 
   /** Marks a solved point (`/v1/solve`'s answer) on every MAP figure; null clears the mark. */
@@ -182,8 +183,8 @@ export class View {
         const all = g.reached_by_all;
         const c = condition(e.ax);
         const parts = [`<b>${esc(e.label)}</b>${c.startsWith(e.label) ? '' : ` ${c}`}`];
-        if (nd) parts.push(`physical grip <b>${U.fmt(nd.ay_g, 3)} g</b> (no downforce, ${U.fmtSpeed(nd.u)}${nd.is_bound ? ', at least' : ''})`);
-        if (all) parts.push(`every speed reaches <b>${U.fmtAcc(all.ay)}</b>${all.is_bound ? ' (at least)' : ''}`);
+        if (nd) parts.push(`physical grip <b>${U.fmt(nd.ay_g, 3)} g</b> (no downforce, ${this.units.fmtSpeed(nd.u)}${nd.is_bound ? ', at least' : ''})`);
+        if (all) parts.push(`every speed reaches <b>${this.units.fmtAcc(all.ay)}</b>${all.is_bound ? ' (at least)' : ''}`);
         const s = e.map.stats;
         if (s) parts.push(`${s.solves} solves${s.failures ? `, ${s.failures} failed` : ''}, ${Math.round(s.time_ms)} ms`);
         return `<span>${parts.join(' · ')}</span>`;
@@ -199,9 +200,9 @@ export class View {
     const hi = this.scale.color(this.scale.hi);
     const grad = `<svg width="24" height="8" aria-hidden="true"><defs><linearGradient id="kg"><stop offset="0" stop-color="${lo}"/><stop offset="1" stop-color="${hi}"/></linearGradient></defs><rect width="24" height="4" y="2" fill="url(#kg)"/></svg>`;
     const items = [
-      `${grad} constant speed u (${U.fmtSpeed(this.scale.lo)} → ${U.fmtSpeed(this.scale.hi)})`,
+      `${grad} constant speed u (${this.units.fmtSpeed(this.scale.lo)} → ${this.units.fmtSpeed(this.scale.hi)})`,
       `${line(t.steerLine, 1.5)} constant steer δ`,
-      `${line(t.ayLine, 1.5)} constant ã<sub>y</sub> (level in ${U.accLabel()})`,
+      `${line(t.ayLine, 1.5)} constant ã<sub>y</sub> (level in ${this.units.accLabel()})`,
       '● limit ○ lower bound',
     ];
     if (this.result.entries.length > 1) {
@@ -214,7 +215,7 @@ export class View {
     const card = document.getElementById('card-compare');
     const diffs = this.result.differences;
     card.hidden = !diffs || !diffs.length;
-    renderDifferences(document.getElementById('compare-table'), this.result.entries, diffs, this.scale);
+    renderDifferences(document.getElementById('compare-table'), this.result.entries, diffs, this.scale, this.units);
   }
 
   surfaceOptions() {

@@ -239,7 +239,7 @@ await step('clicking a MAP point shows that steady state per wheel', async () =>
     const j = 0;
     const fl = el._fullLayout;
     const box = el.querySelector('.nsewdrag').getBoundingClientRect();
-    return { x: box.left + fl.xaxis.l2p(t.x[j]), y: box.top + fl.yaxis.l2p(t.y[j]), u: t.customdata[j][2] };
+    return { x: box.left + fl.xaxis.l2p(t.x[j]), y: box.top + fl.yaxis.l2p(t.y[j]), u: t.customdata[j][0] };
   });
   await page.locator('#fig-rho-delta').scrollIntoViewIfNeeded();
   await page.mouse.move(target.x - 3, target.y - 3);
@@ -415,8 +415,25 @@ async function checkRedraw(what, selector) {
 
 await step(`units toggle to km/h and g, and tabs, redraw without recomputing (goal ${REDRAW_GOAL_MS} ms)`, async () => {
   await page.locator('#figures').evaluate((el) => el.scrollTo(0, 0));
+  // The data arrays stay the same (SI; ticks, colour bars and hover say the unit), so
+  // Plotly does not compute them again: the same array objects after the toggle.
+  await page.evaluate(() => {
+    window.arraysBefore = ['fig-rho-delta', 'fig-beta-rho', 'fig-limits', 'fig-handling'].map((id) => (document.getElementById(id).data || []).map((t) => [t.x, t.y]));
+  });
   await checkRedraw('speed in km/h', '.seg[data-unit="speed"] button[data-value="kmh"]');
   await checkRedraw('ã_y in g', '.seg[data-unit="acc"] button[data-value="g"]');
+  const kept = await page.evaluate(() => ['fig-rho-delta', 'fig-beta-rho', 'fig-limits', 'fig-handling'].map((id, f) => {
+    const before = window.arraysBefore[f];
+    const now = (document.getElementById(id).data || []).filter((t) => t.meta?.role !== 'ay_labels');
+    return now.length > 0 && now.every((t) => before.some(([x, y]) => x === t.x && y === t.y));
+  }));
+  check(kept.every(Boolean), `data arrays rebuilt by a change of units: ${JSON.stringify(kept)}`);
+  // The colour bars and tick labels say the new units.
+  const bar = await page.textContent('.cbars[data-for="fig-rho-delta"] .cbar-title');
+  check(bar === 'u (km/h)', `ρ–δ colour bar titled ${bar}`);
+  const limitTicks = await page.evaluate(() => document.getElementById('fig-limits')._fullLayout.xaxis.ticktext);
+  const [t0, t1] = limitTicks.map(Number);
+  check(limitTicks.length >= 3 && Number.isFinite(t0) && t1 - t0 >= 5, `limits speed ticks in km/h: ${limitTicks}`);
   await page.click('#tab-analysis-button');
   await checkRedraw('back to the MAP tab', '.tabs button[data-tab="map"]');
   await drawAll(); // the figures off screen too
@@ -648,6 +665,29 @@ await step('layout at 1600×1000, 1024×768 and 390×844: nothing scrolls sidewa
     await page.click('.tabs button[data-tab="map"]');
   }
   await page.setViewportSize({ width: 1366, height: 768 });
+});
+
+await step('the handling curves: colour bars beside the figure, clear of the axis titles', async () => {
+  await page.locator('#card-handling').scrollIntoViewIfNeeded();
+  await drawAll();
+  const boxes = await page.evaluate(() => {
+    const card = document.getElementById('card-handling');
+    const rect = (el) => el.getBoundingClientRect().toJSON();
+    return {
+      bars: [...card.querySelectorAll('.cbar')].map(rect),
+      titles: [...card.querySelectorAll('.g-ytitle, .g-y2title, .g-xtitle, .g-x2title')].map(rect),
+      plots: [...card.querySelectorAll('.nsewdrag')].map(rect),
+      card: rect(card),
+    };
+  });
+  const overlap = (a, b) => a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
+  check(boxes.bars.length === 2, `handling colour bars: ${boxes.bars.length}`);
+  for (const b of boxes.bars) {
+    check(boxes.titles.length === 4 && !boxes.titles.some((t) => overlap(b, t)), `a colour bar covers an axis title: ${JSON.stringify(b)}`);
+    check(!boxes.plots.some((p) => overlap(b, p)), `a colour bar covers a plot area: ${JSON.stringify(b)}`);
+    check(b.right <= boxes.card.right + 1 && b.top >= boxes.card.top, 'a colour bar outside its card');
+  }
+  check(!overlap(boxes.bars[0], boxes.bars[1]), 'the two colour bars overlap');
 });
 
 await step('no console errors, page errors or failed requests', async () => {

@@ -3,21 +3,20 @@
 
 import { axis, ayLabels, ayLines, draw, drawOrder, layout, limitMarkers, markTrace, speedColorbar, speedLines, steerLines } from './common.js';
 
-export function render(el, { entries, scale, mark, revision }) {
+export function render(el, { entries, scale, mark, units }) {
   const traces = [];
   const hover = 'ρ = %{x:.4f} 1/m, β = %{y:.2f}°';
   for (const e of drawOrder(entries)) {
-    traces.push(...ayLines(e, 'rho', 'beta_deg', hover));
-    traces.push(...steerLines(e, 'rho', 'beta_deg', hover));
-    traces.push(...speedLines(e, scale, 'rho', 'beta_deg', hover));
-    traces.push(limitMarkers(e, scale, 'rho', 'beta_deg'));
+    traces.push(...ayLines(e, 'rho', 'beta_deg', hover, units));
+    traces.push(...steerLines(e, 'rho', 'beta_deg', hover, units));
+    traces.push(...speedLines(e, scale, 'rho', 'beta_deg', hover, units));
+    traces.push(limitMarkers(e, scale, 'rho', 'beta_deg', units));
   }
-  traces.push(speedColorbar(scale));
+  traces.push(ayLabels(entries[0], 'rho', 'beta_deg', units));
   if (mark) traces.push(markTrace(mark.rho, mark.beta_deg));
   const lay = layout({
     xaxis: axis('curvature ρ (1/m)', { rangemode: 'tozero' }),
     yaxis: axis('vehicle slip angle β (deg)'),
-    annotations: ayLabels(entries[0], 'rho', 'beta_deg'),
   });
-  return draw(el, 'beta-rho', traces, lay, revision);
+  return draw(el, 'beta-rho', traces, lay, [speedColorbar(scale, units)]);
 }

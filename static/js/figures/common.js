@@ -3,7 +3,9 @@
 
 import { entryDash, steerColor, steerColorscale, theme } from '../colors.js';
 import * as U from '../units.js';
+import { Units } from '../units.js';
 import { plotly2d } from './plotly.js';
+import { colorBars } from './colorbar.js';
 
 /** Plotly config of a figure; `name` names its PNG export. */
 export function config(name) {
@@ -16,6 +18,9 @@ export function config(name) {
   };
 }
 
+/** Room around the plot area: tick labels and titles at left and below, a colour bar at right. */
+export const MARGIN = Object.freeze({ l: 62, r: 74, t: 14, b: 44 });
+
 /** An axis titled with its quantity and unit. */
 export function axis(title, extra = {}) {
   const t = theme();
@@ -25,79 +30,153 @@ export function axis(title, extra = {}) {
     zerolinecolor: t.line,
     linecolor: t.line,
     tickfont: { size: 11 },
-    automargin: true,
+    // Fixed margins (MARGIN): with automargin Plotly draws, measures the labels and
+    // draws again, and a change of units (other tick labels) redraws everything.
+    automargin: false,
     ...extra,
   };
 }
 
-/** The base layout: theme colours, tight margins, hover on the nearest point. */
-export function layout(extra = {}) {
+/**
+ * The base layout: theme colours, tight margins, hover on the nearest point; keeps
+ * zoom and camera across redraws (`uirevision`; `units.key` when the axes show a
+ * quantity in a display unit, so a change of units resets their zoom).
+ */
+export function layout(extra = {}, uirevision = 'map') {
   const t = theme();
   return {
     paper_bgcolor: t.bg,
     plot_bgcolor: t.bg,
     font: { color: t.fg, size: 12, family: 'system-ui, -apple-system, "Segoe UI", Roboto, sans-serif' },
-    margin: { l: 56, r: 12, t: 14, b: 44 },
+    margin: MARGIN,
     hovermode: 'closest',
     hoverlabel: { font: { size: 12 } },
     showlegend: false,
-    // Keeps zoom and camera across redraws, but not across a change of units.
-    uirevision: `${U.units().speed}-${U.units().acc}`,
+    uirevision,
     ...extra,
   };
 }
 
 /**
- * Draws (or redraws in place) a figure. `revision` names the data drawn (result,
- * units, theme, mark): while it stays the same Plotly does not compute the data again,
- * which makes a redraw of the same data cheap; without one every redraw computes it.
+ * Draws (or redraws in place) a figure. Plotly.react compares the data arrays by
+ * reference: the builders answer the same arrays for the same result (lineXY and its
+ * kind cache them), so a redraw after a change of units or theme, which leaves the
+ * data alone, skips computing it again.
  */
-export async function draw(el, name, traces, lay, revision = null) {
+export async function draw(el, name, traces, lay, bars = []) {
   const Plotly = await plotly2d();
   el.classList.toggle('empty', traces.length === 0);
-  return Plotly.react(el, traces, revision == null ? lay : { ...lay, datarevision: revision }, config(name));
+  keepSameArrays(el.data, traces);
+  const drawn = await Plotly.react(el, traces, lay, config(name));
+  colorBars(el, bars.filter(Boolean), theme(), MARGIN);
+  return drawn;
 }
 
-/** An invisible trace whose only job is the colour bar of the speeds. */
-export function speedColorbar(scale, { x = 1.01, len = 1, y = 0.5 } = {}) {
-  const t = theme();
+/** Whether two arrays (of numbers, strings, or arrays of them) hold the same values. */
+function sameValues(a, b) {
+  if (a === b) return true;
+  if (!Array.isArray(a) || !Array.isArray(b) || a.length !== b.length) return false;
+  for (let k = 0; k < a.length; k++) {
+    const [x, y] = [a[k], b[k]];
+    if (x === y) continue;
+    if (Array.isArray(x) && Array.isArray(y) && x.length === y.length && x.every((v, j) => v === y[j])) continue;
+    return false;
+  }
+  return true;
+}
+
+/** In `neu` (an object), the arrays equal in value to those of `old` at the same place replaced by `old`'s. */
+function reuse(old, neu) {
+  for (const [k, v] of Object.entries(neu)) {
+    const before = old[k];
+    if (v === before || before == null || typeof v !== 'object') continue;
+    if (Array.isArray(v)) {
+      if (sameValues(v, before)) neu[k] = before;
+    } else if (typeof before === 'object' && !Array.isArray(before)) {
+      reuse(before, v);
+    }
+  }
+}
+
+/**
+ * Hands the arrays of the traces drawn before (`old`) to the new `traces` where they
+ * hold the same values: Plotly.react compares arrays by reference, so it then sees the
+ * data unchanged and does not compute it again (a change of units changes hover texts,
+ * names and ticks only).
+ */
+export function keepSameArrays(old, traces) {
+  if (!Array.isArray(old) || old.length !== traces.length) return;
+  traces.forEach((t, k) => reuse(old[k], t));
+}
+
+const labelText = new WeakMap();
+
+/** The same array of label texts for the same values and units (see draw). */
+export function cachedText(values, digits, units) {
+  let byKey = labelText.get(values);
+  if (!byKey) labelText.set(values, (byKey = new Map()));
+  const key = `${units.key}|${digits}`;
+  if (!byKey.has(key)) byKey.set(key, values.map((a) => U.fmt(units.acc(a), digits)));
+  return byKey.get(key);
+}
+
+/**
+ * Nice tick positions over [lo, hi] in display units (about `count` of them), as
+ * `{tickvals, ticktext}` at their SI positions: an axis (or colour bar) drawn in SI
+ * shows display units without its data changing.
+ */
+export function ticksIn(lo, hi, factor, digits = null, count = 6) {
+  const [a, b] = [lo * factor, hi * factor];
+  const span = b - a || Math.abs(a) || 1;
+  const raw = span / count;
+  const mag = 10 ** Math.floor(Math.log10(raw));
+  const step = [1, 2, 2.5, 5, 10].map((m) => m * mag).find((m) => m >= raw) || 10 * mag;
+  const decimals = digits ?? Math.max(0, -Math.floor(Math.log10(step) + 1e-9) + (step / mag === 2.5 ? 1 : 0));
+  const tickvals = [];
+  const ticktext = [];
+  for (let v = Math.ceil(a / step - 1e-9) * step; v <= b + step * 1e-9; v += step) {
+    tickvals.push(v / factor);
+    ticktext.push(U.fmt(v, decimals));
+  }
+  return { tickvals, ticktext, tickmode: 'array' };
+}
+
+/**
+ * The colour bar of the speeds (drawn by colorbar.js beside the figure, not by Plotly:
+ * a Plotly colour bar whose ticks change, as they do with the units, makes Plotly
+ * compute and draw the whole figure again); `y`, `len`: its place, as a share of the
+ * plot's height from the bottom.
+ */
+export function speedColorbar(scale, units, { len = 1, y = 0 } = {}) {
+  const ticks = ticksIn(scale.lo, scale.hi, units.speedFactor, null, 5);
+  const at = (v) => scale.t(v);
   return {
-    type: 'scatter',
-    mode: 'markers',
-    x: [null],
-    y: [null],
-    hoverinfo: 'skip',
-    meta: { role: 'colorbar' },
-    marker: {
-      color: [U.speed(scale.lo), U.speed(scale.hi)],
-      cmin: U.speed(scale.lo),
-      cmax: U.speed(scale.hi),
-      colorscale: scale.colorscale(),
-      showscale: true,
-      size: 0.001,
-      colorbar: {
-        title: { text: `u (${U.speedLabel()})`, side: 'top', font: { size: 11 } },
-        thickness: 9,
-        len,
-        y,
-        x,
-        xpad: 4,
-        outlinewidth: 0,
-        tickfont: { size: 10, color: t.muted },
-      },
-    },
+    title: `u (${units.speedLabel()})`,
+    stops: scale.colorscale(),
+    ticks: ticks.tickvals.map((v, k) => [at(v), ticks.ticktext[k]]),
+    y,
+    len,
   };
 }
 
 /**
- * Per-point data of a line: display speed, display ã_y, and what a click needs to
- * solve the point again (u in m/s, δ in deg, the entry's index); of the points `keep`
- * (indices) or of all.
+ * Per-point data of a line, the same in every unit (so a change of units leaves the
+ * data as it is): what a click needs to solve the point again (u in m/s, δ in deg,
+ * the entry's index), then u in km/h, ã_y in m/s² and in g for the hover text
+ * (CD_SPEED and CD_ACC pick the unit's); of the points `keep` (indices) or of all.
  */
 export function pointData(points, entry, keep = null) {
   const ks = keep || points.u.map((_, k) => k);
-  return ks.map((k) => [U.speed(points.u[k]), U.acc(points.ay[k]), points.u[k], points.delta_deg[k], entry]);
+  return ks.map((k) => pointDatum(points.u[k], points.delta_deg[k], entry, points.ay[k]));
 }
+
+export function pointDatum(u, deltaDeg, entry, ay) {
+  return [u, deltaDeg, entry, u == null ? null : u * 3.6, ay, ay == null ? null : ay / U.G];
+}
+
+/** customdata indices of the display speed and ã_y in `units`. */
+export const CD_SPEED = (units) => (units.speedUnit === 'kmh' ? 3 : 0);
+export const CD_ACC = (units) => (units.accUnit === 'g' ? 5 : 4);
 
 /** Points per span a line is drawn with: finer than any screen shows. */
 export const RESOLUTION = 2000;
@@ -160,7 +239,7 @@ export function lineXY(entry, points, x, y) {
   // not change (it compares arrays by reference) and does not compute it again.
   let byKey = drawn.get(points);
   if (!byKey) drawn.set(points, (byKey = new Map()));
-  const key = `${x}|${y}|${entry.index}|${U.units().speed}|${U.units().acc}`;
+  const key = `${x}|${y}|${entry.index}`;
   if (!byKey.has(key)) {
     const [sx, sy] = spanOf(entry, x, y);
     const keep = thin(points[x], points[y], sx, sy);
@@ -177,10 +256,10 @@ export function lineStyle(entryIndex, color, width) {
 }
 
 /** Hover lines shared by every MAP point (customdata of pointData). */
-export function hoverPoint(label, extra) {
-  const sp = `%{customdata[0]:.${U.speedDigits()}f} ${U.speedLabel()}`;
-  const ay = `%{customdata[1]:.${U.accDigits()}f} ${U.accLabel()}`;
-  return `${extra}<br>u = ${sp}, δ = %{customdata[3]:.2f}°<br>ã<sub>y</sub> = ${ay}<extra>${label}</extra>`;
+export function hoverPoint(label, extra, units) {
+  const sp = `%{customdata[${CD_SPEED(units)}]:.${units.speedDigits()}f} ${units.speedLabel()}`;
+  const ay = `%{customdata[${CD_ACC(units)}]:.${units.accDigits()}f} ${units.accLabel()}`;
+  return `${extra}<br>u = ${sp}, δ = %{customdata[1]:.2f}°<br>ã<sub>y</sub> = ${ay}<extra>${label}</extra>`;
 }
 
 /**
@@ -208,114 +287,139 @@ export function onPointClick(el, onClick) {
   el.on('plotly_click', (ev) => {
     const p = ev.points && ev.points[0];
     const cd = p && p.customdata;
-    if (Array.isArray(cd) && cd.length >= 5 && Number.isFinite(cd[2]) && Number.isFinite(cd[3])) onClick(cd[2], cd[3], cd[4]);
+    if (Array.isArray(cd) && cd.length >= 3 && Number.isFinite(cd[0]) && Number.isFinite(cd[1])) onClick(cd[0], cd[1], cd[2]);
   });
 }
 
 // ---------- trace builders shared by several figures ----------
 
-export function speedLines(entry, scale, x, y, hoverExtra) {
+export function speedLines(entry, scale, x, y, hoverExtra, units) {
   return entry.map.lines.constant_speed.map((line) => ({
     type: 'scatter',
     mode: 'lines',
-    name: `u = ${U.fmtSpeed(line.u)}`,
+    name: `u = ${line.u} m/s`, // the same in every unit (a new name redraws the trace)
     ...lineXY(entry, line.points, x, y),
     line: lineStyle(entry.index, scale.color(line.u), 1.6),
-    hovertemplate: hoverPoint(entry.label, hoverExtra),
+    hovertemplate: hoverPoint(entry.label, hoverExtra, units),
     meta: { role: 'constant_speed', entry: entry.index, u: line.u },
   }));
+}
+
+const merged = new WeakMap();
+
+/** The constant-ã_y lines of an entry, `x` against `y`, in one set of arrays (null between lines); the same arrays each time. */
+function ayLinesXY(entry, x, y) {
+  let byKey = merged.get(entry.map);
+  if (!byKey) merged.set(entry.map, (byKey = new Map()));
+  const key = `${x}|${y}|${entry.index}`;
+  if (!byKey.has(key)) {
+    const xs = [];
+    const ys = [];
+    const cd = [];
+    const levels = [new Units({ acc: 'ms2' }), new Units({ acc: 'g' })];
+    for (const line of entry.map.lines.constant_ay) {
+      const part = lineXY(entry, line.points, x, y);
+      const words = levels.map((u) => u.fmtAcc(line.ay));
+      if (xs.length) {
+        xs.push(null);
+        ys.push(null);
+        cd.push(null);
+      }
+      xs.push(...part.x);
+      ys.push(...part.y);
+      for (const c of part.customdata) cd.push([...c, ...words]);
+    }
+    byKey.set(key, { x: xs, y: ys, customdata: cd });
+  }
+  return byKey.get(key);
 }
 
 /**
  * The constant-ã_y lines of an entry as one trace (they share their style; one trace
  * instead of one per level draws faster), the lines apart by a null point.
  */
-export function ayLines(entry, x, y, hoverExtra) {
+export function ayLines(entry, x, y, hoverExtra, units) {
   const t = theme();
-  const xs = [];
-  const ys = [];
-  const cd = [];
-  for (const line of entry.map.lines.constant_ay) {
-    const part = lineXY(entry, line.points, x, y);
-    const level = U.fmtAcc(line.ay);
-    if (xs.length) {
-      xs.push(null);
-      ys.push(null);
-      cd.push(null);
-    }
-    xs.push(...part.x);
-    ys.push(...part.y);
-    for (const c of part.customdata) cd.push([...c, level]);
-  }
+  const level = `%{customdata[${units.accUnit === 'g' ? 7 : 6}]}`;
   return [{
     type: 'scatter',
     mode: 'lines',
     name: `ã_y levels ${entry.label}`,
-    x: xs,
-    y: ys,
-    customdata: cd,
+    ...ayLinesXY(entry, x, y),
     connectgaps: false,
     line: lineStyle(entry.index, t.ayLine, 1),
     opacity: 0.9,
-    hovertemplate: hoverPoint(entry.label, `constant ã<sub>y</sub> = %{customdata[5]}<br>${hoverExtra}`),
+    hovertemplate: hoverPoint(entry.label, `constant ã<sub>y</sub> = ${level}<br>${hoverExtra}`, units),
     meta: { role: 'constant_ay', entry: entry.index, levels: entry.map.lines.constant_ay.map((l) => l.ay) },
   }];
 }
 
+const limitData = new WeakMap();
+
 /** Markers at the limits of the constant-speed lines. */
-export function limitMarkers(entry, scale, x, y) {
-  const lines = entry.map.lines.constant_speed.filter((l) => l.limit);
-  const limits = lines.map((l) => l.limit);
+export function limitMarkers(entry, scale, x, y, units) {
+  let byKey = limitData.get(entry.map);
+  if (!byKey) limitData.set(entry.map, (byKey = new Map()));
+  const key = `${x}|${y}|${entry.index}`;
+  if (!byKey.has(key)) {
+    const lines = entry.map.lines.constant_speed.filter((l) => l.limit);
+    const limits = lines.map((l) => l.limit);
+    byKey.set(key, {
+      x: limits.map((p) => p[x]),
+      y: limits.map((p) => p[y]),
+      customdata: limits.map((p) => pointDatum(p.u, p.delta_deg, entry.index, p.ay)),
+      colors: lines.map((l) => scale.color(l.u)),
+      symbols: lines.map((l) => (l.limit_is_bound ? 'circle-open' : 'circle')),
+    });
+  }
+  const d = byKey.get(key);
   return {
     type: 'scatter',
     mode: 'markers',
     name: `limits ${entry.label}`,
-    x: limits.map((p) => p[x]),
-    y: limits.map((p) => p[y]),
-    customdata: limits.map((p) => [U.speed(p.u), U.acc(p.ay), p.u, p.delta_deg, entry.index]),
-    marker: {
-      size: 6,
-      color: lines.map((l) => scale.color(l.u)),
-      symbol: lines.map((l) => (l.limit_is_bound ? 'circle-open' : 'circle')),
-      line: { width: 1.2, color: lines.map((l) => scale.color(l.u)) },
-    },
-    hovertemplate: hoverPoint(entry.label, 'limit of the line (largest ã<sub>y</sub>)'),
+    x: d.x,
+    y: d.y,
+    customdata: d.customdata,
+    marker: { size: 6, color: d.colors, symbol: d.symbols, line: { width: 1.2, color: d.colors } },
+    hovertemplate: hoverPoint(entry.label, 'limit of the line (largest ã<sub>y</sub>)', units),
     meta: { role: 'limits', entry: entry.index },
   };
 }
 
 /**
  * Labels of the constant-ã_y lines at their low-speed end, skipping a label that
- * would sit on one already placed (within 4 % of both axis spans).
+ * would sit on one already placed (within 4 % of both axis spans): a text trace (not
+ * annotations, whose change of text redraws the whole figure).
  */
-export function ayLabels(entry, x, y) {
+export function ayLabels(entry, x, y, units) {
   const t = theme();
   const lines = entry.map.lines.constant_ay.filter((l) => l.points.u.length > 0);
-  const all = entry.map.lines.constant_speed.flatMap((l) => l.points[x].map((v, k) => [v, l.points[y][k]]));
-  const span = (k) => Math.max(1e-12, ...all.map((p) => p[k])) - Math.min(0, ...all.map((p) => p[k]));
-  const [sx, sy] = [span(0), span(1)];
+  const [sx, sy] = spanOf(entry, x, y);
   const placed = [];
-  const labels = [];
+  const levels = [];
   for (const l of lines) {
     const px = l.points[x][0];
     const py = l.points[y][0];
     if (placed.some(([qx, qy]) => Math.abs(px - qx) < 0.04 * sx && Math.abs(py - qy) < 0.04 * sy)) continue;
     placed.push([px, py]);
-    labels.push({
-      x: px,
-      y: py,
-      text: U.fmt(U.acc(l.ay), U.units().acc === 'g' ? 2 : 0),
-      showarrow: false,
-      xanchor: 'left',
-      yanchor: 'bottom',
-      font: { size: 9, color: t.ayLine },
-    });
+    levels.push(l.ay);
   }
-  return labels;
+  return {
+    type: 'scatter',
+    mode: 'text',
+    x: placed.map((p) => p[0]),
+    y: placed.map((p) => p[1]),
+    text: cachedText(levels, units.accUnit === 'g' ? 2 : 0, units),
+    textposition: 'top right',
+    textfont: { size: 9, color: t.ayLine },
+    hoverinfo: 'skip',
+    cliponaxis: false,
+    meta: { role: 'ay_labels' },
+  };
 }
 
 /** Constant-steer lines of an entry, coloured by δ. */
-export function steerLines(entry, x, y, hoverExtra) {
+export function steerLines(entry, x, y, hoverExtra, units) {
   const lines = entry.map.lines.constant_steer;
   const deltas = lines.map((l) => l.delta_deg);
   const lo = Math.min(...deltas);
@@ -326,7 +430,7 @@ export function steerLines(entry, x, y, hoverExtra) {
     name: `δ = ${line.delta_deg}°`,
     ...lineXY(entry, line.points, x, y),
     line: lineStyle(entry.index, steerColor(line.delta_deg, lo, hi), 1),
-    hovertemplate: hoverPoint(entry.label, `constant δ = ${line.delta_deg}°<br>${hoverExtra}`),
+    hovertemplate: hoverPoint(entry.label, `constant δ = ${line.delta_deg}°<br>${hoverExtra}`, units),
     meta: { role: 'constant_steer', entry: entry.index, delta_deg: line.delta_deg },
   }));
 }
@@ -334,20 +438,30 @@ export function steerLines(entry, x, y, hoverExtra) {
 /** Moves a trace onto the second subplot. */
 export const right = (t) => ({ ...t, xaxis: 'x2', yaxis: 'y2' });
 
-/** Puts the display ã_y on x (the API gives it in m/s²). */
-export const withAccX = (t) => ({ ...t, x: t.x.map(U.acc) });
-
-/** An invisible trace carrying the colour bar of the steer lines. */
-export function steerColorbar(entries, x) {
+/** The colour bar of the steer lines (see speedColorbar). */
+export function steerColorbar(entries, { len = 1, y = 0 } = {}) {
   const deltas = entries[0].map.lines.constant_steer.map((l) => l.delta_deg);
   if (!deltas.length) return null;
-  const t = theme();
+  const [lo, hi] = [Math.min(...deltas), Math.max(...deltas)];
+  const ticks = ticksIn(lo, hi, 1, null, 4);
   return {
-    type: 'scatter', mode: 'markers', x: [null], y: [null], xaxis: 'x2', yaxis: 'y2', hoverinfo: 'skip',
-    meta: { role: 'colorbar' },
-    marker: {
-      color: [Math.min(...deltas), Math.max(...deltas)], colorscale: steerColorscale(), showscale: true, size: 0.001,
-      colorbar: { title: { text: 'δ (deg)', side: 'top', font: { size: 11 } }, thickness: 9, x, xpad: 4, outlinewidth: 0, tickfont: { size: 10, color: t.muted } },
-    },
+    title: 'δ (deg)',
+    stops: steerColorscale(),
+    ticks: ticks.tickvals.map((v, k) => [hi > lo ? (v - lo) / (hi - lo) : 0.5, ticks.ticktext[k]]),
+    y,
+    len,
   };
+}
+
+/** An axis of a quantity drawn in SI whose ticks read in the display unit (`factor` display per SI) over the data's [lo, hi]. */
+export function unitTicks(values, factor, { toZero = false, digits = null } = {}) {
+  let [lo, hi] = [Infinity, -Infinity];
+  for (const v of values) {
+    if (v == null || !Number.isFinite(v)) continue;
+    if (v < lo) lo = v;
+    if (v > hi) hi = v;
+  }
+  if (!(hi >= lo)) return {};
+  if (toZero) [lo, hi] = [Math.min(0, lo), Math.max(0, hi)];
+  return ticksIn(lo - 0.05 * (hi - lo), hi + 0.05 * (hi - lo), factor, digits, 7);
 }

@@ -4,13 +4,13 @@
 
 import * as U from '../units.js';
 import { entryColor, entrySymbol, theme } from '../colors.js';
-import { axis, draw, drawOrder, layout, lineStyle, markTrace, speedColorbar } from './common.js';
+import { CD_ACC, CD_SPEED, axis, draw, drawOrder, layout, lineStyle, markTrace, pointDatum, speedColorbar, unitTicks } from './common.js';
 
 /**
  * The limits of one set-up: coloured by speed when it is alone; in a comparison each
  * set-up has its own colour and marker (open: a lower bound).
  */
-function limitTrace(e, scale, t, compare) {
+function limitTrace(e, scale, t, compare, units) {
   const lines = e.map.lines.constant_speed.filter((l) => l.limit);
   const color = compare ? entryColor(e.index) : lines.map((l) => scale.color(l.u));
   const shape = compare ? entrySymbol(e.index) : 'circle';
@@ -18,9 +18,10 @@ function limitTrace(e, scale, t, compare) {
     type: 'scatter',
     mode: 'lines+markers',
     name: `limit ${e.label}`,
-    x: lines.map((l) => U.speed(l.u)),
-    y: lines.map((l) => U.acc(l.limit.ay)),
-    customdata: lines.map((l) => [U.speed(l.u), U.acc(l.limit.ay), l.u, l.limit.delta_deg, e.index, l.end, l.limit_is_bound ? ' (lower bound)' : '']),
+    // In SI (the ticks say the display unit): a change of units leaves the data as it is.
+    x: lines.map((l) => l.u),
+    y: lines.map((l) => l.limit.ay),
+    customdata: lines.map((l) => [...pointDatum(l.u, l.limit.delta_deg, e.index, l.limit.ay), l.end, l.limit_is_bound ? ' (lower bound)' : '']),
     line: lineStyle(e.index, compare ? entryColor(e.index) : t.muted, 1.3),
     marker: {
       size: 7,
@@ -29,25 +30,25 @@ function limitTrace(e, scale, t, compare) {
       line: { width: 1.3, color },
     },
     hovertemplate:
-      `u = %{x:.${U.speedDigits()}f} ${U.speedLabel()}<br>limit ã<sub>y</sub> = %{y:.${U.accDigits()}f} ${U.accLabel()}%{customdata[6]}` +
-      `<br>at δ = %{customdata[3]:.2f}°, line ends at %{customdata[5]}<extra>${e.label}</extra>`,
+      `u = %{customdata[${CD_SPEED(units)}]:.${units.speedDigits()}f} ${units.speedLabel()}<br>limit ã<sub>y</sub> = %{customdata[${CD_ACC(units)}]:.${units.accDigits()}f} ${units.accLabel()}%{customdata[7]}` +
+      `<br>at δ = %{customdata[1]:.2f}°, line ends at %{customdata[6]}<extra>${e.label}</extra>`,
     meta: { role: 'limits', entry: e.index },
   };
 }
 
-function gripMarks(e, t, annotate, compare) {
+function gripMarks(e, t, annotate, compare, units) {
   const own = compare ? entryColor(e.index) : t.accent;
   const g = e.map.physical_grip || {};
   const traces = [];
   const annotations = [];
   const shapes = [];
   if (g.reached_by_all) {
-    const y = U.acc(g.reached_by_all.ay);
+    const y = g.reached_by_all.ay;
     shapes.push({ type: 'line', xref: 'paper', x0: 0, x1: 1, y0: y, y1: y, line: { color: own, width: 1, dash: e.index ? 'dot' : 'dash' } });
     if (annotate) {
       annotations.push({
         xref: 'paper', x: 1, y, xanchor: 'right', yanchor: 'bottom', showarrow: false, font: { size: 11, color: t.accent },
-        text: `reached at every speed: ${U.fmtAcc(g.reached_by_all.ay)}${g.reached_by_all.is_bound ? ' (at least)' : ''}`,
+        text: `reached at every speed: ${units.fmtAcc(g.reached_by_all.ay)}${g.reached_by_all.is_bound ? ' (at least)' : ''}`,
       });
     }
   }
@@ -55,14 +56,14 @@ function gripMarks(e, t, annotate, compare) {
     const nd = g.no_downforce;
     traces.push({
       type: 'scatter', mode: 'markers', name: `no downforce ${e.label}`,
-      x: [U.speed(nd.u)], y: [U.acc(nd.ay)],
+      x: [nd.u], y: [nd.ay],
       marker: { symbol: 'star', size: 12, color: own, line: { width: 1, color: t.bg } },
-      hovertemplate: `physical grip (both downforce areas zero)<br>u = %{x:.${U.speedDigits()}f} ${U.speedLabel()}<br>ã<sub>y</sub> = %{y:.${U.accDigits()}f} ${U.accLabel()} = ${U.fmt(nd.ay_g, 3)} g${nd.is_bound ? ' (at least)' : ''}<extra>${e.label}</extra>`,
+      hovertemplate: `physical grip (both downforce areas zero)<br>u = ${units.fmtSpeed(nd.u)}<br>ã<sub>y</sub> = ${units.fmtAcc(nd.ay)} = ${U.fmt(nd.ay_g, 3)} g${nd.is_bound ? ' (at least)' : ''}<extra>${e.label}</extra>`,
       meta: { role: 'physical_grip', entry: e.index },
     });
     if (annotate) {
       annotations.push({
-        x: U.speed(nd.u), y: U.acc(nd.ay), ax: 30, ay: 26, arrowcolor: t.accent, arrowwidth: 1, arrowhead: 0,
+        x: nd.u, y: nd.ay, ax: 30, ay: 26, arrowcolor: t.accent, arrowwidth: 1, arrowhead: 0,
         font: { size: 11, color: t.accent }, xanchor: 'left',
         text: `physical grip (no downforce): ${U.fmt(nd.ay_g, 2)} g`,
       });
@@ -71,26 +72,27 @@ function gripMarks(e, t, annotate, compare) {
   return { traces, annotations, shapes };
 }
 
-export function render(el, { entries, scale, mark, revision }) {
+export function render(el, { entries, scale, mark, units }) {
   const t = theme();
   const traces = [];
   const annotations = [];
   const shapes = [];
   const compare = entries.length > 1;
   for (const e of drawOrder(entries)) {
-    traces.push(limitTrace(e, scale, t, compare));
-    const marks = gripMarks(e, t, e.index === 0, compare);
+    traces.push(limitTrace(e, scale, t, compare, units));
+    const marks = gripMarks(e, t, e.index === 0, compare, units);
     traces.push(...marks.traces);
     annotations.push(...marks.annotations);
     shapes.push(...marks.shapes);
   }
-  traces.push(speedColorbar(scale));
-  if (mark) traces.push(markTrace(U.speed(mark.u), U.acc(mark.ay)));
+  if (mark) traces.push(markTrace(mark.u, mark.ay));
+  const data = traces.filter((tr) => tr.meta?.role !== 'colorbar');
   const lay = layout({
-    xaxis: axis(`forward speed u (${U.speedLabel()})`),
-    yaxis: axis(`limit lateral acceleration ã<sub>y</sub> (${U.accLabel()})`, { rangemode: 'tozero' }),
+    xaxis: axis(`forward speed u (${units.speedLabel()})`, unitTicks(data.flatMap((tr) => tr.x), units.speedFactor)),
+    yaxis: axis(`limit lateral acceleration ã<sub>y</sub> (${units.accLabel()})`, { rangemode: 'tozero', ...unitTicks(data.flatMap((tr) => tr.y), units.accFactor, { toZero: true }) }),
     annotations,
     shapes,
   });
-  return draw(el, 'limits', traces, lay, revision);
+  // In a comparison the limits take the set-ups' colours, not the speeds'.
+  return draw(el, 'limits', traces, lay, compare ? [] : [speedColorbar(scale, units)]);
 }

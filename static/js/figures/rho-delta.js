@@ -4,20 +4,19 @@
 
 import { axis, ayLabels, ayLines, draw, drawOrder, layout, limitMarkers, markTrace, speedColorbar, speedLines } from './common.js';
 
-export function render(el, { entries, scale, mark, revision }) {
+export function render(el, { entries, scale, mark, units }) {
   const traces = [];
   const hover = 'ρ = %{y:.4f} 1/m';
   for (const e of drawOrder(entries)) {
-    traces.push(...ayLines(e, 'delta_deg', 'rho', hover));
-    traces.push(...speedLines(e, scale, 'delta_deg', 'rho', hover));
-    traces.push(limitMarkers(e, scale, 'delta_deg', 'rho'));
+    traces.push(...ayLines(e, 'delta_deg', 'rho', hover, units));
+    traces.push(...speedLines(e, scale, 'delta_deg', 'rho', hover, units));
+    traces.push(limitMarkers(e, scale, 'delta_deg', 'rho', units));
   }
-  traces.push(speedColorbar(scale));
+  traces.push(ayLabels(entries[0], 'delta_deg', 'rho', units));
   if (mark) traces.push(markTrace(mark.delta_deg, mark.rho));
   const lay = layout({
     xaxis: axis('steer angle δ (deg)', { rangemode: 'tozero' }),
     yaxis: axis('curvature ρ (1/m)', { rangemode: 'tozero' }),
-    annotations: ayLabels(entries[0], 'delta_deg', 'rho'),
   });
-  return draw(el, 'rho-delta', traces, lay, revision);
+  return draw(el, 'rho-delta', traces, lay, [speedColorbar(scale, units)]);
 }

@@ -1,7 +1,6 @@
 // The handling surface (figure 7.41): δ − lρ over (ã_y, lρ) as a 3-D mesh, with the
 // constant-speed and constant-steer handling curves drawn on it.
 
-import * as U from '../units.js';
 import { isDark, steerColor, theme } from '../colors.js';
 import { config, layout } from './common.js';
 import { plotly3d } from './plotly.js';
@@ -18,21 +17,21 @@ function axis3d(title) {
   };
 }
 
-function curve(points, color, width, name, role, extra) {
+function curve(points, color, width, name, role, extra, units) {
   return {
     type: 'scatter3d',
     mode: 'lines',
     name,
-    x: points.ay.map(U.acc),
+    x: points.ay.map((a) => units.acc(a)),
     y: points.l_over_r,
     z: points.handling_deg,
     line: { color, width },
-    hovertemplate: `${extra}<br>ã<sub>y</sub> = %{x:.${U.accDigits()}f} ${U.accLabel()}<br>lρ = %{y:.4f}<br>δ − lρ = %{z:.3f}°<extra></extra>`,
+    hovertemplate: `${extra}<br>ã<sub>y</sub> = %{x:.${units.accDigits()}f} ${units.accLabel()}<br>lρ = %{y:.4f}<br>δ − lρ = %{z:.3f}°<extra></extra>`,
     meta: { role },
   };
 }
 
-export async function render(el, { entries, scale, surfaceEntry = 0 }) {
+export async function render(el, { entries, scale, surfaceEntry = 0, units }) {
   const e = entries[Math.min(surfaceEntry, entries.length - 1)];
   const s = e.map.handling_surface;
   const dark = isDark();
@@ -40,7 +39,7 @@ export async function render(el, { entries, scale, surfaceEntry = 0 }) {
     {
       type: 'mesh3d',
       name: `surface ${e.label}`,
-      x: s.x.map(U.acc),
+      x: s.x.map((a) => units.acc(a)),
       y: s.y,
       z: s.z,
       i: s.i,
@@ -52,23 +51,23 @@ export async function render(el, { entries, scale, surfaceEntry = 0 }) {
       opacity: 0.62,
       flatshading: false,
       lighting: { ambient: 0.75, diffuse: 0.5, specular: 0.05, roughness: 0.9 },
-      hovertemplate: `ã<sub>y</sub> = %{x:.${U.accDigits()}f} ${U.accLabel()}<br>lρ = %{y:.4f}<br>δ − lρ = %{z:.3f}°<extra>${e.label}</extra>`,
+      hovertemplate: `ã<sub>y</sub> = %{x:.${units.accDigits()}f} ${units.accLabel()}<br>lρ = %{y:.4f}<br>δ − lρ = %{z:.3f}°<extra>${e.label}</extra>`,
       meta: { role: 'surface' },
     },
   ];
   for (const line of e.map.lines.constant_speed) {
-    traces.push(curve(line.points, scale.color(line.u), 3, `u = ${U.fmtSpeed(line.u)}`, 'constant_speed', `constant u = ${U.fmtSpeed(line.u)}`));
+    traces.push(curve(line.points, scale.color(line.u), 3, `u = ${units.fmtSpeed(line.u)}`, 'constant_speed', `constant u = ${units.fmtSpeed(line.u)}`, units));
   }
   const steer = e.map.lines.constant_steer;
   const deltas = steer.map((l) => l.delta_deg);
   for (const line of steer) {
     const c = steerColor(line.delta_deg, Math.min(...deltas), Math.max(...deltas));
-    traces.push(curve(line.points, c, 2, `δ = ${line.delta_deg}°`, 'constant_steer', `constant δ = ${line.delta_deg}°`));
+    traces.push(curve(line.points, c, 2, `δ = ${line.delta_deg}°`, 'constant_steer', `constant δ = ${line.delta_deg}°`, units));
   }
   const lay = layout({
     margin: { l: 0, r: 0, t: 0, b: 0 },
     scene: {
-      xaxis: axis3d(`ã<sub>y</sub> (${U.accLabel()})`),
+      xaxis: axis3d(`ã<sub>y</sub> (${units.accLabel()})`),
       yaxis: axis3d('lρ (–)'),
       zaxis: axis3d('δ − lρ (deg)'),
       // ã_y across the view, lρ into it, δ − lρ up.
@@ -76,7 +75,7 @@ export async function render(el, { entries, scale, surfaceEntry = 0 }) {
       aspectmode: 'manual',
       aspectratio: { x: 1.25, y: 1, z: 0.75 },
     },
-  });
+  }, units.key);
   const Plotly = await plotly3d();
   el.classList.remove('empty');
   return Plotly.react(el, traces, lay, config('handling-surface'));

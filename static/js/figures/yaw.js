@@ -1,24 +1,23 @@
 // Yaw moment of the differential N_d (figures 7.24–7.33) per speed: versus ã_y
 // (left) and versus steer δ (right). Zero throughout with an open differential.
 
-import * as U from '../units.js';
-import { axis, draw, drawOrder, layout, markTrace, right, speedColorbar, speedLines, withAccX } from './common.js';
+import { axis, draw, drawOrder, layout, markTrace, right, speedColorbar, speedLines, unitTicks } from './common.js';
 
-export function render(el, { entries, scale, mark, revision }) {
+export function render(el, { entries, scale, mark, units }) {
   const traces = [];
   const hover = 'N<sub>d</sub> = %{y:.1f} N·m';
   for (const e of drawOrder(entries)) {
-    traces.push(...speedLines(e, scale, 'ay', 'n_d', hover).map(withAccX));
-    traces.push(...speedLines(e, scale, 'delta_deg', 'n_d', hover).map(right));
+    traces.push(...speedLines(e, scale, 'ay', 'n_d', hover, units));
+    traces.push(...speedLines(e, scale, 'delta_deg', 'n_d', hover, units).map(right));
   }
-  traces.push(speedColorbar(scale));
-  if (mark && Number.isFinite(mark.n_d)) traces.push(markTrace(U.acc(mark.ay), mark.n_d), markTrace(mark.delta_deg, mark.n_d, { xaxis: 'x2', yaxis: 'y2' }));
+  if (mark && Number.isFinite(mark.n_d)) traces.push(markTrace(mark.ay, mark.n_d), markTrace(mark.delta_deg, mark.n_d, { xaxis: 'x2', yaxis: 'y2' }));
   const open = entries.every((e) => (e.map.provenance?.setup?.driveline?.differential?.type ?? 'open') === 'open');
   // With an open differential N_d is numerically zero: do not zoom into the noise.
   const largest = Math.max(0, ...traces.flatMap((t) => (t.meta?.role === 'colorbar' ? [] : t.y.map((v) => Math.abs(v ?? 0)))));
   const flat = largest < 1 ? { range: [-10, 10] } : {};
   const lay = layout({
-    xaxis: axis(`lateral acceleration ã<sub>y</sub> (${U.accLabel()})`, { domain: [0, 0.46], rangemode: 'tozero' }),
+    // ã_y in m/s² (the ticks say the display unit): a change of units leaves the data as it is.
+    xaxis: axis(`lateral acceleration ã<sub>y</sub> (${units.accLabel()})`, { domain: [0, 0.46], rangemode: 'tozero', ...unitTicks(traces.filter((t) => !t.xaxis && t.meta?.role !== 'colorbar').flatMap((t) => t.x), units.accFactor, { toZero: true }) }),
     yaxis: axis('yaw moment N<sub>d</sub> (N·m)', flat),
     xaxis2: axis('steer angle δ (deg)', { domain: [0.54, 1], rangemode: 'tozero' }),
     yaxis2: axis('yaw moment N<sub>d</sub> (N·m)', { anchor: 'x2', ...flat }),
@@ -26,5 +25,5 @@ export function render(el, { entries, scale, mark, revision }) {
       ? [{ text: 'open differential: N<sub>d</sub> = 0', xref: 'paper', yref: 'paper', x: 0.5, y: 0.98, showarrow: false, font: { size: 11 } }]
       : [],
   });
-  return draw(el, 'yaw-moment', traces, lay, revision);
+  return draw(el, 'yaw-moment', traces, lay, [speedColorbar(scale, units)]);
 }
