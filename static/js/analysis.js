@@ -17,11 +17,27 @@ export class Analysis {
     this.dirty = true;
     this.generation = 0;
     this.latest = new Latest();
+    /** The units the inputs' values are in (the page's defaults: km/h, m/s²). */
+    this.units = new U.Units({ speed: 'kmh', acc: 'ms2' });
     $('analysis-form').addEventListener('submit', (ev) => {
       ev.preventDefault();
       this.run();
     });
     for (const id of ['analysis-speeds', 'analysis-ay']) $(id).addEventListener('input', () => this.schedule());
+  }
+
+  /** The display units of its inputs (speeds in km/h or m/s, a_y in m/s² or g). */
+  setUnits(units) {
+    const before = this.units;
+    this.units = units;
+    if (before.key === units.key) return;
+    $('analysis-speeds-unit').textContent = units.speedLabel();
+    $('analysis-ay-unit').textContent = units.accLabel();
+    // The values typed keep their meaning: converted to the new units.
+    const speeds = $('analysis-speeds').value.split(/[\s,;]+/).filter(Boolean).map(Number);
+    if (speeds.every(Number.isFinite)) $('analysis-speeds').value = speeds.map((v) => U.compact(units.speed(before.speedSI(v)))).join(', ');
+    const ay = $('analysis-ay').value.trim();
+    if (ay !== '' && Number.isFinite(Number(ay))) $('analysis-ay').value = U.compact(units.acc(before.accSI(Number(ay))));
   }
 
   /** Recomputes soon (debounced) if the tab is shown, else when it is. */
@@ -38,14 +54,16 @@ export class Analysis {
   body() {
     const errs = [];
     const text = $('analysis-speeds').value.trim();
+    const u = this.units || new U.Units();
     const speeds = text ? text.split(/[\s,;]+/).filter(Boolean).map(Number) : [];
-    if (speeds.some((v) => !Number.isFinite(v))) errs.push({ path: 'speeds_kmh', message: 'numbers in km/h, separated by commas' });
+    if (speeds.some((v) => !Number.isFinite(v))) errs.push({ path: 'speeds_kmh', message: `numbers in ${u.speedLabel()}, separated by commas` });
     const ay = $('analysis-ay').value.trim();
-    const body = { setup: this.ctx.setup(), speeds_kmh: speeds };
+    // The API takes km/h and m/s²; the inputs are in the display units.
+    const body = { setup: this.ctx.setup(), speeds_kmh: speeds.map((v) => Number.parseFloat((u.speedSI(v) * 3.6).toPrecision(12))) };
     if (ay !== '') {
       const a = Number(ay);
-      if (Number.isFinite(a)) body.lateral_acceleration = a;
-      else errs.push({ path: 'lateral_acceleration', message: 'a number in m/s²' });
+      if (Number.isFinite(a)) body.lateral_acceleration = Number.parseFloat(u.accSI(a).toPrecision(12));
+      else errs.push({ path: 'lateral_acceleration', message: `a number in ${u.accLabel()}` });
     }
     return { body, errs };
   }

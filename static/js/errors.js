@@ -1,7 +1,7 @@
 // Where the fields of an API error belong: to a set-up of the comparison (its form
 // and JSON editor), to the grid form, or to the list under the Compute button.
 
-export const noErrors = () => ({ entries: new Map(), grid: [], other: [] });
+export const noErrors = () => ({ entries: new Map(), grid: [], other: [], version: 0 });
 
 const GRID = /^(speeds|steer_deg|steer_lines_deg|ay_levels)\b/;
 

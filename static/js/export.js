@@ -1,5 +1,7 @@
-// Downloads: the result as the API sent it (JSON) and every line point as CSV, in
-// the API's SI units and field names.
+// Downloads: the result as the API sent it (JSON), and every line point as CSV in the
+// API's field names, speeds and accelerations in the toggles' units (a units row says).
+
+import { Units } from './units.js';
 
 function download(name, type, text) {
   const url = URL.createObjectURL(new Blob([text], { type }));
@@ -30,28 +32,54 @@ function csvValue(v) {
   return String(v);
 }
 
-/** One row per point of every line of every entry. */
-export function linesCsv(entries) {
+/** Unit of each point column: 'speed' and 'acc' follow the toggles, the rest are the API's. */
+const UNITS = {
+  u: 'speed', ay: 'acc', ax: 'acc', delta_deg: 'deg', steering_wheel_deg: 'deg', r: 'rad/s', v: 'm/s', beta_deg: 'deg',
+  rho: '1/m', radius: 'm', l_over_r: '-', handling_deg: 'deg', omega_h: 'rad/s', delta_omega: 'rad/s', n_x: 'N·m',
+  n_d: 'N·m', n_f: 'N·m', alpha1_deg: 'deg', alpha2_deg: 'deg', drive_force: 'N', wheel_lift: '-', residual: '-',
+};
+/** What each family's line_value is. */
+const LINE_VALUE = { constant_speed: 'speed', constant_steer: 'deg', constant_ay: 'acc', limit: 'speed' };
+
+/**
+ * One row per point of every line of every entry, then one `limit` row per
+ * constant-speed line (its point of largest ã_y, with how the line ended and whether
+ * the limit is a lower bound). Speeds and accelerations are in `units` (the toggles'),
+ * the rest in the API's units; the second row names each column's unit.
+ */
+export function linesCsv(entries, units = new Units()) {
+  // Converted values rounded off the conversion's noise (12 significant digits).
+  const round = (x) => Number.parseFloat(x.toPrecision(12));
+  const conv = { speed: (x) => round(units.speed(x)), acc: (x) => round(units.acc(x)) };
+  const label = { speed: units.speedLabel(), acc: units.accLabel() };
   let fields = null;
   const rows = [];
+  const value = (kind, x) => (conv[kind] && typeof x === 'number' ? conv[kind](x) : x);
+  const row = (e, family, lineValue, point, extra) =>
+    [e.label, conv.acc(e.ax), family, value(LINE_VALUE[family], lineValue), ...fields.map((f) => value(UNITS[f], point(f))), ...extra].map(csvValue).join(',');
   for (const e of entries) {
     for (const [family, key] of FAMILIES) {
       for (const line of e.map.lines[family]) {
         const cols = line.points;
         if (!fields) fields = Object.keys(cols).filter((k) => k !== 'wheels');
         const n = cols.u.length;
-        for (let k = 0; k < n; k++) {
-          rows.push([e.label, e.ax, family, line[key], ...fields.map((f) => cols[f][k])].map(csvValue).join(','));
-        }
+        for (let k = 0; k < n; k++) rows.push(row(e, family, line[key], (f) => cols[f][k], ['', '']));
       }
     }
   }
-  const header = ['entry', 'longitudinal_acceleration', 'line', 'line_value', ...(fields || [])].join(',');
-  return `${header}\n${rows.join('\n')}\n`;
+  for (const e of entries) {
+    for (const line of e.map.lines.constant_speed) {
+      if (line.limit && fields) rows.push(row(e, 'limit', line.u, (f) => line.limit[f], [line.end, line.limit_is_bound]));
+    }
+  }
+  fields = fields || [];
+  const header = ['entry', 'longitudinal_acceleration', 'line', 'line_value', ...fields, 'line_end', 'limit_is_bound'].join(',');
+  const unitRow = ['unit', label.acc, '', `${label.speed} (constant_speed and limit) / deg / ${label.acc}`, ...fields.map((f) => label[UNITS[f]] ?? UNITS[f] ?? ''), '', ''].map(csvValue).join(',');
+  return `${header}\n${unitRow}\n${rows.join('\n')}\n`;
 }
 
-export function downloadCSV(entries) {
-  download(`gripmap-lines-${stamp()}.csv`, 'text/csv', linesCsv(entries));
+export function downloadCSV(entries, units) {
+  download(`gripmap-lines-${stamp()}.csv`, 'text/csv', linesCsv(entries, units));
 }
 
 // ---------- telemetry ----------

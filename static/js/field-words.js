@@ -39,9 +39,9 @@ export function shortPath(path) {
     .replace(/\.(from|to|step)$/, '');
 }
 
-/** A field error of a 422 as the form says it. */
-export function fieldMessage(f) {
-  const known = WORDS[shortPath(f.path)];
+/** A field error of a 422 as the form says it; `words` (`{label, unit}`) names a field of the form's own, its values in the form's unit. */
+export function fieldMessage(f, words = null) {
+  const known = words ? [words.label, words.unit, 1] : WORDS[shortPath(f.path)];
   const [label, unit, scale] = known || [shortPath(f.path) || 'the request', f.unit || '', 1];
   const u = unit ? (unit === '°' ? unit : ` ${unit}`) : '';
   const v = (x) => `${compact(x * scale)}${u}`;

@@ -1,11 +1,12 @@
 // The grid of a MAP: speeds, the steer range of the constant-speed lines, the steer
 // lines and the ã_y levels. Lists are typed as `from:to:step` (the order of the CLI
 // and of the API's `{from, to, step}`) or as values separated by commas; the inputs
-// are in the API's units (m/s, deg, m/s²). A field that cannot be read keeps its
-// error, and blocks Compute, until it is corrected: it never falls back silently on
-// the value it had.
+// take the display units of the toggles (speeds in m/s or km/h, ã_y levels in m/s²
+// or g; the grid itself stays in the API's SI units). A field that cannot be read
+// keeps its error, and blocks Compute, until it is corrected: it never falls back
+// silently on the value it had.
 
-import { G, compact, fmt } from './units.js';
+import { G, Units, compact, fmt } from './units.js';
 import { fieldMessage } from './field-words.js';
 
 /** Refuses a range whose step is not positive or whose `to` is below its `from`. */
@@ -55,19 +56,27 @@ export function formatList(v) {
 
 const valuesOf = (v) => (Array.isArray(v) ? v : expand(v, 100000));
 
+/** A value in SI from a display value (`factor` display per SI), rounded off the conversion's noise. */
+const toSI = (v, factor) => (factor === 1 ? v : Number.parseFloat((v / factor).toPrecision(12)));
+const scaled = (v, f) => (Array.isArray(v) ? v.map(f) : { from: f(v.from), to: f(v.to), step: f(v.step) });
+
+/** The rows; `unit(units)` and `factor(units)` of a row in the display units. */
 const ROWS = [
-  { key: 'speeds', label: 'Speeds', unit: 'm/s', kind: 'list', keepRange: true },
-  { key: 'steer_deg', label: 'Steer δ range', unit: '°', kind: 'range' },
-  { key: 'steer_lines_deg', label: 'Constant-δ lines', unit: '°', kind: 'list' },
-  { key: 'ay_levels', label: 'ã_y levels', unit: 'm/s²', kind: 'list' },
+  { key: 'speeds', label: 'Speeds', unit: (u) => u.speedLabel(), factor: (u) => u.speedFactor, kind: 'list', keepRange: true },
+  { key: 'steer_deg', label: 'Steer δ range', unit: () => '°', factor: () => 1, kind: 'range' },
+  { key: 'steer_lines_deg', label: 'Constant-δ lines', unit: () => '°', factor: () => 1, kind: 'list' },
+  { key: 'ay_levels', label: 'ã_y levels', unit: (u) => u.accLabel(), factor: (u) => u.accFactor, kind: 'list' },
 ];
 
-/** The grid form in `container`; `onChange()` after each valid edit of `getGrid()`. */
+/**
+ * The grid form in `container`: `fill(grid, units)` shows a grid, each valid edit calls
+ * `onEdit((grid) => …)`; the rows that cannot be read keep their text and error here.
+ */
 export class GridForm {
-  constructor(container, { getGrid, onChange }) {
+  constructor(container, { onEdit }) {
     this.container = container;
-    this.getGrid = getGrid;
-    this.onChange = onChange;
+    this.onEdit = onEdit;
+    this.units = new Units();
     this.rows = new Map();
     /** Row key → the message of its input that cannot be read. */
     this.local = new Map();
@@ -82,20 +91,20 @@ export class GridForm {
       const label = r.label.replace('ã_y', 'ã<sub>y</sub>');
       if (r.kind === 'range') {
         el.className = 'row triple';
-        el.innerHTML = `<label>${label} <span class="unit">${r.unit}</span></label><div class="parts"><span>from</span><span>to</span><span>step</span></div>`;
+        el.innerHTML = `<label>${label} <span class="unit">${r.unit(this.units)}</span></label><div class="parts"><span>from</span><span>to</span><span>step</span></div>`;
         for (const part of ['from', 'to', 'step']) {
           const input = document.createElement('input');
           input.type = 'number';
           input.step = 'any';
           input.name = `${r.key}.${part}`;
           input.dataset.paths = `${r.key}.${part} ${r.key}`;
-          input.setAttribute('aria-label', `${r.label} ${part}, ${r.unit}`);
+          input.setAttribute('aria-label', `${r.label} ${part}, ${r.unit(this.units)}`);
           input.addEventListener('change', () => this.editRange(r, el));
           el.append(input);
         }
       } else {
         el.className = 'row';
-        el.innerHTML = `<label for="g-${r.key}">${label} <span class="unit">${r.unit}</span></label>`;
+        el.innerHTML = `<label for="g-${r.key}">${label} <span class="unit">${r.unit(this.units)}</span></label>`;
         const input = document.createElement('input');
         input.type = 'text';
         input.id = `g-${r.key}`;
@@ -121,9 +130,10 @@ export class GridForm {
       this.invalid(r, el, e.message);
       return;
     }
-    // The API takes a {from, to, step} range only for speeds; expand the others.
-    this.getGrid()[r.key] = Array.isArray(v) || r.keepRange ? v : expand(v);
-    this.valid(r, el);
+    // In SI; the API takes a {from, to, step} range only for speeds: expand the others.
+    const factor = r.factor(this.units);
+    const si = scaled(v, (x) => toSI(x, factor));
+    this.valid(r, el, Array.isArray(si) || r.keepRange ? si : expand(si));
   }
 
   editRange(r, el) {
@@ -138,21 +148,22 @@ export class GridForm {
       this.invalid(r, el, e.message);
       return;
     }
-    this.getGrid()[r.key] = { from, to, step };
-    this.valid(r, el);
+    this.valid(r, el, { from, to, step });
   }
 
   invalid(r, el, message) {
     this.local.set(r.key, `${r.label}: ${message}`);
     this.clearError(el);
     this.setError(el, message);
-    this.onChange();
+    this.onEdit(() => {});
   }
 
-  valid(r, el) {
+  valid(r, el, value) {
     this.local.delete(r.key);
     this.clearError(el);
-    this.onChange();
+    this.onEdit((grid) => {
+      grid[r.key] = value;
+    });
   }
 
   /** Messages of the inputs that cannot be read (Compute waits for them). */
@@ -166,13 +177,18 @@ export class GridForm {
     for (const el of this.rows.values()) this.clearError(el);
   }
 
-  /** Shows the grid's values, except in inputs that cannot be read (they keep the text typed). */
-  fill() {
-    const g = this.getGrid();
+  /** Shows the grid's values in `units`, except in inputs that cannot be read (they keep the text typed). */
+  fill(grid, units = this.units) {
+    const g = grid;
+    this.grid = grid;
+    this.units = units;
     for (const r of ROWS) {
       const el = this.rows.get(r.key);
+      for (const u of el.querySelectorAll('label .unit')) u.textContent = r.unit(units);
+      if (r.kind === 'range') el.querySelectorAll('input').forEach((i, k) => i.setAttribute('aria-label', `${r.label} ${['from', 'to', 'step'][k]}, ${r.unit(units)}`));
       if (this.local.has(r.key)) continue;
-      const v = g[r.key];
+      const factor = r.factor(units);
+      const v = g[r.key] && factor !== 1 ? scaled(g[r.key], (x) => x * factor) : g[r.key];
       if (r.kind === 'range') {
         const inputs = el.querySelectorAll('input');
         ['from', 'to', 'step'].forEach((p, k) => {
@@ -181,7 +197,7 @@ export class GridForm {
       } else {
         el.querySelector('input').value = v ? formatList(v) : '';
       }
-      el.querySelector('.derived').textContent = this.derived(r.key, v);
+      el.querySelector('.derived').textContent = this.derived(r.key, g[r.key]);
     }
   }
 
@@ -190,12 +206,15 @@ export class GridForm {
     if (key === 'speeds') {
       const u = valuesOf(v);
       if (!u.length) return '';
-      return `${u.length} speeds, ${fmt(Math.min(...u) * 3.6, 0)}–${fmt(Math.max(...u) * 3.6, 0)} km/h`;
+      // In the other unit than the input's.
+      const other = this.units.speedUnit === 'kmh' ? [1, 1, 'm/s'] : [3.6, 0, 'km/h'];
+      return `${u.length} speeds, ${fmt(Math.min(...u) * other[0], other[1])}–${fmt(Math.max(...u) * other[0], other[1])} ${other[2]}`;
     }
     if (key === 'ay_levels') {
       const a = valuesOf(v);
       if (!a.length) return '';
-      return `${a.length} levels, ${fmt(Math.min(...a) / G, 2)}–${fmt(Math.max(...a) / G, 2)} g`;
+      const other = this.units.accUnit === 'g' ? [1, 1, 'm/s²'] : [1 / G, 2, 'g'];
+      return `${a.length} levels, ${fmt(Math.min(...a) * other[0], other[1])}–${fmt(Math.max(...a) * other[0], other[1])} ${other[2]}`;
     }
     if (key === 'steer_deg') return `${expand(v, 100000).length} steer values per speed`;
     return `${valuesOf(v).length} lines`;
@@ -203,7 +222,7 @@ export class GridForm {
 
   /** Solves the grid asks for, as the API counts them. */
   solveCount() {
-    const g = this.getGrid();
+    const g = this.grid;
     const n = (v) => (v ? valuesOf(v).length : 0);
     return n(g.speeds) * (n(g.steer_deg) + n(g.steer_lines_deg) + n(g.ay_levels));
   }

@@ -1,14 +1,17 @@
 // The full set-up as JSON in a text area: edits apply as soon as they parse; syntax
-// errors and the API's errors for the set-up are listed under it.
+// errors and the API's errors for the set-up are listed under it. Text that does not
+// parse stays with its set-up (the store keeps it per entry) until it is fixed.
 
 export class JsonEditor {
-  constructor(textarea, list, { getSetup, setSetup }) {
+  /** `onSetup(value)`: the text parsed to a set-up; `onUnread(text, message)`: it did not (null, null once it does). */
+  constructor(textarea, list, { onSetup, onUnread }) {
     this.textarea = textarea;
     this.list = list;
-    this.getSetup = getSetup;
-    this.setSetup = setSetup;
+    this.onSetup = onSetup;
+    this.onUnread = onUnread;
     this.syntaxError = null;
     this.apiErrors = [];
+    this.shown = null; // the set-up last shown
     let timer = 0;
     textarea.addEventListener('input', () => {
       clearTimeout(timer);
@@ -21,34 +24,32 @@ export class JsonEditor {
   }
 
   parse() {
+    const text = this.textarea.value;
     let value;
     try {
-      value = JSON.parse(this.textarea.value);
+      value = JSON.parse(text);
     } catch (e) {
-      this.syntaxError = `JSON: ${e.message}`;
-      this.renderErrors();
+      this.onUnread(text, `JSON: ${e.message}`);
       return;
     }
     if (!value || typeof value !== 'object' || Array.isArray(value)) {
-      this.syntaxError = 'the set-up must be a JSON object';
-      this.renderErrors();
+      this.onUnread(text, 'the set-up must be a JSON object');
       return;
     }
-    this.syntaxError = null;
-    this.renderErrors();
-    if (JSON.stringify(value) !== JSON.stringify(this.getSetup())) this.setSetup(value);
+    if (this.syntaxError) this.onUnread(null, null);
+    if (JSON.stringify(value) !== JSON.stringify(this.shown)) this.onSetup(value);
   }
 
-  /** Whether the text does not parse (the set-up shown elsewhere is then older). */
-  get invalid() {
-    return this.syntaxError != null;
-  }
-
-  /** Shows the current set-up, unless the user is typing in the editor. */
-  fill({ force = false } = {}) {
-    if (!force && document.activeElement === this.textarea) return;
-    this.textarea.value = JSON.stringify(this.getSetup(), null, 2);
-    this.syntaxError = null;
+  /**
+   * Shows `setup`, or the text of it that does not parse (`unread`: `{text, message}`);
+   * while the user types in the editor only the errors change, unless `force`.
+   */
+  fill(setup, unread = null, { force = false } = {}) {
+    this.shown = setup;
+    this.syntaxError = unread ? unread.message : null;
+    if (force || document.activeElement !== this.textarea) {
+      this.textarea.value = unread ? unread.text : JSON.stringify(setup, null, 2);
+    }
     this.renderErrors();
   }
 

@@ -4,6 +4,7 @@
 
 import { ApiError, Latest, isAbort, postJSON, postStream } from './api.js';
 import * as S from './state.js';
+import { Store, when } from './store.js';
 import * as U from './units.js';
 import { thousands } from './units.js';
 import { SetupForm } from './setup-form.js';
@@ -13,6 +14,7 @@ import { renderEntries } from './entries.js';
 import { Panel } from './panel.js';
 import { View, normalise } from './view.js';
 import { downloadCSV, downloadJSON } from './export.js';
+import { downloadReport as saveReport } from './report.js';
 import { Analysis } from './analysis.js';
 import { Telemetry } from './telemetry.js';
 import { distribute, noErrors } from './errors.js';
@@ -22,32 +24,52 @@ import { esc } from './html.js';
 import { plotly2d } from './figures/plotly.js';
 import { limits, loadLimits, roomFor } from './limits.js';
 import { fieldMessage } from './field-words.js';
+import { loadSchema } from './bounds.js';
 
 const $ = (id) => document.getElementById(id);
 
-let state = null;
+/**
+ * The page's state, in one store: the set-ups (`entries`, each with a page-only `id`),
+ * the selected one, the grid, the units; `unread`: per entry id, the text of its
+ * inputs that cannot be read (`fields`: field id → {text, message}; `ax`; `json`),
+ * kept with its entry until fixed; `errors`: the API's last errors; `shown`: the
+ * request (JSON) whose result the figures show.
+ */
+const store = new Store();
 let computing = null; // the compute() call whose result is awaited
 const mapping = new Latest(); // its request
-let lastRequest = null; // JSON of the request of the result shown
-let errors = noErrors();
-let axProblem = null; // the custom a_x input cannot be read
 
-const active = () => state.entries[state.active];
+const active = (s = store.state) => s.entries[s.active];
+const unreadOf = (s, e = active(s)) => {
+  if (!s.unread[e.id]) s.unread[e.id] = { fields: {}, ax: null, json: null };
+  return s.unread[e.id];
+};
+let entryIds = 0;
+/** Gives an entry its page-only id (the store keeps unread text by it). */
+const withId = (e) => ({ ...e, id: ++entryIds });
 
-const setupForm = new SetupForm($('setup-fields'), { getSetup: () => active().setup, onChange: () => changed({ json: true }) });
+/** The state of the store from a saved or default state (S.restore, S.defaultState). */
+function fromSaved(saved) {
+  return { ...saved, entries: saved.entries.map(withId), unread: {}, errors: noErrors(), shown: null };
+}
+
+const setupForm = new SetupForm($('setup-fields'), {
+  onEdit: (edit) => store.update((s) => edit(active(s).setup, unreadOf(s).fields)),
+});
 const jsonEditor = new JsonEditor($('setup-json'), $('json-errors'), {
-  getSetup: () => active().setup,
-  setSetup: (s) => {
-    active().setup = s;
-    changed({ form: true });
-  },
+  onSetup: (value) => store.update((s) => {
+    active(s).setup = value;
+    unreadOf(s).json = null;
+  }),
+  onUnread: (text, message) => store.update((s) => {
+    unreadOf(s).json = text == null ? null : { text, message };
+  }),
 });
 const gridForm = new GridForm($('grid-fields'), {
-  getGrid: () => state.grid,
-  onChange: () => {
-    state.gridCustom = true;
-    changed({ grid: true });
-  },
+  onEdit: (edit) => store.update((s) => {
+    edit(s.grid);
+    s.gridCustom = true;
+  }),
 });
 const panel = new Panel($('panel'), { onClose: () => view.setMark(null) });
 const view = new View({ onPoint: solvePoint });
@@ -66,133 +88,153 @@ function setBusy(busy) {
   $('progress').hidden = !busy;
 }
 
-// ---------- filling the controls ----------
+// ---------- rendering the state ----------
 
-function fillEntry() {
-  const e = active();
-  axProblem = null;
+/** The selected entry's controls: label, preset, condition, form, JSON, errors. */
+function fillEntry(s, { switched = false } = {}) {
+  const e = active(s);
+  const unread = unreadOf(s, e);
   $('entry-label').value = e.label;
   $('preset').value = S.presets.has(e.base) ? e.base : '';
   const known = ['0', '0.5', '-0.5'];
   const key = String(e.ax);
-  $('power').value = known.includes(key) ? key : 'custom';
-  $('power-custom').hidden = known.includes(key);
-  $('power-custom').value = String(e.ax);
-  setupForm.fill();
-  jsonEditor.fill({ force: true });
-  showEntryErrors();
-  setupChanged();
+  const custom = unread.ax != null || !known.includes(key);
+  $('power').value = custom ? 'custom' : key;
+  $('power-custom').hidden = !custom;
+  if (switched || document.activeElement !== $('power-custom')) $('power-custom').value = unread.ax ? unread.ax.text : String(e.ax);
+  $('power-custom').toggleAttribute('aria-invalid', unread.ax != null);
+  setupForm.fill(e.setup, unread.fields);
+  jsonEditor.fill(e.setup, unread.json, { force: switched });
+  showEntryErrors(s);
 }
 
-function fillEntries() {
-  const withErrors = new Set([...errors.entries.keys()].filter((k) => errors.entries.get(k).length));
-  renderEntries($('entries'), state, { onSelect: selectEntry, onRemove: removeEntry, errors: withErrors });
-  $('entry-add').disabled = !roomFor(state.entries.length, 1);
-  $('entry-power-pair').disabled = !roomFor(state.entries.length, 2);
-  $('entries-hint').textContent = state.entries.length > 1 ? `${state.entries[0].label} is the baseline` : 'add a set-up to compare';
+function fillEntries(s) {
+  const withErrors = new Set(s.entries.map((e, k) => k).filter((k) => (s.errors.entries.get(k) || []).length || hasUnread(s, s.entries[k])));
+  renderEntries($('entries'), s, { onSelect: selectEntry, onRemove: removeEntry, errors: withErrors });
+  $('entry-add').disabled = !roomFor(s.entries.length, 1);
+  $('entry-power-pair').disabled = !roomFor(s.entries.length, 2);
+  $('entries-hint').textContent = s.entries.length > 1 ? `${s.entries[0].label} is the baseline` : 'add a set-up to compare';
 }
 
-function fillUnits() {
+function fillUnits(units) {
   for (const seg of document.querySelectorAll('.seg')) {
-    const value = state.units[seg.dataset.unit];
+    const value = units[seg.dataset.unit];
     for (const b of seg.querySelectorAll('button')) b.setAttribute('aria-pressed', String(b.dataset.value === value));
   }
 }
 
-function fillGrid() {
-  gridForm.fill();
+function fillGrid(s) {
+  gridForm.fill(s.grid, new U.Units(s.units));
   $('grid-count').textContent = `≈ ${thousands(gridForm.solveCount())} solves per set-up on this grid`;
 }
 
-function fillAll() {
-  fillEntries();
-  fillEntry();
-  fillGrid();
-  fillUnits();
-  markStale();
-}
-
-// ---------- changes ----------
+const hasUnread = (s, e) => {
+  const u = s.unread[e.id];
+  return Boolean(u && (Object.keys(u.fields).length || u.ax || u.json));
+};
 
 let saveTimer = 0;
-function saveSoon() {
+function saveSoon(s) {
   clearTimeout(saveTimer);
-  saveTimer = setTimeout(() => S.save(state), 250);
+  saveTimer = setTimeout(() => S.save(s), 250);
 }
 
-/** After an edit: refresh what depends on it, save, and show that the result is stale. */
-function changed({ form = false, json = false, grid = false, entries = false } = {}) {
-  if (form || json) setupForm.fill();
-  if (json) jsonEditor.fill();
-  if (grid) fillGrid();
-  // The chips say what differs from the baseline.
-  if (entries || form || json) fillEntries();
-  saveSoon();
-  markStale();
-  if (form || json) setupChanged();
+/** What each part of the page draws from the state; each redraws only when its part changed. */
+function subscribeRenders() {
+  store.subscribe(when((s) => s.units, (units, s) => {
+    const u = new U.Units(units);
+    fillUnits(units);
+    view.units = panel.units = u;
+    analysis.setUnits(u);
+    fillGrid(s);
+    panel.refresh();
+    if (view.result) view.draw();
+  }));
+  store.subscribe(when((s) => [s.entries.map((e) => [e.label, e.base, e.ax, e.setup]), s.active, s.entries.map((e) => hasUnread(s, e)), s.errors.version], (v, s) => fillEntries(s)));
+  let selected = null;
+  store.subscribe(when((s) => [active(s).id, active(s), s.unread[active(s).id], s.errors.version], (v, s) => {
+    const switched = selected !== active(s).id;
+    selected = active(s).id;
+    fillEntry(s, { switched });
+  }));
+  store.subscribe(when((s) => s.grid, (v, s) => fillGrid(s)));
+  store.subscribe(when((s) => [active(s).setup, active(s).ax, active(s).label], () => setupChanged()));
+  store.subscribe(when((s) => S.serialise(s), (v, s) => saveSoon(s)));
+  store.subscribe(when((s) => s.errors.version, (v, s) => showErrors(s)));
+  store.subscribe(markStale);
 }
 
-function requestBody() {
-  const g = state.grid;
+function requestBody(s = store.state) {
+  const g = s.grid;
   const grid = { speeds: g.speeds, steer_deg: g.steer_deg, steer_lines_deg: g.steer_lines_deg, ay_levels: g.ay_levels };
-  if (state.entries.length === 1) {
-    const e = state.entries[0];
+  if (s.entries.length === 1) {
+    const e = s.entries[0];
     return { path: '/v1/map/stream', body: { setup: e.setup, longitudinal_acceleration: e.ax, ...grid } };
   }
   return {
     path: '/v1/compare/stream',
-    body: { entries: state.entries.map((e) => ({ label: e.label, setup: e.setup, longitudinal_acceleration: e.ax })), ...grid },
+    body: { entries: s.entries.map((e) => ({ label: e.label, setup: e.setup, longitudinal_acceleration: e.ax })), ...grid },
   };
 }
 
 /** Marks the compute button and dims the figures while they do not show the form. */
-function markStale() {
-  const stale = view.result != null && lastRequest !== JSON.stringify(requestBody().body);
+function markStale(s) {
+  const stale = view.result != null && s.shown !== JSON.stringify(requestBody(s).body);
   $('compute').classList.toggle('stale', stale);
   $('figures').classList.toggle('outdated', stale);
   $('outdated').hidden = !stale;
 }
 
-/** What keeps Compute from running: the inputs that cannot be read, in the form's words. */
-function inputProblems() {
-  const list = [...setupForm.problems(), ...gridForm.problems()];
-  if (axProblem) list.push(`Condition: ${axProblem}`);
-  if (jsonEditor.invalid) list.push('Full set-up (JSON): the JSON cannot be read');
+/** What keeps Compute from running: the inputs that cannot be read, of every set-up, in the form's words. */
+function inputProblems(s) {
+  const list = [];
+  const named = s.entries.length > 1;
+  for (const e of s.entries) {
+    const u = s.unread[e.id];
+    if (!u) continue;
+    const of = (text) => (named ? `${e.label}: ${text}` : text);
+    for (const [id, { message }] of Object.entries(u.fields)) list.push(of(`${setupForm.labelOf(id)}: ${message}`));
+    if (u.ax) list.push(of(`Condition: ${u.ax.message}`));
+    if (u.json) list.push(of('Full set-up (JSON): the JSON cannot be read'));
+  }
+  list.push(...gridForm.problems());
   return list;
 }
 
 function selectEntry(k) {
-  state.active = k;
-  setupForm.reset();
-  fillEntries();
-  fillEntry();
-  saveSoon();
+  store.update((s) => {
+    s.active = k;
+  });
+}
+
+/** Moves the API's errors of entries after `k` by `by` (an entry was removed or added there). */
+function shiftErrors(s, k, by) {
+  const moved = new Map();
+  for (const [j, list] of s.errors.entries) {
+    if (j === k && by < 0) continue;
+    moved.set(j >= k ? j + by : j, list);
+  }
+  s.errors = { ...s.errors, entries: moved, version: s.errors.version + 1 };
 }
 
 function removeEntry(k) {
-  state.entries.splice(k, 1);
-  setupForm.reset();
-  const moved = new Map();
-  for (const [j, list] of errors.entries) if (j !== k) moved.set(j > k ? j - 1 : j, list);
-  errors.entries = moved;
-  state.active = Math.min(state.active, state.entries.length - 1);
-  fillEntries();
-  fillEntry();
-  saveSoon();
-  markStale();
+  store.update((s) => {
+    delete s.unread[s.entries[k].id];
+    s.entries.splice(k, 1);
+    shiftErrors(s, k, -1);
+    s.active = Math.min(s.active > k ? s.active - 1 : s.active, s.entries.length - 1);
+  });
 }
 
-function addEntry(copy) {
-  if (!roomFor(state.entries.length, 1)) return null;
-  // Next to the selected set-up.
-  state.active += 1;
-  state.entries.splice(state.active, 0, copy);
-  setupForm.reset();
-  fillEntries();
-  fillEntry();
-  saveSoon();
-  markStale();
-  return copy;
+/** Adds `copies` (entries) next to the selected set-up; `select` the first of them. */
+function addEntries(copies, { select = true } = {}) {
+  store.update((s) => {
+    if (!roomFor(s.entries.length, copies.length)) return;
+    const at = s.active + 1;
+    s.entries.splice(at, 0, ...copies.map(withId));
+    shiftErrors(s, at, copies.length);
+    if (select) s.active = at;
+  });
 }
 
 /** Opens or closes the form's drawer (tablet and phone widths). */
@@ -210,92 +252,97 @@ function bindControls() {
     compute();
   });
   $('entry-add').addEventListener('click', () => {
-    const e = active();
-    addEntry({ ...S.clone(e), label: S.nextLabel(state.entries) });
+    const s = store.state;
+    const e = active(s);
+    addEntries([{ label: S.nextLabel(s.entries), base: e.base, setup: S.clone(e.setup), ax: e.ax }]);
   });
   $('entry-power-pair').addEventListener('click', () => {
     // A power-on and a power-off copy of the selected set-up, next to it; the
     // selected one stays as it is. Copies already there are not made again.
-    const e = active();
+    const s = store.state;
+    const e = active(s);
     const base = e.label.replace(/ power-(on|off)$/, '');
     const copies = [
       { label: `${base} power-on`, ax: 0.5 },
       { label: `${base} power-off`, ax: -0.5 },
-    ].filter((c) => !state.entries.some((x) => x.label === c.label));
+    ].filter((c) => !s.entries.some((x) => x.label === c.label));
     if (!copies.length) {
       setStatus(`${base} power-on and power-off are already compared.`);
       return;
     }
-    if (!roomFor(state.entries.length, copies.length)) {
+    if (!roomFor(s.entries.length, copies.length)) {
       setStatus(`A comparison holds at most ${limits.maxEntries} set-ups.`, 'error');
       return;
     }
-    const from = state.active;
-    for (const c of copies) addEntry({ ...S.clone(e), ...c });
-    state.active = from;
-    fillEntries();
-    fillEntry();
+    addEntries(copies.map((c) => ({ base: e.base, setup: S.clone(e.setup), ...c })), { select: false });
   });
   $('entry-label').addEventListener('change', () => {
-    active().label = $('entry-label').value.trim() || S.nextLabel(state.entries);
-    changed({ entries: true });
+    store.update((s) => {
+      active(s).label = $('entry-label').value.trim() || S.nextLabel(s.entries);
+    });
   });
   $('preset').addEventListener('change', () => {
     const id = $('preset').value;
-    const e = active();
-    e.base = id;
-    e.setup = S.clone(S.presets.get(id).setup);
-    setupForm.reset();
-    if (state.active === 0 && !state.gridCustom) {
-      state.grid = S.clone(S.presets.get(id).grid);
-      gridForm.reset();
-    }
-    fillEntries();
-    fillEntry();
-    changed({ grid: true });
+    store.update((s) => {
+      const e = active(s);
+      e.base = id;
+      e.setup = S.clone(S.presets.get(id).setup);
+      // A new set-up: the text typed for the old one goes with it.
+      delete s.unread[e.id];
+      if (s.active === 0 && !s.gridCustom) {
+        s.grid = S.clone(S.presets.get(id).grid);
+        gridForm.reset();
+      }
+    });
   });
   $('power').addEventListener('change', () => {
     const v = $('power').value;
-    $('power-custom').hidden = v !== 'custom';
-    if (v !== 'custom') {
-      active().ax = Number(v);
-      axProblem = null;
-      showAxProblem();
-    }
-    changed({ entries: true });
+    store.update((s) => {
+      if (v === 'custom') {
+        unreadOf(s).ax = unreadOf(s).ax || null;
+        $('power-custom').hidden = false;
+        return;
+      }
+      active(s).ax = Number(v);
+      unreadOf(s).ax = null;
+    });
   });
   $('power-custom').addEventListener('change', () => {
-    const v = $('power-custom').valueAsNumber;
-    axProblem = Number.isFinite(v) ? null : 'enter a longitudinal acceleration in m/s²';
-    if (!axProblem) active().ax = v;
-    showAxProblem();
-    changed({ entries: true });
+    const input = $('power-custom');
+    const v = input.valueAsNumber;
+    store.update((s) => {
+      if (Number.isFinite(v)) {
+        active(s).ax = v;
+        unreadOf(s).ax = null;
+      } else {
+        unreadOf(s).ax = { text: input.value, message: 'enter a longitudinal acceleration in m/s²' };
+      }
+    });
   });
   $('grid-reset').addEventListener('click', () => {
-    state.grid = S.clone(S.presets.get(state.entries[0].base).grid);
-    state.gridCustom = false;
     gridForm.reset();
-    gridForm.showErrors([]);
-    changed({ grid: true });
+    store.update((s) => {
+      s.grid = S.clone(S.presets.get(s.entries[0].base).grid);
+      s.gridCustom = false;
+      s.errors = { ...s.errors, grid: [], version: s.errors.version + 1 };
+    });
   });
   for (const seg of document.querySelectorAll('.seg')) {
     seg.addEventListener('click', (ev) => {
       const b = ev.target.closest('button');
       if (!b) return;
-      state.units[seg.dataset.unit] = b.dataset.value;
-      view.units = panel.units = new U.Units(state.units);
-      fillUnits();
-      saveSoon();
-      panel.refresh();
-      view.draw();
+      store.update((s) => {
+        s.units = { ...s.units, [seg.dataset.unit]: b.dataset.value };
+      });
     });
   }
-  $('compute').addEventListener('click', compute);
+  $('compute').addEventListener('click', () => compute());
   $('cancel').addEventListener('click', () => mapping.abort());
   $('download-json').addEventListener('click', () => view.result && downloadJSON(view.result.raw));
-  $('download-csv').addEventListener('click', () => view.result && downloadCSV(view.result.entries));
+  $('download-csv').addEventListener('click', () => view.result && downloadCSV(view.result.entries, view.units));
+  $('download-report').addEventListener('click', downloadReport);
   $('share-link').addEventListener('click', async () => {
-    const link = S.shareLink(state);
+    const link = S.shareLink(store.state);
     try {
       await navigator.clipboard.writeText(link);
       setStatus('Link copied: it restores the set-ups, the grid and the comparison.');
@@ -312,31 +359,27 @@ function bindControls() {
 // ---------- errors ----------
 
 /** Shows the active entry's errors at its fields, the rest in the lists. */
-function showEntryErrors() {
-  const list = errors.entries.get(state.active) || [];
+function showEntryErrors(s) {
+  const list = s.errors.entries.get(s.active) || [];
   const setupErrors = list.filter((e) => e.path.startsWith('setup')).map((e) => ({ ...e, path: e.path.replace(/^setup\.?/, '') }));
   const elsewhere = setupForm.showErrors(setupErrors);
   jsonEditor.showErrors(setupErrors);
   if (elsewhere.length) $('json-block').open = true;
   const row = document.querySelector('[data-field="longitudinal_acceleration"]');
   const ax = list.filter((e) => e.path === 'longitudinal_acceleration');
-  const messages = [...(axProblem ? [axProblem] : []), ...ax.map(fieldMessage)];
+  const unread = unreadOf(s).ax;
+  const messages = [...(unread ? [unread.message] : []), ...ax.map(fieldMessage)];
   row.classList.toggle('has-error', messages.length > 0);
   row.querySelector('.field-error').textContent = messages.join('; ');
 }
 
-function showAxProblem() {
-  showEntryErrors();
-  $('power-custom').toggleAttribute('aria-invalid', axProblem != null);
-}
-
-function showErrors() {
-  showEntryErrors();
-  const gridLeft = gridForm.showErrors(errors.grid);
-  const others = [...errors.other, ...gridLeft];
-  for (const [k, list] of errors.entries) {
-    if (k >= state.entries.length) others.push(...list);
-    for (const e of list) if (!e.path.startsWith('setup') && e.path !== 'longitudinal_acceleration') others.push({ ...e, label: state.entries[k]?.label ?? String(k) });
+function showErrors(s) {
+  showEntryErrors(s);
+  const gridLeft = gridForm.showErrors(s.errors.grid);
+  const others = [...s.errors.other, ...gridLeft];
+  for (const [k, list] of s.errors.entries) {
+    if (k >= s.entries.length) others.push(...list);
+    for (const e of list) if (!e.path.startsWith('setup') && e.path !== 'longitudinal_acceleration') others.push({ ...e, label: s.entries[k]?.label ?? String(k) });
   }
   $('other-errors').replaceChildren(
     ...others.map((e) => {
@@ -346,12 +389,13 @@ function showErrors() {
       return li;
     }),
   );
-  fillEntries();
 }
 
-function clearErrors() {
-  errors = noErrors();
-  showErrors();
+/** Replaces the API's errors (none: `noErrors()`). */
+function setErrors(errors) {
+  store.update((s) => {
+    s.errors = { ...errors, version: (s.errors?.version ?? 0) + 1 };
+  });
 }
 
 // ---------- computing ----------
@@ -362,11 +406,11 @@ function clearErrors() {
  * is for the same set-up and grid.
  */
 async function compute(early = null) {
-  const problems = inputProblems();
+  const problems = inputProblems(store.state);
   if (problems.length) {
     // Never computes something else than the form shows.
     setStatus(`Not computed: ${problems.join('; ')}.`, 'error');
-    if (jsonEditor.invalid) $('json-block').open = true;
+    if (unreadOf(store.state).json) $('json-block').open = true;
     document.body.dataset.status = 'error';
     return;
   }
@@ -375,8 +419,8 @@ async function compute(early = null) {
   if (narrow()) drawer(false); // the figures are what the user wants to see now
   const { path, body } = requestBody();
   const snapshot = JSON.stringify(body);
-  const entries = S.clone(state.entries);
-  clearErrors();
+  const entries = S.clone(store.state.entries);
+  setErrors(noErrors());
   setBusy(true);
   $('progress').removeAttribute('value');
   setStatus(entries.length > 1 ? `Computing ${entries.length} MAPs…` : 'Computing the MAP…');
@@ -393,7 +437,9 @@ async function compute(early = null) {
     }
     if (computing !== job) return;
     setStatus('Drawing…');
-    lastRequest = snapshot;
+    store.update((s) => {
+      s.shown = snapshot;
+    });
     const result = normalise(raw, entries);
     const drawn = await view.draw(result);
     if (computing !== job || drawn === false) return;
@@ -401,6 +447,7 @@ async function compute(early = null) {
     setStatus(`Done in ${seconds} s. Click a point of a MAP to see that steady state.`);
     $('download-json').disabled = false;
     $('download-csv').disabled = false;
+    $('download-report').disabled = false;
     document.body.dataset.status = 'ready';
   } catch (err) {
     if (computing !== job) return;
@@ -408,8 +455,7 @@ async function compute(early = null) {
       setStatus('Cancelled.');
       document.body.dataset.status = 'cancelled';
     } else if (err instanceof ApiError) {
-      errors = distribute(err, entries.length > 1);
-      showErrors();
+      setErrors(distribute(err, entries.length > 1));
       setStatus(err.code === 'invalid_input' ? 'The set-up or the grid has errors, shown at their fields.' : err.message, 'error');
       document.body.dataset.status = 'error';
     } else {
@@ -421,7 +467,7 @@ async function compute(early = null) {
     if (computing === job) {
       computing = null;
       setBusy(false);
-      markStale();
+      markStale(store.state);
     }
   }
 }
@@ -444,6 +490,20 @@ function sameRequest(raw, body) {
   const grid = { speeds: body.speeds, steer_deg: body.steer_deg, steer_lines_deg: body.steer_lines_deg, ay_levels: body.ay_levels };
   const norm = (x) => JSON.stringify(x, (k, v) => (typeof v === 'number' ? Number(v) : v));
   return norm(p.setup) === norm(body.setup) && (p.longitudinal_acceleration ?? 0) === (body.longitudinal_acceleration ?? 0) && norm(p.grid) === norm(grid);
+}
+
+/** Downloads the report sheet of the result shown (every figure drawn first). */
+async function downloadReport() {
+  if (!view.result) return;
+  setStatus('Drawing the report…');
+  try {
+    await view.drawAll();
+    await saveReport(view, store.state);
+    setStatus('Report downloaded.');
+  } catch (err) {
+    console.error(err);
+    setStatus(`The report failed: ${err.message}`, 'error');
+  }
 }
 
 const solving = new Latest();
@@ -481,13 +541,12 @@ function showTab(tab) {
 
 /** The set-up the form holds changed (or another one is selected). */
 function setupChanged() {
-  if (!state) return;
   analysis.schedule();
   telemetry.prefill(active().setup);
 }
 
-const analysis = new Analysis({ setup: () => (state ? active().setup : null), label: () => (state ? active().label : ''), shown: () => currentTab() === 'analysis' });
-const telemetry = new Telemetry({ setup: () => (state ? active().setup : null), shown: () => currentTab() === 'telemetry' });
+const analysis = new Analysis({ setup: () => (store.state ? active().setup : null), label: () => (store.state ? active().label : ''), shown: () => currentTab() === 'analysis' });
+const telemetry = new Telemetry({ setup: () => (store.state ? active().setup : null), shown: () => currentTab() === 'telemetry' });
 for (const b of document.querySelectorAll('.tabs button')) b.addEventListener('click', () => showTab(b.dataset.tab));
 
 // ---------- start ----------
@@ -503,6 +562,12 @@ async function start() {
     early = { started: performance.now(), pending: streamMap('/v1/map/stream', { preset: S.FIRST_PRESET }).catch(() => null) };
     plotly2d().catch(() => {});
   }
+  // The bounds of the form's inputs: from the OpenAPI document, once it is here (it
+  // does not hold up the first MAP; the server checks every value anyway).
+  const schema = loadSchema().catch((err) => {
+    console.warn('no input bounds:', err.message);
+    return null;
+  });
   try {
     await Promise.all([S.loadPresets(), loadLimits()]);
   } catch (err) {
@@ -511,11 +576,14 @@ async function start() {
     return;
   }
   $('preset').innerHTML = S.presetList.map((p) => `<option value="${esc(p.id)}" title="${esc(p.description)}">${esc(p.name)}</option>`).join('');
-  state = S.restore() || S.defaultState();
-  view.units = panel.units = new U.Units(state.units);
-  fillAll();
-  S.save(state);
-  window.gripmap = { get state() { return state; }, get result() { return view.result; }, view };
+  store.state = fromSaved(S.restore() || S.defaultState());
+  subscribeRenders();
+  S.save(store.state);
+  schema.then((doc) => {
+    setupForm.setBounds(doc);
+    document.body.dataset.bounds = doc ? 'served' : 'none';
+  });
+  window.gripmap = { get state() { return store.state; }, get result() { return view.result; }, view, store };
   await compute(early);
 }
 

@@ -4,6 +4,7 @@
 
 import { compact, fmt } from './units.js';
 import { fieldMessage } from './field-words.js';
+import { boundsOf, within } from './bounds.js';
 
 const num = (x) => (typeof x === 'number' ? x : null);
 const round = (x) => Number.parseFloat(x.toPrecision(10));
@@ -23,9 +24,21 @@ function setAero(s, total, balance) {
   s.aero.rear_downforce_area = round(total * (1 - balance));
 }
 
-/** One input: where it sits, how it reads and writes the set-up. */
-function field(id, { get, set, paths, step = 'any', digits = null }) {
-  return { id, get, set, paths, step, digits };
+/** Bounds `b` (API units) in the form's: `k` form units per API unit; `invert` for a reciprocal (n : 1). */
+function scaleBounds(b, k = 1, invert = false) {
+  if (!b) return null;
+  if (!invert) return { ...b, min: b.min == null ? null : b.min * k, max: b.max == null ? null : b.max * k };
+  const inv = (x) => (x == null || x === 0 ? null : 1 / x);
+  return { min: inv(b.max), max: inv(b.min), min_exclusive: b.max_exclusive, max_exclusive: b.min_exclusive };
+}
+
+/**
+ * One input: where it sits, how it reads and writes the set-up, and its bounds in the
+ * form's units from the OpenAPI document (`bounds(doc)`; by default those of its one
+ * path times `k`).
+ */
+function field(id, { get, set, paths, step = 'any', digits = null, k = 1, bounds = null }) {
+  return { id, get, set, paths, step, digits, bounds: bounds || ((doc) => (paths.length === 1 ? scaleBounds(boundsOf(doc, paths[0]), k) : null)) };
 }
 
 const axle = (side, key, scale = 1) =>
@@ -35,6 +48,7 @@ const axle = (side, key, scale = 1) =>
       s[side][key] = round(v * scale);
     },
     paths: [`${side}.${key}`],
+    k: 1 / scale,
   });
 
 const tyre = (side) =>
@@ -59,7 +73,7 @@ const ROWS = [
     fields: [field('front_weight_fraction', {
       get: (s) => (num(s.front_weight_fraction) == null ? null : 100 * s.front_weight_fraction),
       set: (s, v) => { s.front_weight_fraction = round(v / 100); },
-      paths: ['front_weight_fraction'], step: 0.5, digits: 1,
+      paths: ['front_weight_fraction'], step: 0.5, digits: 1, k: 100,
     })],
   },
   { legend: 'Aerodynamics' },
@@ -69,6 +83,12 @@ const ROWS = [
       get: (s) => aero(s).total,
       set: (s, v) => { setAero(s, v, aero(s).balance ?? lastBalance); },
       paths: ['aero.front_downforce_area', 'aero.rear_downforce_area'], step: 0.05, digits: 3,
+      // The total of the two areas: from the sum of their lower to the sum of their upper bounds.
+      bounds: (doc) => {
+        const [f, r] = ['aero.front_downforce_area', 'aero.rear_downforce_area'].map((p) => boundsOf(doc, p));
+        if (!f || !r || f.min == null || r.min == null) return null;
+        return { min: f.min + r.min, max: f.max != null && r.max != null ? f.max + r.max : null, min_exclusive: false, max_exclusive: false };
+      },
     })],
   },
   {
@@ -77,6 +97,8 @@ const ROWS = [
       get: (s) => { const b = aero(s).balance; return b == null ? null : 100 * b; },
       set: (s, v) => { lastBalance = v / 100; setAero(s, aero(s).total, lastBalance); },
       paths: ['aero.front_downforce_area', 'aero.rear_downforce_area'], step: 0.5, digits: 1,
+      // A share of the total: 0–100 % by its definition.
+      bounds: () => ({ min: 0, max: 100, min_exclusive: false, max_exclusive: false }),
     })],
   },
   {
@@ -112,6 +134,7 @@ const ROWS = [
       get: (s) => { const r = num(s.steering?.ratio) ?? 1; return 1 / r; },
       set: (s, v) => { s.steering = s.steering || {}; s.steering.ratio = v === 0 ? 0 : round(1 / v); },
       paths: ['steering.ratio'], step: 0.5, digits: 2,
+      bounds: (doc) => scaleBounds(boundsOf(doc, 'steering.ratio'), 1, true),
     })],
   },
 ];
@@ -128,16 +151,20 @@ const DIFFERENTIALS = [
   ['limited_slip', 'limited slip'],
 ];
 
-/** The set-up form in `container`; calls `onChange()` after each edit of `getSetup()`. */
+/**
+ * The set-up form in `container`. It holds no state of its own: `fill(setup, unread)`
+ * shows a set-up and the text of its inputs that cannot be read (`unread`: field id →
+ * `{text, message}`, kept per set-up by the store), and each edit calls
+ * `onEdit((setup, unread) => …)`, which applies it to the selected set-up's.
+ */
 export class SetupForm {
-  constructor(container, { getSetup, onChange }) {
+  constructor(container, { onEdit }) {
     this.container = container;
-    this.getSetup = getSetup;
-    this.onChange = onChange;
+    this.onEdit = onEdit;
     this.inputs = new Map(); // field id -> {field, input, row}
     this.rows = [];
-    /** Field id → the message of its input that cannot be read (Compute waits for it). */
-    this.local = new Map();
+    this.unread = {};
+    this.apiErrors = [];
     this.render();
   }
 
@@ -161,6 +188,7 @@ export class SetupForm {
     const el = document.createElement('div');
     const pair = row.fields.length > 1;
     el.className = pair ? 'row pair' : 'row';
+    el.dataset.unit = row.unit || '';
     const id = `f-${row.fields[0].id.replace(/\./g, '-')}`;
     const unit = row.unit ? ` <span class="unit">${row.unit}</span>` : '';
     el.innerHTML = `<label for="${id}">${row.label.replace(/_(\w)/, '<sub>$1</sub>')}${pair ? unit : ''}</label>`;
@@ -199,15 +227,15 @@ export class SetupForm {
     select.dataset.paths = 'driveline.differential driveline.differential.type';
     select.innerHTML = DIFFERENTIALS.map(([v, t]) => `<option value="${v}">${t}</option>`).join('');
     select.addEventListener('change', () => {
-      const s = this.getSetup();
-      s.driveline = s.driveline || {};
-      const old = s.driveline.differential || {};
-      s.driveline.differential =
-        select.value === 'limited_slip'
-          ? { type: 'limited_slip', efficiency: old.efficiency ?? 0.4, ...(old.sharpness != null ? { sharpness: old.sharpness } : {}) }
-          : { type: select.value };
-      this.clearError(el);
-      this.onChange();
+      const type = select.value;
+      this.onEdit((s) => {
+        s.driveline = s.driveline || {};
+        const old = s.driveline.differential || {};
+        s.driveline.differential =
+          type === 'limited_slip'
+            ? { type: 'limited_slip', efficiency: old.efficiency ?? 0.4, ...(old.sharpness != null ? { sharpness: old.sharpness } : {}) }
+            : { type };
+      });
     });
     el.append(select);
     el.insertAdjacentHTML('beforeend', '<div class="field-error" role="alert"></div>');
@@ -216,47 +244,60 @@ export class SetupForm {
     return el;
   }
 
-  /** An input changed: write it to the set-up. */
+  /** An input changed: write it to the set-up, or keep its text and why it cannot be read. */
   edit(f, input) {
+    const text = input.value;
     const v = input.valueAsNumber;
-    const { row } = this.inputs.get(f.id);
-    this.clearError(row);
-    if (!Number.isFinite(v)) {
-      this.local.set(f.id, input.value.trim() === '' ? 'enter a number (the field is empty)' : `"${input.value}" is not a number`);
-    } else {
-      this.local.delete(f.id);
-      f.set(this.getSetup(), v);
-    }
-    this.showLocal(row);
-    this.onChange();
-  }
-
-  /** Shows the unreadable inputs' messages of `row` (of every row without one). */
-  showLocal(only = null) {
-    for (const [id, message] of this.local) {
-      const { input, row } = this.inputs.get(id);
-      if (!only || only === row) this.setError(row, [input], message);
-    }
-  }
-
-  /** Messages of the inputs that cannot be read, with their labels. */
-  problems() {
-    return [...this.local].map(([id, message]) => {
-      const { input, row } = this.inputs.get(id);
-      return `${input.getAttribute('aria-label') || row.querySelector('label').textContent}: ${message}`;
+    const problem = !Number.isFinite(v)
+      ? text.trim() === '' ? 'enter a number (the field is empty)' : `"${text}" is not a number`
+      : this.outOfBounds(f, v);
+    this.onEdit((setup, unread) => {
+      if (problem) {
+        unread[f.id] = { text, message: problem };
+      } else {
+        delete unread[f.id];
+        f.set(setup, v);
+      }
     });
   }
 
-  /** Forgets the inputs that could not be read (another set-up is shown). */
-  reset() {
-    this.local.clear();
+  /**
+   * Takes the bounds of every input from the OpenAPI document `doc` (null: none
+   * known; the server still checks): the inputs' min, max and tooltip, and the
+   * message of a value beyond them.
+   */
+  setBounds(doc) {
+    for (const { field: f, input, row } of this.inputs.values()) {
+      const b = doc ? f.bounds(doc) : null;
+      f.range = b;
+      input.min = b?.min == null ? '' : String(Number.parseFloat(b.min.toPrecision(10)));
+      input.max = b?.max == null ? '' : String(Number.parseFloat(b.max.toPrecision(10)));
+      const rule = b ? fieldMessage({ path: '', ...b }, { label: '', unit: row.dataset.unit }).replace(/^ ?must be /, '') : '';
+      input.title = rule ? `${rule} (the server's bounds)` : '';
+    }
   }
 
-  /** Shows the values of the current set-up. */
-  fill() {
-    const s = this.getSetup();
+  /** Why the value `v` of field `f` is refused (beyond its bounds), or null. */
+  outOfBounds(f, v) {
+    if (within(f.range, v)) return null;
+    return fieldMessage({ path: '', ...f.range, got: v }, { label: this.labelOf(f.id), unit: this.inputs.get(f.id).row.dataset.unit });
+  }
+
+  /** The label of field `id`, as problems name it. */
+  labelOf(id) {
+    const { input, row } = this.inputs.get(id);
+    return input.getAttribute('aria-label') || row.querySelector('label').textContent;
+  }
+
+  /** Shows `setup`, and the text and message of its inputs in `unread` (those keep what was typed). */
+  fill(setup, unread = {}) {
+    const s = setup;
+    this.unread = unread;
     for (const { field: f, input } of this.inputs.values()) {
-      if (this.local.has(f.id)) continue; // keeps the text typed, and its error
+      if (unread[f.id]) {
+        input.value = unread[f.id].text;
+        continue;
+      }
       let v = null;
       try {
         v = f.get(s);
@@ -273,6 +314,7 @@ export class SetupForm {
       const d = el.querySelector('.derived');
       if (d) d.textContent = row.derived ? row.derived(s) : '';
     }
+    this.paintErrors();
   }
 
   setError(row, inputs, message) {
@@ -289,14 +331,22 @@ export class SetupForm {
   }
 
   /**
-   * Shows set-up errors (paths relative to the set-up) at their inputs; answers the
-   * errors no input of the form names.
+   * Shows set-up errors of the API (paths relative to the set-up) at their inputs, with
+   * those of the unreadable inputs; answers the errors no input of the form names.
    */
   showErrors(errors) {
+    this.apiErrors = errors;
+    return this.paintErrors();
+  }
+
+  paintErrors() {
     for (const { el } of this.rows) this.clearError(el);
-    this.showLocal();
+    for (const [id, { message }] of Object.entries(this.unread)) {
+      const hit = this.inputs.get(id);
+      if (hit) this.setError(hit.row, [hit.input], message);
+    }
     const elsewhere = [];
-    for (const err of errors) {
+    for (const err of this.apiErrors) {
       const hits = [...this.container.querySelectorAll('[data-paths]')].filter((input) =>
         input.dataset.paths.split(' ').some((p) => p === err.path || p.startsWith(`${err.path}.`) || err.path.startsWith(`${p}.`)),
       );

@@ -13,18 +13,18 @@ import { plotly2d } from './figures/plotly.js';
 const $ = (id) => document.getElementById(id);
 
 const CHANNELS = [
-  ['beta_deg', 'β', 'deg'],
-  ['path_radius', 'R<sub>G</sub>', 'm'],
+  ['beta_deg', 'β', 'deg', 'β = v/u: vehicle slip angle at G'],
+  ['path_radius', 'R<sub>G</sub>', 'm', 'R_G = V²/a_n: radius of curvature of the path of G'],
   ['a_t', 'a<sub>t</sub>', 'm/s²'],
   ['a_n', 'a<sub>n</sub>', 'm/s²'],
   ['r_dot', 'ṙ', 'rad/s²'],
-  ['x_n', 'x<sub>N</sub>', 'm'],
+  ['x_n', 'x<sub>N</sub>', 'm', 'x_N = J_z ṙ/(m a_y): how far ahead of G the lateral force acts (0 in a steady turn; needs mass and yaw inertia)'],
   ['v', 'v', 'm/s'],
   ['speed', 'V', 'm/s'],
-  ['velocity_center_x', 'S (C<sub>x</sub>)', 'm'],
-  ['velocity_center_y', 'R (C<sub>y</sub>)', 'm'],
-  ['accel_center_x', 'x<sub>K</sub>', 'm'],
-  ['accel_center_y', 'y<sub>K</sub>', 'm'],
+  ['velocity_center_x', 'S (C<sub>x</sub>)', 'm', 'S = −v/r: where along the car the velocity centre C lies (the point the car turns about; behind G when S < 0)'],
+  ['velocity_center_y', 'R (C<sub>y</sub>)', 'm', 'R = u/r: how far sideways the velocity centre C lies'],
+  ['accel_center_x', 'x<sub>K</sub>', 'm', 'K, the acceleration centre: the point of the car with zero acceleration (x along the car)'],
+  ['accel_center_y', 'y<sub>K</sub>', 'm', 'K, the acceleration centre: the point of the car with zero acceleration (y across the car)'],
   ['a_c_x', 'a<sub>Cx</sub>', 'm/s²'],
   ['a_c_y', 'a<sub>Cy</sub>', 'm/s²'],
   ['psi_deg', 'ψ', 'deg'],
@@ -59,8 +59,9 @@ export class Telemetry {
     this.generation = 0;
     this.latest = new Latest();
     const box = $('tele-channels');
-    for (const [key, label, unit] of CHANNELS) {
+    for (const [key, label, unit, help] of CHANNELS) {
       const l = document.createElement('label');
+      if (help) l.title = help;
       // `label` is this module's own markup (subscripts); the rest is escaped.
       l.innerHTML = `<input type="checkbox" value="${esc(key)}"${this.selected.has(key) ? ' checked' : ''}> ${label} <span class="hint">(${esc(unit)})</span>`;
       box.append(l);

@@ -9,11 +9,13 @@ import { expand, formatList, parseList } from '../../static/js/grid-form.js';
 import { applyDiff, diff, flatten } from '../../static/js/state.js';
 import { distribute } from '../../static/js/errors.js';
 import { channelsCsv, linesCsv, sampleLogCsv } from '../../static/js/export.js';
-import { fmt } from '../../static/js/units.js';
+import { Units, fmt } from '../../static/js/units.js';
 import { RESOLUTION, thin } from '../../static/js/figures/common.js';
 import { fieldMessage, shortPath } from '../../static/js/field-words.js';
 import { differences } from '../../static/js/entries.js';
 import { applyLimits, limits, roomFor } from '../../static/js/limits.js';
+import { renderDifferences } from '../../static/js/compare.js';
+import { boundsOf, within } from '../../static/js/bounds.js';
 
 test('grid lists: from:to:step ranges and comma lists', () => {
   assert.deepEqual(parseList('20:80:2'), { from: 20, to: 80, step: 2 });
@@ -120,13 +122,25 @@ test('API errors go to their entry, the grid or the rest', () => {
   assert.deepEqual(distribute({ message: 'queue full', fields: [] }, false).other, [{ path: null, message: 'queue full' }]);
 });
 
-test('the CSV has one row per line point, SI values, empty cells for null', () => {
-  const points = { u: [20, 20], delta_deg: [0, 1], rho: [0, 0.01], radius: [null, 100], ay: [0, 4], wheel_lift: [false, false] };
-  const map = { lines: { constant_speed: [{ u: 20, points }], constant_steer: [], constant_ay: [] } };
-  const csv = linesCsv([{ label: 'A', ax: 0, map }]).trim().split('\n');
-  assert.equal(csv[0], 'entry,longitudinal_acceleration,line,line_value,u,delta_deg,rho,radius,ay,wheel_lift');
-  assert.equal(csv[1], 'A,0,constant_speed,20,20,0,0,,0,false');
-  assert.equal(csv.length, 3);
+test('the lines CSV: a units row, one row per line point, the limits, in the units of the toggles', () => {
+  const points = { u: [20, 20], delta_deg: [0, 1], rho: [0, 0.01], radius: [null, 100], ay: [0, 4.905], wheel_lift: [false, false] };
+  const limit = { u: 20, delta_deg: 1, rho: 0.01, radius: 100, ay: 4.905, wheel_lift: false };
+  const map = { lines: { constant_speed: [{ u: 20, points, limit, end: 'fold', limit_is_bound: false }], constant_steer: [], constant_ay: [] } };
+  const si = linesCsv([{ label: 'A', ax: 0, map }]).trim().split('\n');
+  assert.equal(si[0], 'entry,longitudinal_acceleration,line,line_value,u,delta_deg,rho,radius,ay,wheel_lift,line_end,limit_is_bound');
+  assert.equal(si[1], 'unit,m/s²,,m/s (constant_speed and limit) / deg / m/s²,m/s,deg,1/m,m,m/s²,-,,');
+  assert.equal(si[2], 'A,0,constant_speed,20,20,0,0,,0,false,,');
+  assert.equal(si[4], 'A,0,limit,20,20,1,0.01,100,4.905,false,fold,false');
+  assert.equal(si.length, 5);
+  // In km/h and g: speeds and accelerations converted, the units row says so.
+  const shown = linesCsv([{ label: 'A', ax: 0.981, map }], new Units({ speed: 'kmh', acc: 'g' })).trim().split('\n');
+  assert.equal(shown[1], 'unit,g,,km/h (constant_speed and limit) / deg / g,km/h,deg,1/m,m,g,-,,');
+  const limitRow = shown[4].split(',');
+  assert.equal(limitRow[2], 'limit');
+  assert.equal(Number(limitRow[1]), 0.1);
+  assert.equal(Number(limitRow[3]), 72);
+  assert.equal(Number(limitRow[4]), 72);
+  assert.ok(Math.abs(Number(limitRow[8]) - 0.5) < 1e-12);
 });
 
 test('numbers never show as -0.0', () => {
@@ -157,4 +171,40 @@ test('index.html preloads every module of the page (they then load at once, not 
       assert.ok(html.includes(`<link rel="modulepreload" href="/static/${dir}/${file}">`), `index.html does not preload ${dir}/${file}`);
     }
   }
+});
+
+test('the difference table: a row group per quantity the answer has, a row per set-up and difference', () => {
+  const box = { innerHTML: '', replaceChildren() { this.innerHTML = ''; } };
+  const line = (u, ay) => ({ u, limit: { ay } });
+  const entries = [{ label: 'A', map: { lines: { constant_speed: [line(20, 10), line(40, 20)] } } }, { label: 'B' }, { label: 'C' }];
+  const d = (label, k) => ({
+    label, u: [20, 40], limit_ay: [10 + k, 20 + k], limit_ay_diff: [k, k], curvature_gain: [1, 2], curvature_gain_diff: [0, 0],
+    stability_loss_steer_deg: [3, 4], stability_loss_steer_deg_diff: [0.5, -0.5], understeer_gradient: [0.1, 0.2], understeer_gradient_diff: [0, 0.01],
+  });
+  renderDifferences(box, entries, [d('B', 1), d('C', -1)], { color: () => 'red' }, new Units());
+  const groups = box.innerHTML.match(/<tbody data-quantity="(\w+)">/g).map((g) => g.split('"')[1]);
+  assert.deepEqual(groups, ['limit_ay', 'curvature_gain', 'stability_loss_steer_deg', 'understeer_gradient']);
+  // 4 quantities × (A, then B, Δ B, C, Δ C).
+  assert.equal(box.innerHTML.match(/<tr/g).length - 1, 20);
+  assert.match(box.innerHTML, /<td class="neg">-0\.50<\/td>/);
+  // Without the stability fields: two groups; in g, the limits converted.
+  renderDifferences(box, entries, [{ label: 'B', u: [20], limit_ay: [9.81], limit_ay_diff: [0.981], curvature_gain: [1], curvature_gain_diff: [0] }], { color: () => 'red' }, new Units({ acc: 'g' }));
+  assert.equal(box.innerHTML.match(/<tbody/g).length, 2);
+  assert.match(box.innerHTML, /<td>1\.000<\/td>/);
+  assert.match(box.innerHTML, /<td class="pos">\+0\.100<\/td>/);
+});
+
+test('bounds from an OpenAPI document: $ref, oneOf, exclusive bounds (3.1 and 3.0)', () => {
+  const doc = { components: { schemas: {
+    SetUp: { properties: { mass: { minimum: 50, maximum: 5000 }, front: { $ref: '#/components/schemas/Axle' }, driveline: { $ref: '#/components/schemas/Driveline' } } },
+    Axle: { properties: { roll_stiffness: { exclusiveMinimum: 0, maximum: 1e8 }, toe: { minimum: -5, exclusiveMinimum: true } } },
+    Driveline: { properties: { differential: { oneOf: [{ properties: { type: {} } }, { properties: { efficiency: { minimum: 0.05, maximum: 1 } } }] } } },
+  } } };
+  assert.deepEqual(boundsOf(doc, 'mass'), { min: 50, max: 5000, min_exclusive: false, max_exclusive: false });
+  assert.deepEqual(boundsOf(doc, 'front.roll_stiffness'), { min: 0, max: 1e8, min_exclusive: true, max_exclusive: false });
+  assert.equal(boundsOf(doc, 'front.toe').min_exclusive, true);
+  assert.deepEqual(boundsOf(doc, 'driveline.differential.efficiency'), { min: 0.05, max: 1, min_exclusive: false, max_exclusive: false });
+  assert.equal(boundsOf(doc, 'front.nothing'), null);
+  assert.ok(within(boundsOf(doc, 'mass'), 50) && !within(boundsOf(doc, 'mass'), 49.9));
+  assert.ok(!within(boundsOf(doc, 'front.roll_stiffness'), 0) && within(boundsOf(doc, 'front.roll_stiffness'), 1));
 });

@@ -264,30 +264,71 @@ await step('clicking a MAP point shows that steady state per wheel', async () =>
   await page.click('#panel-close');
 });
 
-await step('a validation error is shown at the mass field', async () => {
-  expected = [/status of 422/];
+const mapRequests = (p = page) => p.evaluate(() => performance.getEntriesByType('resource').filter((e) => /\/v1\/(map|compare)/.test(e.name)).length);
+
+await step('a value beyond the served bounds is refused at its field, in the form\'s words', async () => {
+  await page.waitForFunction(() => document.body.dataset.bounds === 'served');
+  const before = await mapRequests();
   await setInput('input[name="mass"]', 10);
-  check((await compute()) === 'error', 'computing mass 10 should fail');
+  check((await compute()) === 'error', 'computing mass 10 should be refused');
   const row = page.locator('.row:has(input[name="mass"])');
   check(/has-error/.test(await row.getAttribute('class')), 'the mass row is not marked');
   const message = await row.locator('.field-error').textContent();
-  // In the form's words and units, from the field error's min/max/got/unit.
-  check(/^Mass, with driver must be .*50.* kg \(got 10 kg\)$/.test(message), `mass error says: ${message}`);
+  // In the form's words and units, with the bounds of /openapi.json.
+  check(/^Mass, with driver must be 50–5000 kg \(got 10 kg\)$/.test(message), `mass error says: ${message}`);
   check((await page.getAttribute('input[name="mass"]', 'aria-invalid')) === 'true', 'mass input not marked invalid');
-  const listed = await page.$$eval('#json-errors li', (li) => li.map((x) => x.textContent));
-  check(listed.some((t) => t.startsWith('mass')), `JSON editor errors: ${JSON.stringify(listed)}`);
+  check((await page.getAttribute('input[name="mass"]', 'max')) === '5000' && /50–5000 kg/.test(await page.getAttribute('input[name="mass"]', 'title')), 'the mass input lacks its bounds');
+  // In the form's units: % of a fraction, kN·m/rad of N·m/rad, n : 1 of a ratio.
+  check((await page.getAttribute('input[name="front_weight_fraction"]', 'min')) === '20' && (await page.getAttribute('input[name="front_weight_fraction"]', 'max')) === '80', 'front weight bounds not in %');
+  check(/above 0 kN·m\/rad/.test(await page.getAttribute('input[name="front.roll_stiffness"]', 'title')), `roll stiffness title ${await page.getAttribute('input[name="front.roll_stiffness"]', 'title')}`);
+  check((await page.getAttribute('input[name="steering_ratio"]', 'min')) === '1' && (await page.getAttribute('input[name="steering_ratio"]', 'max')) === '50', 'steering n : 1 bounds');
   await page.locator('input[name="mass"]').scrollIntoViewIfNeeded();
   await shot('03-validation-error');
   await setInput('input[name="mass"]', 702);
-  // A fraction shown in %: the bounds and the value in % too.
   await setInput('input[name="front_weight_fraction"]', 120);
+  const weight = await page.locator('.row:has(input[name="front_weight_fraction"]) .field-error').textContent();
+  check(/^Weight on front axle must be 20–80 % \(got 120 %\)$/.test(weight), `front weight error says: ${weight}`);
+  await setInput('input[name="front_weight_fraction"]', 45);
+  check((await mapRequests()) === before, 'a MAP was requested with a value beyond its bounds');
+});
+
+await step('the bounds are the served document\'s, not copies', async () => {
+  // The same page with another /openapi.json: its bounds, not the page's own.
+  const ctx = await newContext({ viewport: { width: 1366, height: 768 } });
+  await ctx.route((url) => url.pathname === '/openapi.json', async (route) => {
+    const response = await route.fetch();
+    const doc = await response.json();
+    doc.components.schemas.SetUp.properties.mass.maximum = 1234;
+    await route.fulfill({ response, json: doc });
+  });
+  const p = await ctx.newPage();
+  await p.goto(`${BASE}/`);
+  await p.waitForFunction(() => document.body.dataset.bounds === 'served' && document.body.dataset.status === 'ready', null, { timeout: STEP_TIMEOUT });
+  check((await p.getAttribute('input[name="mass"]', 'max')) === '1234', `mass max ${await p.getAttribute('input[name="mass"]', 'max')}`);
+  await p.fill('input[name="mass"]', '1300');
+  await p.locator('input[name="mass"]').dispatchEvent('change');
+  const message = await p.locator('.row:has(input[name="mass"]) .field-error').textContent();
+  check(/must be 50–1234 kg \(got 1300 kg\)/.test(message), `mass error with the served bounds: ${message}`);
+  await ctx.close();
+});
+
+await step('a 422 of the server is shown at the form\'s field in its words; the JSON editor keeps the path', async () => {
+  expected = [/status of 422/];
+  // The JSON editor is not bounded by the form: the server refuses.
+  await page.click('#json-block summary');
+  const editor = page.locator('#setup-json');
+  const text = await editor.inputValue();
+  await editor.fill(text.replace(/"front_weight_fraction": [\d.]+/, '"front_weight_fraction": 1.2'));
+  await editor.blur();
   check((await compute()) === 'error', 'computing 120 % on the front axle should fail');
   const weight = await page.locator('.row:has(input[name="front_weight_fraction"]) .field-error').textContent();
   check(/^Weight on front axle must be [\d.]+–[\d.]+ % \(got 120 %\)$/.test(weight), `front weight error says: ${weight}`);
   const raw = await page.$$eval('#json-errors li', (li) => li.map((x) => x.textContent));
   check(raw.some((t) => t.startsWith('front_weight_fraction')), `the JSON editor keeps the path: ${JSON.stringify(raw)}`);
   expected = [];
-  await setInput('input[name="front_weight_fraction"]', 45);
+  await editor.fill(text);
+  await editor.blur();
+  await page.click('#json-block summary');
 });
 
 await step('an unreadable field blocks Compute, keeps its error; edits mark the figures out of date', async () => {
@@ -371,12 +412,34 @@ await step('comparison: copy A, move the aero balance forward, overlay and diffe
   check(own('limits').length === 2 && new Set(own('limits').map((l) => l[1])).size === 2 && new Set(own('limits').map((l) => l[2])).size === 2, `limits markers ${JSON.stringify(lim)}`);
   check(own('physical_grip').length === 2 && new Set(own('physical_grip').map((l) => l[1])).size === 2, `physical-grip markers ${JSON.stringify(lim)}`);
   check(await page.isVisible('#card-compare'), 'difference table hidden');
-  const rows = await page.$$eval('#compare-table tbody tr', (r) => r.map((x) => [...x.cells].map((c) => c.textContent.trim())));
-  check(rows.length === n, `difference table has ${rows.length} rows, expected ${n}`);
-  const deltas = rows.map((r) => Number(r[3])).filter(Number.isFinite);
-  check(deltas.length > n / 2 && deltas.some((d) => d !== 0), `limit differences ${JSON.stringify(rows.slice(0, 3))}`);
+  // A row per quantity and set-up (A, B, Δ B−A), a column per speed.
+  const speedsShown = await page.locator('#compare-table thead th').count();
+  check(speedsShown === n + 2, `difference table has ${speedsShown - 2} speed columns, expected ${n}`);
+  const group = (q) => page.$$eval(`#compare-table tbody[data-quantity="${q}"] tr`, (r) => r.map((x) => [...x.querySelectorAll('td')].map((c) => c.textContent.trim())));
+  const ay = await group('limit_ay');
+  check(ay.length === 3 && ay.every((r) => r.length === n), `limit ã_y rows ${ay.length} of ${ay.map((r) => r.length)}`);
+  const deltas = ay[2].map(Number).filter(Number.isFinite);
+  check(deltas.length > n / 2 && deltas.some((d) => d !== 0), `limit differences ${JSON.stringify(ay[2].slice(0, 5))}`);
+  // Δ is B − A, column by column.
+  const consistent = ay[2].every((d, i) => !Number.isFinite(Number(d)) || !Number.isFinite(Number(ay[1][i])) || Math.abs(Number(ay[1][i]) - Number(ay[0][i]) - Number(d)) <= 0.011);
+  check(consistent, `Δ is not B − A: ${JSON.stringify(ay.map((r) => r.slice(0, 4)))}`);
+  check((await group('curvature_gain')).length === 3, 'no curvature gain rows');
   await shot('04-compare');
   await tall('04-compare-all-figures');
+  // Each set-up keeps its own unreadable text and error: B's survives selecting A.
+  const chips = page.locator('.entry');
+  await chips.nth(1).click();
+  await setInput('input[name="rear.roll_stiffness"]', '');
+  const rollRow = page.locator('.row:has(input[name="rear.roll_stiffness"])');
+  check(/has-error/.test(await rollRow.getAttribute('class')), 'B: the emptied rear roll stiffness is not marked');
+  await chips.nth(0).click();
+  check(!/has-error/.test(await rollRow.getAttribute('class')) && (await page.inputValue('input[name="rear.roll_stiffness"]')) !== '', 'A shows B\'s unreadable roll stiffness');
+  check((await compute()) === 'error' && /B: .*roll stiffness/i.test(await page.textContent('#status')), `Compute with B unreadable: ${await page.textContent('#status')}`);
+  await chips.nth(1).click();
+  check(/has-error/.test(await rollRow.getAttribute('class')) && (await page.inputValue('input[name="rear.roll_stiffness"]')) === '', 'B lost its unreadable text and error when A was selected');
+  await setInput('input[name="rear.roll_stiffness"]', 100);
+  check(!/has-error/.test(await rollRow.getAttribute('class')), 'the fixed roll stiffness keeps its error');
+  await chips.nth(0).click();
   await page.locator('#card-compare').scrollIntoViewIfNeeded();
   await shot('05-compare-table');
 });
@@ -391,6 +454,17 @@ await step('downloads: the result as JSON and the lines as CSV', async () => {
   const lines = text.trim().split('\n');
   check(lines[0].startsWith('entry,longitudinal_acceleration,line,line_value,u,delta_deg'), `CSV header ${lines[0]}`);
   check(lines.length > 1000 && lines.some((l) => l.startsWith('B,')), `CSV has ${lines.length} lines`);
+  // The report: one PNG sheet of every figure and the difference table.
+  const [report] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }), page.click('#download-report')]);
+  check(/^gripmap-report-.*\.png$/.test(report.suggestedFilename()), report.suggestedFilename());
+  const png = await readFile(await report.path());
+  const signature = png.subarray(0, 8).toString('hex');
+  const [w, h] = [png.readUInt32BE(16), png.readUInt32BE(20)];
+  console.log(`     report: ${w}×${h} px, ${Math.round(png.length / 1024)} KiB`);
+  check(signature === '89504e470d0a1a0a' && png.subarray(12, 16).toString() === 'IHDR', `the report is no PNG (${signature})`);
+  // Six figures of about 400 px each in rows of two, and the table: taller than wide, and not blank.
+  check(w >= 1200 && h >= 1500 && png.length > 150_000, `the report is ${w}×${h}, ${png.length} bytes`);
+  check(/Report downloaded/.test(await page.textContent('#status')), `status after the report: ${await page.textContent('#status')}`);
 });
 
 /** In the page: clicks `selector` and answers the ms until the figures on screen are redrawn, and how many MAPs were requested meanwhile. */
@@ -444,9 +518,29 @@ await step(`units toggle to km/h and g, and tabs, redraw without recomputing (go
   });
   const figs = await figureSummary();
   check(figs['fig-limits'].yTitle.includes('(g)'), `limits y title ${figs['fig-limits'].yTitle}`);
+  // The grid's inputs follow the toggles; the analysis inputs say their unit.
+  const speedsText = await page.inputValue('#g-speeds');
+  const siSpeeds = await page.evaluate(() => window.gripmap.state.grid.speeds);
+  const first = Array.isArray(siSpeeds) ? siSpeeds[0] : siSpeeds.from;
+  check(Number(speedsText.split(/[:,]/)[0]) === Math.round(first * 3.6 * 1e6) / 1e6, `speeds shown as ${speedsText} for ${JSON.stringify(siSpeeds)} m/s`);
+  check((await page.textContent('#grid-fields .row[data-key="speeds"] label .unit')) === 'km/h', 'the speeds label does not say km/h');
+  check((await page.textContent('#grid-fields .row[data-key="ay_levels"] label .unit')) === 'g', 'the ã_y levels label does not say g');
+  check((await page.textContent('#analysis-ay-unit')) === 'g' && (await page.textContent('#analysis-speeds-unit')) === 'km/h', 'the analysis inputs do not say their units');
+  // The lines CSV follows them too, with a units row and the limits.
+  const [csvShown] = await Promise.all([page.waitForEvent('download'), page.click('#download-csv')]);
+  const shownLines = (await readFile(await csvShown.path(), 'utf8')).trim().split('\n');
+  const csvHead = shownLines[0].split(',');
+  const unitsRow = shownLines[1].split(',');
+  check(unitsRow[0] === 'unit' && unitsRow[csvHead.indexOf('u')] === 'km/h' && unitsRow[csvHead.indexOf('ay')] === 'g', `CSV units row ${shownLines[1]}`);
+  const limitsRows = shownLines.filter((l) => l.split(',')[2] === 'limit');
+  const result = await page.evaluate(() => window.gripmap.result.entries[0].map.lines.constant_speed.filter((l) => l.limit).map((l) => [l.u, l.limit.ay]));
+  check(limitsRows.length >= result.length, `CSV has ${limitsRows.length} limit rows, the result ${result.length} limits`);
+  const firstLimit = limitsRows[0].split(',');
+  check(Math.abs(Number(firstLimit[csvHead.indexOf('u')]) - result[0][0] * 3.6) < 1e-6 && Math.abs(Number(firstLimit[csvHead.indexOf('ay')]) - result[0][1] / 9.81) < 1e-6, `CSV limit row ${limitsRows[0]} for ${result[0]}`);
   check(figs['fig-handling'].xTitle.includes('(g)'), `handling x title ${figs['fig-handling'].xTitle}`);
   const head = await page.textContent('#compare-table thead');
-  check(head.includes('km/h') && head.includes('(g)'), `table head ${head}`);
+  const limitUnit = await page.textContent('#compare-table tbody[data-quantity="limit_ay"] th.quantity .unit');
+  check(head.includes('km/h') && limitUnit === 'g', `table head ${head}, limit ã_y in ${limitUnit}`);
 });
 
 await step('dark colour scheme', async () => {
@@ -507,7 +601,7 @@ await step('power-on versus power-off of one car', async () => {
   const ax = await page.evaluate(() => window.gripmap.result.entries.map((e) => e.ax));
   check(JSON.stringify(ax) === '[0,0.5,-0.5]', `result entries ax ${ax}`);
   const rows = await page.locator('#compare-table tbody tr').count();
-  check(rows > 10, `difference table rows ${rows}`);
+  check(rows >= 10, `difference table rows ${rows}`);
   await shot('07-power-on-off');
 });
 
@@ -659,6 +753,21 @@ await step('layout at 1600×1000, 1024×768 and 390×844: nothing scrolls sidewa
       check(fig.right <= panel.left + 1, `${width}: the panel covers the figures (${fig.right} > ${panel.left})`);
     }
     await shot(`11-layout-${width}x${height}-panel`);
+    await page.click('#panel-close');
+    // The difference table (10 rows: power-on and power-off against steady): scrolled to
+    // its last speeds, the row names stay in view and nothing leaves the card.
+    await page.locator('#card-compare').scrollIntoViewIfNeeded();
+    const table = await page.evaluate(() => {
+      const wrap = document.getElementById('compare-table');
+      wrap.scrollLeft = wrap.scrollWidth;
+      const w = wrap.getBoundingClientRect();
+      const names = [...wrap.querySelectorAll('tbody th.who')].map((th) => th.getBoundingClientRect());
+      return { rows: wrap.querySelectorAll('tbody tr').length, inside: names.every((r) => r.left >= w.left - 1 && r.right <= w.right + 1), card: document.getElementById('card-compare').getBoundingClientRect().right, width: window.innerWidth };
+    });
+    check(table.rows >= 10 && table.inside && table.card <= table.width, `${width}: the difference table ${JSON.stringify(table)}`);
+    await shot(`12-difference-table-${width}x${height}`);
+    await page.evaluate(() => { document.getElementById('compare-table').scrollLeft = 0; });
+    await clickLimitMarker();
     // A change of tab closes the panel.
     await page.click('#tab-analysis-button');
     check(!(await page.isVisible('#panel')), `${width}: the panel stays over another tab`);

@@ -15,9 +15,10 @@ function place(box, el) {
   box.style.right = `${Math.max(0, box.parentElement.clientWidth - el.offsetLeft - el.clientWidth + m.r - 8 - WIDTH)}px`;
 }
 
-// The figures change size with the window (and so their plot areas).
+// The figures change size with the window (and so their plot areas). (Not under
+// node, where the pure modules are tested.)
 let pending = 0;
-window.addEventListener('resize', () => {
+globalThis.window?.addEventListener('resize', () => {
   cancelAnimationFrame(pending);
   pending = requestAnimationFrame(() => {
     for (const box of document.querySelectorAll('.cbars')) {
