@@ -53,6 +53,12 @@ export class Latest {
     });
   }
 
+  /** Takes over a request started elsewhere (its controller): the next `run` or `abort` aborts it. */
+  adopt(controller) {
+    this.abort();
+    this.controller = controller;
+  }
+
   abort() {
     if (this.controller) this.controller.abort();
   }

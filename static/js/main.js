@@ -5,6 +5,7 @@
 import { ApiError, Latest, isAbort, postJSON, postStream } from './api.js';
 import * as S from './state.js';
 import { Store, when } from './store.js';
+import { firstMap } from './boot.js';
 import * as U from './units.js';
 import { thousands } from './units.js';
 import { SetupForm } from './setup-form.js';
@@ -557,10 +558,14 @@ async function start() {
   // A first visit (nothing saved) shows the default preset on its own grid: ask for
   // that MAP at once, while the presets load (the request of the form, once loaded,
   // is the same; compute checks the answer's provenance).
+  // (boot.js sent it, before this module had loaded.)
   let early = null;
-  if (!S.hasSaved()) {
-    early = { started: performance.now(), pending: streamMap('/v1/map/stream', { preset: S.FIRST_PRESET }).catch(() => null) };
+  if (firstMap) {
+    mapping.adopt(firstMap.controller);
+    firstMap.progress(onProgress);
+    // Plotly compiles while the server computes.
     plotly2d().catch(() => {});
+    early = { started: firstMap.started, pending: firstMap.pending.catch((err) => (isAbort(err) ? Promise.reject(err) : null)) };
   }
   // The bounds of the form's inputs: from the OpenAPI document, once it is here (it
   // does not hold up the first MAP; the server checks every value anyway).

@@ -776,6 +776,28 @@ await step('layout at 1600×1000, 1024×768 and 390×844: nothing scrolls sidewa
   await page.setViewportSize({ width: 1366, height: 768 });
 });
 
+await step('help: a How to read this panel per figure, tooltips for fold, range, x_N, S, K', async () => {
+  const how = await page.evaluate(() => ['card-rho-delta', 'card-beta-rho', 'card-limits', 'card-handling', 'card-yaw', 'card-surface', 'card-compare'].map((id) => {
+    const d = document.querySelector(`#${id} details.how`);
+    return [id, d ? d.querySelector('p').textContent : ''];
+  }));
+  for (const [id, text] of how) {
+    check(text.length > 200, `${id}: no How to read this paragraph`);
+    check(/figs? 7\.\d\d/.test(text), `${id}: its paragraph names no figure of the chapter`);
+  }
+  check(/fold/.test(how[0][1]) && /physical grip/.test(how[0][1]), 'the ρ–δ paragraph says nothing of the fold or the physical grip');
+  // Opening one shows it (and the figure stays drawn above it).
+  await page.locator('#card-limits details.how summary').click();
+  check(await page.isVisible('#card-limits details.how p'), 'the Limits paragraph does not open');
+  await page.locator('#card-limits details.how summary').click();
+  const tips = await page.$$eval('#card-limits abbr[title]', (a) => a.map((x) => [x.textContent, x.title]));
+  check(tips.some(([t, title]) => t === 'fold' && /turning point/.test(title)) && tips.some(([t, title]) => t === 'range' && /lower bound/.test(title)), `fold/range tooltips ${JSON.stringify(tips)}`);
+  const channels = await page.$$eval('#tele-channels label', (l) => Object.fromEntries(l.map((x) => [x.querySelector('input').value, x.title])));
+  check(/J_z ṙ/.test(channels.x_n) && /velocity centre/.test(channels.velocity_center_x) && /acceleration centre/.test(channels.accel_center_x), `channel tooltips ${JSON.stringify(channels)}`);
+  const line = await page.textContent('#tele-help');
+  check(/xN/.test(line.replace(/\s/g, '')) && /S:/.test(line) && /K \(/.test(line), `telemetry help line ${line}`);
+});
+
 await step('the handling curves: colour bars beside the figure, clear of the axis titles', async () => {
   await page.locator('#card-handling').scrollIntoViewIfNeeded();
   await drawAll();

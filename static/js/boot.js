@@ -1,0 +1,21 @@
+// The first thing the page runs (index.html loads it `async`, ahead of main.js and its
+// two dozen modules): on a first visit (nothing saved) it asks for the default
+// preset's MAP at once, so it is computed while the rest of the page loads (its
+// only imports are two small modules). main.js takes the request over (`firstMap`): the form's request,
+// once the presets are loaded, is the same one, which it checks.
+
+import { postStream } from './api.js';
+import { FIRST_PRESET, hasSaved } from './state.js';
+
+/** The first visit's MAP request: `{pending, controller, started, progress(fn)}`, or null. */
+export let firstMap = null;
+
+if (!hasSaved()) {
+  const controller = new AbortController();
+  let onProgress = null;
+  const started = performance.now();
+  const pending = postStream('/v1/map/stream', { preset: FIRST_PRESET }, { signal: controller.signal, onProgress: (d, t) => onProgress && onProgress(d, t) });
+  // main.js reads the outcome (a failure there falls back on its own request).
+  pending.catch(() => {});
+  firstMap = { pending, controller, started, progress: (fn) => { onProgress = fn; } };
+}
