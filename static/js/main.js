@@ -19,8 +19,6 @@ import { downloadReport as saveReport } from './report.js';
 import { Analysis } from './analysis.js';
 import { Telemetry } from './telemetry.js';
 import { distribute, noErrors } from './errors.js';
-import { theme } from './colors.js';
-import * as F from './figures/common.js';
 import { esc } from './html.js';
 import { plotly2d } from './figures/plotly.js';
 import { limits, loadLimits, roomFor } from './limits.js';
@@ -298,12 +296,13 @@ function bindControls() {
   });
   $('power').addEventListener('change', () => {
     const v = $('power').value;
+    if (v === 'custom') {
+      // Nothing changes until a value is entered.
+      $('power-custom').hidden = false;
+      $('power-custom').focus();
+      return;
+    }
     store.update((s) => {
-      if (v === 'custom') {
-        unreadOf(s).ax = unreadOf(s).ax || null;
-        $('power-custom').hidden = false;
-        return;
-      }
       active(s).ax = Number(v);
       unreadOf(s).ax = null;
     });
@@ -499,7 +498,7 @@ async function downloadReport() {
   setStatus('Drawing the report…');
   try {
     await view.drawAll();
-    await saveReport(view, store.state);
+    await saveReport();
     setStatus('Report downloaded.');
   } catch (err) {
     console.error(err);
