@@ -100,12 +100,20 @@ export class View {
     this.redraw(FIGURES.filter(([, , clickable]) => clickable).map(([id]) => id));
   }
 
-  /** Draws the figures `ids` (those still stale) one after the other, unless a newer draw began. */
-  drawQueued(ids, generation) {
+  /**
+   * Draws the figures `ids` (those still stale) one after the other, unless a newer
+   * draw began. `together`: without waiting for a frame between them (the figures on
+   * screen: each frame between would paint the figures drawn so far, which in a
+   * software-rendered browser costs as much as drawing one); else a frame each, so the
+   * page stays responsive while figures off screen are drawn.
+   */
+  drawQueued(ids, generation, { together = false } = {}) {
     const run = async () => {
+      let first = true;
       for (const [id, module, clickable] of FIGURES) {
         if (!ids.includes(id) || !this.stale.has(id)) continue;
-        await nextFrame();
+        if (first || !together) await nextFrame();
+        first = false;
         if (generation !== this.generation) return false; // a newer draw took over
         const el = document.getElementById(id);
         this.stale.delete(id);
@@ -127,7 +135,7 @@ export class View {
     const generation = ++this.generation;
     for (const id of ids) this.stale.add(id);
     const visible = ids.filter((id) => onScreen(document.getElementById(id)));
-    const drawn = await this.drawQueued(visible, generation);
+    const drawn = await this.drawQueued(visible, generation, { together: true });
     if (drawn) this.drawnAt = performance.now();
     return drawn;
   }
@@ -148,7 +156,7 @@ export class View {
     };
     const drawn = visible.filter((id) => !this.stale.has(id)).map((id) => document.getElementById(id)).filter(resized);
     await Promise.all(drawn.map((el) => (el.id === 'fig-surface' ? plotly3d() : plotly2d()).then((P) => P.Plots.resize(el)).catch(() => {})));
-    const ok = await this.drawQueued(visible, this.generation);
+    const ok = await this.drawQueued(visible, this.generation, { together: true });
     if (ok && started === this.generation) this.drawnAt = performance.now();
   }
 
