@@ -32,11 +32,11 @@ const nextFrame = () => new Promise((resolve) => requestAnimationFrame(() => set
 /** Pixels beyond the window within which a figure counts as on screen. */
 const MARGIN = 120;
 
-/** Whether `el` is displayed and within (or near) the window. */
-export function onScreen(el) {
+/** Whether `el` is displayed and within the window (or within `margin` px of it). */
+export function onScreen(el, margin = MARGIN) {
   const r = el.getBoundingClientRect();
   if (r.width === 0 && r.height === 0) return false; // display: none (another tab)
-  return r.bottom > -MARGIN && r.top < window.innerHeight + MARGIN && r.right > 0 && r.left < window.innerWidth;
+  return r.bottom > -margin && r.top < window.innerHeight + margin && r.right > 0 && r.left < window.innerWidth;
 }
 
 /**
@@ -130,13 +130,21 @@ export class View {
     return done;
   }
 
-  /** Marks `ids` stale and draws those on screen; resolves false if a newer draw took over. */
+  /**
+   * Marks `ids` stale and draws those on screen (`drawnAt` then), then those just
+   * off it (they are as good as seen: scrolling will not bring them into view
+   * again); resolves false if a newer draw took over.
+   */
   async redraw(ids = FIGURES.map(([id]) => id)) {
     const generation = ++this.generation;
     for (const id of ids) this.stale.add(id);
-    const visible = ids.filter((id) => onScreen(document.getElementById(id)));
+    const visible = ids.filter((id) => onScreen(document.getElementById(id), 0));
+    const near = ids.filter((id) => !visible.includes(id) && onScreen(document.getElementById(id)));
     const drawn = await this.drawQueued(visible, generation, { together: true });
-    if (drawn) this.drawnAt = performance.now();
+    if (drawn) {
+      this.drawnAt = performance.now();
+      this.drawQueued(near, generation);
+    }
     return drawn;
   }
 

@@ -509,6 +509,9 @@ await step(`units toggle to km/h and g, and tabs, redraw without recomputing (go
   const [t0, t1] = limitTicks.map(Number);
   check(limitTicks.length >= 3 && Number.isFinite(t0) && t1 - t0 >= 5, `limits speed ticks in km/h: ${limitTicks}`);
   await page.click('#tab-analysis-button');
+  // Once the analysis tab has its tables (its request is not the MAP tab's to pay for).
+  await page.waitForFunction(() => document.body.dataset.analysis === 'ready');
+  await page.waitForTimeout(200);
   await checkRedraw('back to the MAP tab', '.tabs button[data-tab="map"]');
   await drawAll(); // the figures off screen too
   await page.waitForFunction(() => {

@@ -67,7 +67,9 @@ export async function draw(el, name, traces, lay, bars = []) {
   const Plotly = await plotly2d();
   el.classList.toggle('empty', traces.length === 0);
   keepSameArrays(el.data, traces);
+  const started = performance.now();
   const drawn = await Plotly.react(el, traces, lay, config(name));
+  performance.measure(`react ${el.id}`, { start: started, end: performance.now() });
   colorBars(el, bars.filter(Boolean), theme(), MARGIN);
   return drawn;
 }
