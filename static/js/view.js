@@ -116,6 +116,9 @@ export class View {
         first = false;
         if (generation !== this.generation) return false; // a newer draw took over
         const el = document.getElementById(id);
+        // Not while another tab hides it: Plotly would lay it out at a default size,
+        // and the MAP tab would have to lay it out again (shown() draws it then).
+        if (el.getBoundingClientRect().width === 0) continue;
         this.stale.delete(id);
         const started = performance.now();
         await module.render(el, this.context());
