@@ -219,11 +219,14 @@ paths:
         required: true
       responses:
         '200':
-          description: The channels, columnar (or CSV when asked)
+          description: 'The channels: columnar JSON, or with `Accept: text/csv` CSV (a header row naming the channels, one row per sample, undefined cells empty)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/Channels'
+            text/csv:
+              schema:
+                type: string
         '400':
           description: '`malformed_json`: the body is not JSON (line and column in the message); `malformed_csv`: the CSV upload is not UTF-8 or not CSV; `unreadable_body`: the request body could not be read'
           content:
@@ -476,6 +479,11 @@ paths:
         required: true
         schema:
           type: string
+          enum:
+          - formula
+          - gp2
+          - fsae
+          - road
       responses:
         '200':
           description: The preset
@@ -920,6 +928,12 @@ components:
             - string
             - 'null'
             description: A preset id.
+            enum:
+            - formula
+            - gp2
+            - fsae
+            - road
+            - null
           setup:
             oneOf:
             - $ref: '#/components/schemas/SetUp'
@@ -967,7 +981,23 @@ components:
           properties:
             preset:
               type: string
+              enum:
+              - formula
+              - gp2
+              - fsae
+              - road
             setup:
+              type: 'null'
+      - anyOf:
+        - type: object
+          title: '`lateral_acceleration`'
+          properties:
+            lateral_force:
+              type: 'null'
+        - type: object
+          title: '`lateral_force`'
+          properties:
+            lateral_acceleration:
               type: 'null'
       description: |-
         Body of `POST /v1/setup/analyze`: a car (exactly one of `setup` and `preset`, the
@@ -1131,7 +1161,7 @@ components:
           description: Suspension and tyres in series, 1/k_φi = 1/k_φi^s + 1/k_φi^p, N m/rad.
     AyLineOut:
       type: object
-      description: A constant-ã_y line.
+      description: 'A constant-ã_y line: on each speed''s primary branch, the first point with u r = ay.'
       required:
       - ay
       - points
@@ -1414,6 +1444,12 @@ components:
             - string
             - 'null'
             description: A preset id.
+            enum:
+            - formula
+            - gp2
+            - fsae
+            - road
+            - null
           setup:
             oneOf:
             - $ref: '#/components/schemas/SetUp'
@@ -1439,6 +1475,11 @@ components:
           properties:
             preset:
               type: string
+              enum:
+              - formula
+              - gp2
+              - fsae
+              - road
             setup:
               type: 'null'
       description: |-
@@ -1463,30 +1504,8 @@ components:
             $ref: '#/components/schemas/EntryOut'
           description: Every entry's MAP, in request order.
         stats:
-          $ref: '#/components/schemas/CompareStats'
-          description: Counts over all entries.
-    CompareStats:
-      type: object
-      description: Counts over all entries.
-      required:
-      - solves
-      - failures
-      - time_ms
-      properties:
-        failures:
-          type: integer
-          format: int64
-          description: Unverified requested points over all entries.
-          minimum: 0
-        solves:
-          type: integer
-          format: int64
-          description: Newton solves over all entries.
-          minimum: 0
-        time_ms:
-          type: number
-          format: double
-          description: Sum of the entries' computation times, ms.
+          $ref: '#/components/schemas/MapStats'
+          description: Counts over all entries (the sum of their computation times).
     CountRange:
       type: object
       description: An inclusive range of counts.
@@ -1595,6 +1614,7 @@ components:
             type: string
             enum:
             - open
+        additionalProperties: false
       - type: object
         description: Equal wheel speeds.
         required:
@@ -1604,6 +1624,7 @@ components:
             type: string
             enum:
             - locked
+        additionalProperties: false
       - type: object
         description: Torque bias (7.25)–(7.26).
         required:
@@ -1628,6 +1649,7 @@ components:
             type: string
             enum:
             - limited_slip
+        additionalProperties: false
       description: The differential, tagged by `type`.
     Driveline:
       type: object
@@ -2088,6 +2110,7 @@ components:
             format: double
           description: Longitudinal acceleration a_x of G (vehicle frame), m/s².
           maxItems: 1000000
+          minItems: 1
         ay:
           type: array
           items:
@@ -2095,6 +2118,7 @@ components:
             format: double
           description: Lateral acceleration a_y of G (vehicle frame), m/s².
           maxItems: 1000000
+          minItems: 1
         beta_hat_deg:
           type: array
           items:
@@ -2102,6 +2126,7 @@ components:
             format: double
           description: Measured vehicle slip angle β̂, deg, within (−90, 90).
           maxItems: 1000000
+          minItems: 1
         delta_deg:
           type:
           - array
@@ -2111,6 +2136,7 @@ components:
             format: double
           description: Front wheel steer, deg (optional).
           maxItems: 1000000
+          minItems: 1
         mass:
           type:
           - number
@@ -2126,6 +2152,7 @@ components:
             format: double
           description: Yaw rate r, rad/s.
           maxItems: 1000000
+          minItems: 1
         r_dot:
           type:
           - array
@@ -2135,6 +2162,7 @@ components:
             format: double
           description: Yaw acceleration ṙ, rad/s² (optional; estimated when absent).
           maxItems: 1000000
+          minItems: 1
         r_dot_window_s:
           type:
           - number
@@ -2150,6 +2178,7 @@ components:
             format: double
           description: Time t, s, strictly increasing.
           maxItems: 1000000
+          minItems: 1
         u:
           type: array
           items:
@@ -2157,6 +2186,7 @@ components:
             format: double
           description: Forward speed u of G, m/s.
           maxItems: 1000000
+          minItems: 1
         yaw_inertia:
           type:
           - number
@@ -2378,6 +2408,12 @@ components:
             - string
             - 'null'
             description: A preset id (`GET /v1/presets` lists them).
+            enum:
+            - formula
+            - gp2
+            - fsae
+            - road
+            - null
           setup:
             oneOf:
             - $ref: '#/components/schemas/SetUp'
@@ -2431,6 +2467,11 @@ components:
           properties:
             preset:
               type: string
+              enum:
+              - formula
+              - gp2
+              - fsae
+              - road
             setup:
               type: 'null'
       description: |-
@@ -2464,7 +2505,7 @@ components:
           description: Counts of the computation.
     MapStats:
       type: object
-      description: Counts of the computation.
+      description: Counts of the computation (of one MAP, or summed over a comparison's).
       required:
       - solves
       - failures
@@ -3115,6 +3156,12 @@ components:
             - string
             - 'null'
             description: A preset id.
+            enum:
+            - formula
+            - gp2
+            - fsae
+            - road
+            - null
           setup:
             oneOf:
             - $ref: '#/components/schemas/SetUp'
@@ -3146,14 +3193,42 @@ components:
           properties:
             preset:
               type: string
+              enum:
+              - formula
+              - gp2
+              - fsae
+              - road
             setup:
+              type: 'null'
+      - oneOf:
+        - type: object
+          title: '`delta_deg`'
+          required:
+          - delta_deg
+          properties:
+            ay:
+              type: 'null'
+            delta_deg:
+              type: number
+        - type: object
+          title: '`ay`'
+          required:
+          - ay
+          properties:
+            ay:
+              oneOf:
+              - type: number
+                exclusiveMaximum: 0
+              - type: number
+                exclusiveMinimum: 0
+            delta_deg:
               type: 'null'
       description: |-
         Body of `POST /v1/solve`: a car (exactly one of `setup` and `preset`, the preset
         optionally with a `patch`), a speed, and exactly one of `delta_deg` and `ay`.
     SpeedLineOut:
       type: object
-      description: A constant-speed line.
+      description: A constant-speed line (a slowly increasing steer test at speed `u`).
       required:
       - u
       - end
@@ -3237,7 +3312,7 @@ components:
           format: double
           description: Speed step, m/s.
           maximum: 150
-          exclusiveMinimum: 0
+          minimum: 0.015
         to:
           type: number
           format: double
@@ -3259,7 +3334,7 @@ components:
       description: 'Forward speeds, m/s: a list, or evenly spaced values.'
     SteerLineOut:
       type: object
-      description: A constant-steer line.
+      description: 'A constant-steer line: the primary-branch points at one δ across the speeds.'
       required:
       - delta_deg
       - points
@@ -3294,7 +3369,7 @@ components:
           format: double
           description: Steer step, deg; at least (`to` − `from`)/10000.
           maximum: 45
-          exclusiveMinimum: 0
+          minimum: 0.0045
         to:
           type: number
           format: double

@@ -23,8 +23,15 @@ use crate::request::kinematics::{KinematicsBody, KinematicsQuery, parse_kinemati
 #[utoipa::path(post, path = "/v1/setup/analyze", tag = "analysis", request_body = AnalyzeBody, responses(
     (status = 200, description = "The analysis", body = SetUpAnalysis),
     AnalyzeErrors))]
-pub async fn post_analyze(JsonBody(body): JsonBody) -> Result<Json<SetUpAnalysis>, AppError> {
-    Ok(Json(crate::request::analyze::analyze_json(body)?))
+pub async fn post_analyze(
+    State(state): State<AppState>,
+    body: JsonBody,
+) -> Result<Json<SetUpAnalysis>, AppError> {
+    let analysis = compute(&state, move |_| {
+        Ok(crate::request::analyze::analyze_json(body.value()?)?)
+    })
+    .await?;
+    Ok(Json(analysis))
 }
 
 /// A kinematics upload: the raw body (up to `max_upload_bytes`) and its type.
@@ -69,7 +76,9 @@ fn wants_csv(headers: &HeaderMap) -> bool {
         (KinematicsBody = "application/json"),
         (String = "text/csv", example = "t,u,beta_hat_deg,r,ax,ay\n0,20,0,0.5,0,10\n0.01,20,0,0.5,0,10\n"))),
     responses(
-        (status = 200, description = "The channels, columnar (or CSV when asked)", body = Channels),
+        (status = 200, description = "The channels: columnar JSON, or with `Accept: text/csv` \
+            CSV (a header row naming the channels, one row per sample, undefined cells empty)",
+            content((Channels = "application/json"), (String = "text/csv"))),
         KinematicsErrors))]
 pub async fn post_kinematics(
     State(state): State<AppState>,

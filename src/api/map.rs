@@ -11,84 +11,26 @@ use super::error::AppError;
 use super::error::MapErrors;
 use super::openapi::StreamLine;
 use super::{AppState, Solves, compute, stream};
-use crate::map::{self, Map, MapRequest, Point, PointColumns};
-use crate::request::RequestError;
+use crate::map::{self, Columns, Map, MapRequest};
 use crate::request::map::MapBody;
 use crate::request::map::parse_map;
 use crate::setup::{Grid, SetUp};
 
+// The domain's products, the lines' points transposed to columns, and the envelope.
 /// The body of a computed MAP.
 #[derive(Serialize, utoipa::ToSchema)]
 pub(crate) struct MapResponse<'a> {
     /// Constant-speed, constant-steer and constant-ã_y lines.
-    lines: Lines,
+    #[schema(value_type = map::Lines)]
+    lines: map::Lines<Columns<'a>>,
     /// Vertices (ã_y m/s², lρ, handling_deg deg) at the grid points and triangles.
     handling_surface: &'a map::HandlingSurface,
     /// The physical-grip read-off (model.md section 8).
     physical_grip: &'a map::PhysicalGrip,
     /// Counts of the computation.
-    stats: MapStats,
+    stats: &'a map::Stats,
     /// What the MAP was computed from.
     provenance: Provenance<'a>,
-}
-
-/// The lines of a MAP.
-#[derive(Serialize, utoipa::ToSchema)]
-pub(crate) struct Lines {
-    /// One line per requested speed, in increasing speed.
-    constant_speed: Vec<SpeedLineOut>,
-    /// One line per requested steer line.
-    constant_steer: Vec<SteerLineOut>,
-    /// One line per requested ã_y level.
-    constant_ay: Vec<AyLineOut>,
-}
-
-/// A constant-speed line.
-#[derive(Serialize, utoipa::ToSchema)]
-pub(crate) struct SpeedLineOut {
-    /// Forward speed, m/s.
-    u: f64,
-    /// Why the primary branch ends: `fold` (the car cannot hold a larger steer),
-    /// `range` (end of the steer grid) or `no_solution`.
-    end: &'static str,
-    /// The point of largest ã_y on the primary branch, located to 1e-4 relative;
-    /// null only when not even straight running solves.
-    limit: Option<Point>,
-    /// The limit is a lower bound: ã_y was still rising where the line ended.
-    limit_is_bound: bool,
-    /// The grid points reached, with the limit (and the fold) inserted in δ order.
-    points: PointColumns,
-}
-
-/// A constant-steer line.
-#[derive(Serialize, utoipa::ToSchema)]
-pub(crate) struct SteerLineOut {
-    /// Road-wheel steer, deg.
-    delta_deg: f64,
-    /// The primary-branch points at this δ, in increasing speed (speeds whose branch
-    /// does not reach δ are absent).
-    points: PointColumns,
-}
-
-/// A constant-ã_y line.
-#[derive(Serialize, utoipa::ToSchema)]
-pub(crate) struct AyLineOut {
-    /// Lateral acceleration level, m/s².
-    ay: f64,
-    /// On each speed's primary branch the first point with u r = ay, in increasing
-    /// speed (only speeds whose limit reaches the level).
-    points: PointColumns,
-}
-
-/// Counts of the computation.
-#[derive(Serialize, utoipa::ToSchema)]
-pub(crate) struct MapStats {
-    /// Newton solves made (continuation, refinement, requested points).
-    solves: u64,
-    /// Requested points on a branch that could not be verified (absent).
-    failures: u64,
-    /// Wall time of the computation, ms.
-    time_ms: f64,
 }
 
 /// What the MAP was computed from.
@@ -104,52 +46,24 @@ pub(crate) struct Provenance<'a> {
     version: &'static str,
 }
 
-/// The response body of a computed MAP, compact JSON.
-fn render(request: &MapRequest, map: &Map, wheels: bool) -> Result<Vec<u8>, AppError> {
+/// The response body of a computed MAP, compact JSON: what `/v1/map` answers and
+/// `gripmap map` writes.
+pub fn render_json(request: &MapRequest, map: &Map, wheels: bool) -> serde_json::Result<Vec<u8>> {
     serde_json::to_vec(&map_body(request, map, wheels))
+}
+
+fn render(request: &MapRequest, map: &Map, wheels: bool) -> Result<Vec<u8>, AppError> {
+    render_json(request, map, wheels)
         .map_err(|e| AppError::internal(format!("serialising the MAP: {e}")))
 }
 
 /// The body of `/v1/map` for a computed MAP (also each entry of `/v1/compare`).
 pub(crate) fn map_body<'a>(request: &'a MapRequest, map: &'a Map, wheels: bool) -> MapResponse<'a> {
-    let lines = Lines {
-        constant_speed: map
-            .constant_speed
-            .iter()
-            .map(|line| SpeedLineOut {
-                u: line.u,
-                end: line.end.as_str(),
-                limit: line.limit.clone(),
-                limit_is_bound: line.limit_is_bound,
-                points: PointColumns::new(&line.points, wheels),
-            })
-            .collect(),
-        constant_steer: map
-            .constant_steer
-            .iter()
-            .map(|line| SteerLineOut {
-                delta_deg: line.delta_deg,
-                points: PointColumns::new(&line.points, wheels),
-            })
-            .collect(),
-        constant_ay: map
-            .constant_ay
-            .iter()
-            .map(|line| AyLineOut {
-                ay: line.ay,
-                points: PointColumns::new(&line.points, wheels),
-            })
-            .collect(),
-    };
     MapResponse {
-        lines,
+        lines: map.lines.columns(wheels),
         handling_surface: &map.handling_surface,
         physical_grip: &map.physical_grip,
-        stats: MapStats {
-            solves: map.stats.solves,
-            failures: map.stats.failures,
-            time_ms: map.stats.time_ms,
-        },
+        stats: &map.stats,
         provenance: Provenance {
             setup: &request.setup,
             grid: &request.grid,
@@ -159,20 +73,6 @@ pub(crate) fn map_body<'a>(request: &'a MapRequest, map: &'a Map, wheels: bool) 
     }
 }
 
-/// A MAP request body computed on the calling thread, as `/v1/map` answers it: the
-/// command line's `gripmap map` writes exactly what the service would.
-pub fn compute_json(
-    body: serde_json::Value,
-    max_solves: u64,
-    progress: &(dyn Fn(usize, usize) + Sync),
-) -> Result<Vec<u8>, RequestError> {
-    let parsed = parse_map(body, max_solves)?;
-    let map = map::compute(&parsed.request, progress, &|| false).map_err(|_| {
-        RequestError::Internal("a computation that cannot be cancelled was".to_owned())
-    })?;
-    render(&parsed.request, &map, parsed.wheels).map_err(|e| RequestError::Internal(e.message))
-}
-
 /// The whole MAP as one JSON body: constant-speed lines (each with its limit and why
 /// it ends), constant-steer and constant-ã_y lines (columnar points), the handling
 /// surface, the physical-grip read-off, counts and provenance.
@@ -180,16 +80,14 @@ pub fn compute_json(
         (status = 200, description = "The MAP", body = MapResponse),
         MapErrors,
 ))]
-pub async fn post_map(
-    State(state): State<AppState>,
-    JsonBody(body): JsonBody,
-) -> Result<Response, AppError> {
-    let parsed = parse_map(body, state.config.max_solves)?;
-    let solves = Solves(parsed.request.grid.solve_count(false));
-    let bytes = compute(&state, move |job| {
+pub async fn post_map(State(state): State<AppState>, body: JsonBody) -> Result<Response, AppError> {
+    let max_solves = state.config.max_solves;
+    let (solves, bytes) = compute(&state, move |job| {
+        let parsed = parse_map(body.value()?, max_solves)?;
+        let solves = Solves(parsed.request.grid.solve_count(false));
         let map = map::compute(&parsed.request, &|_, _| {}, &|| job.cancelled())
             .map_err(|_| job.stop_reason())?;
-        render(&parsed.request, &map, parsed.wheels)
+        Ok((solves, render(&parsed.request, &map, parsed.wheels)?))
     })
     .await?;
     Ok((
@@ -209,11 +107,15 @@ pub async fn post_map(
 ))]
 pub async fn post_map_stream(
     State(state): State<AppState>,
-    JsonBody(body): JsonBody,
+    body: JsonBody,
 ) -> Result<Response, AppError> {
-    let parsed = parse_map(body, state.config.max_solves)?;
-    let solves = parsed.request.grid.solve_count(false);
-    stream::respond(&state, solves, move |job, progress, out| {
+    let max_solves = state.config.max_solves;
+    let prepare = move || {
+        let parsed = parse_map(body.value()?, max_solves)?;
+        let solves = parsed.request.grid.solve_count(false);
+        Ok((parsed, solves))
+    };
+    stream::respond(&state, prepare, move |parsed, job, progress, out| {
         let map = map::compute(&parsed.request, progress, &|| job.cancelled())
             .map_err(|_| job.stop_reason())?;
         stream::write_json(out, &map_body(&parsed.request, &map, parsed.wheels))

@@ -32,11 +32,11 @@ const nextFrame = () => new Promise((resolve) => requestAnimationFrame(() => set
 /** Pixels beyond the window within which a figure counts as on screen. */
 const MARGIN = 120;
 
-/** Whether `el` is displayed and within (or near) the window. */
-export function onScreen(el) {
+/** Whether `el` is displayed and within the window (or within `margin` px of it). */
+export function onScreen(el, margin = MARGIN) {
   const r = el.getBoundingClientRect();
   if (r.width === 0 && r.height === 0) return false; // display: none (another tab)
-  return r.bottom > -MARGIN && r.top < window.innerHeight + MARGIN && r.right > 0 && r.left < window.innerWidth;
+  return r.bottom > -margin && r.top < window.innerHeight + margin && r.right > 0 && r.left < window.innerWidth;
 }
 
 /**
@@ -64,6 +64,8 @@ export class View {
   constructor({ onPoint }) {
     this.onPoint = onPoint;
     this.result = null;
+    /** The display units the figures are drawn in. */
+    this.units = new U.Units();
     this.surfaceEntry = 0;
     this.generation = 0;
     /** Ids of the figures not yet drawn with the current result, units and theme. */
@@ -88,8 +90,7 @@ export class View {
 
   context() {
     const m = this.mark;
-    const revision = [this.serial, U.units().speed, U.units().acc, theme().dark, m ? `${m.u}|${m.delta_deg}` : ''].join('|');
-    return { entries: this.result.entries, scale: this.scale, surfaceEntry: this.surfaceEntry, mark: m, revision };
+    return { entries: this.result.entries, scale: this.scale, surfaceEntry: this.surfaceEntry, mark: m, units: this.units };
   }
 
   /** Marks a solved point (`/v1/solve`'s answer) on every MAP figure; null clears the mark. */
@@ -99,14 +100,25 @@ export class View {
     this.redraw(FIGURES.filter(([, , clickable]) => clickable).map(([id]) => id));
   }
 
-  /** Draws the figures `ids` (those still stale) one after the other, unless a newer draw began. */
-  drawQueued(ids, generation) {
+  /**
+   * Draws the figures `ids` (those still stale) one after the other, unless a newer
+   * draw began. `together`: without waiting for a frame between them (the figures on
+   * screen: each frame between would paint the figures drawn so far, which in a
+   * software-rendered browser costs as much as drawing one); else a frame each, so the
+   * page stays responsive while figures off screen are drawn.
+   */
+  drawQueued(ids, generation, { together = false } = {}) {
     const run = async () => {
+      let first = true;
       for (const [id, module, clickable] of FIGURES) {
         if (!ids.includes(id) || !this.stale.has(id)) continue;
-        await nextFrame();
+        if (first || !together) await nextFrame();
+        first = false;
         if (generation !== this.generation) return false; // a newer draw took over
         const el = document.getElementById(id);
+        // Not while another tab hides it: Plotly would lay it out at a default size,
+        // and the MAP tab would have to lay it out again (shown() draws it then).
+        if (el.getBoundingClientRect().width === 0) continue;
         this.stale.delete(id);
         const started = performance.now();
         await module.render(el, this.context());
@@ -121,13 +133,21 @@ export class View {
     return done;
   }
 
-  /** Marks `ids` stale and draws those on screen; resolves false if a newer draw took over. */
+  /**
+   * Marks `ids` stale and draws those on screen (`drawnAt` then), then those just
+   * off it (they are as good as seen: scrolling will not bring them into view
+   * again); resolves false if a newer draw took over.
+   */
   async redraw(ids = FIGURES.map(([id]) => id)) {
     const generation = ++this.generation;
     for (const id of ids) this.stale.add(id);
-    const visible = ids.filter((id) => onScreen(document.getElementById(id)));
-    const drawn = await this.drawQueued(visible, generation);
-    if (drawn) this.drawnAt = performance.now();
+    const visible = ids.filter((id) => onScreen(document.getElementById(id), 0));
+    const near = ids.filter((id) => !visible.includes(id) && onScreen(document.getElementById(id)));
+    const drawn = await this.drawQueued(visible, generation, { together: true });
+    if (drawn) {
+      this.drawnAt = performance.now();
+      this.drawQueued(near, generation);
+    }
     return drawn;
   }
 
@@ -147,7 +167,7 @@ export class View {
     };
     const drawn = visible.filter((id) => !this.stale.has(id)).map((id) => document.getElementById(id)).filter(resized);
     await Promise.all(drawn.map((el) => (el.id === 'fig-surface' ? plotly3d() : plotly2d()).then((P) => P.Plots.resize(el)).catch(() => {})));
-    const ok = await this.drawQueued(visible, this.generation);
+    const ok = await this.drawQueued(visible, this.generation, { together: true });
     if (ok && started === this.generation) this.drawnAt = performance.now();
   }
 
@@ -182,8 +202,8 @@ export class View {
         const all = g.reached_by_all;
         const c = condition(e.ax);
         const parts = [`<b>${esc(e.label)}</b>${c.startsWith(e.label) ? '' : ` ${c}`}`];
-        if (nd) parts.push(`physical grip <b>${U.fmt(nd.ay_g, 3)} g</b> (no downforce, ${U.fmtSpeed(nd.u)}${nd.is_bound ? ', at least' : ''})`);
-        if (all) parts.push(`every speed reaches <b>${U.fmtAcc(all.ay)}</b>${all.is_bound ? ' (at least)' : ''}`);
+        if (nd) parts.push(`physical grip <b>${U.fmt(nd.ay_g, 3)} g</b> (no downforce, ${this.units.fmtSpeed(nd.u)}${nd.is_bound ? ', at least' : ''})`);
+        if (all) parts.push(`every speed reaches <b>${this.units.fmtAcc(all.ay)}</b>${all.is_bound ? ' (at least)' : ''}`);
         const s = e.map.stats;
         if (s) parts.push(`${s.solves} solves${s.failures ? `, ${s.failures} failed` : ''}, ${Math.round(s.time_ms)} ms`);
         return `<span>${parts.join(' · ')}</span>`;
@@ -199,9 +219,9 @@ export class View {
     const hi = this.scale.color(this.scale.hi);
     const grad = `<svg width="24" height="8" aria-hidden="true"><defs><linearGradient id="kg"><stop offset="0" stop-color="${lo}"/><stop offset="1" stop-color="${hi}"/></linearGradient></defs><rect width="24" height="4" y="2" fill="url(#kg)"/></svg>`;
     const items = [
-      `${grad} constant speed u (${U.fmtSpeed(this.scale.lo)} → ${U.fmtSpeed(this.scale.hi)})`,
+      `${grad} constant speed u (${this.units.fmtSpeed(this.scale.lo)} → ${this.units.fmtSpeed(this.scale.hi)})`,
       `${line(t.steerLine, 1.5)} constant steer δ`,
-      `${line(t.ayLine, 1.5)} constant ã<sub>y</sub> (level in ${U.accLabel()})`,
+      `${line(t.ayLine, 1.5)} constant ã<sub>y</sub> (level in ${this.units.accLabel()})`,
       '● limit ○ lower bound',
     ];
     if (this.result.entries.length > 1) {
@@ -214,7 +234,7 @@ export class View {
     const card = document.getElementById('card-compare');
     const diffs = this.result.differences;
     card.hidden = !diffs || !diffs.length;
-    renderDifferences(document.getElementById('compare-table'), this.result.entries, diffs, this.scale);
+    renderDifferences(document.getElementById('compare-table'), this.result.entries, diffs, this.scale, this.units);
   }
 
   surfaceOptions() {

@@ -175,6 +175,30 @@ async fn kinematics_from_csv_in_and_out() {
     assert_eq!(text.lines().count(), 6);
 }
 
+/// B.10: both answers `/v1/kinematics` gives (JSON, and CSV for `Accept: text/csv`) are
+/// documented content types of its 200.
+#[tokio::test]
+async fn kinematics_answers_are_in_documented_content_types() {
+    let base = start(Config::default()).await;
+    let doc: Value = reqwest::get(format!("{base}/openapi.json"))
+        .await
+        .expect("document")
+        .json()
+        .await
+        .expect("json");
+    let content = &doc["paths"]["/v1/kinematics"]["post"]["responses"]["200"]["content"];
+    for accept in ["application/json", "text/csv"] {
+        let out = post_csv(&base, "/v1/kinematics", csv_rows(5), accept).await;
+        assert_eq!(out.status().as_u16(), 200);
+        let sent = out.headers()["content-type"].to_str().expect("ascii");
+        let media = sent.split(';').next().expect("a media type").trim();
+        assert!(
+            content.get(media).is_some(),
+            "{media} (asked {accept}) is not documented: {content}"
+        );
+    }
+}
+
 #[tokio::test]
 async fn kinematics_csv_errors_name_the_column_and_row() {
     let base = start(Config::default()).await;
@@ -265,4 +289,23 @@ async fn a_csv_upload_is_recognised_whatever_the_case_of_its_type() {
     assert_eq!(r.status().as_u16(), 200);
     let c: Value = r.json().await.expect("json");
     assert!(close(&c["velocity_center_y"][5], 40.0));
+}
+
+/// The contract allows any roll stiffness > 0: even a subnormal one gives defined
+/// load-transfer coefficients (1/k overflowed to ∞ and made them 0/0, found by
+/// schemathesis).
+#[tokio::test]
+async fn a_subnormal_roll_stiffness_keeps_the_coefficients_defined() {
+    let base = start(Config::default()).await;
+    let body = json!({"preset": "formula", "patch": {"front": {"roll_stiffness": 5e-324},
+        "rear": {"roll_stiffness": 5e-324}}});
+    let (status, r) = post_json(&base, "/v1/setup/analyze", &body).await;
+    assert_eq!(status, 200, "{r}");
+    for xi in ["xi_11", "xi_12", "xi_21", "xi_22"] {
+        assert!(
+            r["load_transfer_coefficients"][xi].is_number(),
+            "{xi}: {}",
+            r["load_transfer_coefficients"]
+        );
+    }
 }

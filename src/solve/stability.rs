@@ -1,0 +1,352 @@
+//! Stability of a steady state (model.md section 13): the transient equations at
+//! constant forward speed, linearised exactly (dual numbers through the same generic
+//! residual as the steady state, no finite differences), and the eigenvalues of their
+//! state matrix.
+//!
+//! At constant speed the states are x = (v, r) and the algebraic unknowns
+//! w = (v̇, ṙ, ω_h, Δω, N_X), with G(x, w) = R1–R5 = 0. The state matrix is the
+//! (v̇, ṙ) rows of dw/dx = −(∂G/∂w)⁻¹ ∂G/∂x.
+
+use nalgebra::{SMatrix, SVector};
+use num_dual::{DualSVec64, jacobian};
+
+use super::continuation::{Branch, End, PointRole};
+use super::problem::{DELTA, Problem, Y};
+use super::refine;
+use crate::model::tyre::Tyre;
+use crate::model::{Rates, Vehicle};
+
+/// One eigenvalue λ of a state matrix, 1/s.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Eigenvalue {
+    /// Re λ, 1/s (negative: the mode decays).
+    pub re: f64,
+    /// Im λ, rad/s (non-zero: the mode oscillates).
+    pub im: f64,
+}
+
+impl Eigenvalue {
+    /// |λ|/2π, Hz, for a complex eigenvalue; `None` for a real one.
+    pub fn natural_frequency_hz(&self) -> Option<f64> {
+        (self.im != 0.0).then(|| self.re.hypot(self.im) / std::f64::consts::TAU)
+    }
+
+    /// −Re λ/|λ| (dimensionless), for a complex eigenvalue; `None` for a real one.
+    pub fn damping_ratio(&self) -> Option<f64> {
+        (self.im != 0.0).then(|| -self.re / self.re.hypot(self.im))
+    }
+}
+
+/// The `N` modes of a steady state: its eigenvalues, 1/s, by decreasing real part,
+/// then decreasing imaginary part.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Modes<const N: usize> {
+    /// λ1 … λN, 1/s.
+    pub eigenvalues: [Eigenvalue; N],
+}
+
+/// The two modes at constant forward speed (states v, r).
+pub type ConstantSpeedModes = Modes<2>;
+/// The three modes with the differential housing speed held (states u, v, r).
+pub type HousingSpeedModes = Modes<3>;
+
+impl<const N: usize> Modes<N> {
+    /// Every real part < 0: a small disturbance dies out.
+    pub fn stable(&self) -> bool {
+        self.eigenvalues.iter().all(|l| l.re < 0.0)
+    }
+
+    /// Whether the least stable eigenvalue (the first) is one of a complex pair: a
+    /// loss of stability there is oscillatory, else real.
+    pub fn oscillatory(&self) -> bool {
+        self.eigenvalues[0].im != 0.0
+    }
+
+    fn sorted(mut eigenvalues: [Eigenvalue; N]) -> Self {
+        eigenvalues.sort_by(|a, b| b.re.total_cmp(&a.re).then(b.im.total_cmp(&a.im)));
+        Self { eigenvalues }
+    }
+}
+
+/// Why no eigenvalues could be computed.
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+pub enum StabilityError {
+    /// ∂G/∂w is singular (or not finite): the accelerations are not defined by the
+    /// state.
+    #[error("the accelerations are not determined at this state (∂G/∂w is singular)")]
+    Singular,
+}
+
+/// The state matrix (1/s, rows and columns v, r) at constant forward speed `u` (m/s)
+/// of the steady state `x = [v, r, ω_h, Δω, N_X]` (SI) at road-wheel steer `delta`
+/// (rad) and pseudo longitudinal acceleration `ax_pseudo` (m/s²).
+pub fn constant_speed_matrix<T: Tyre>(
+    vehicle: &Vehicle<T>,
+    u: f64,
+    ax_pseudo: f64,
+    x: [f64; 5],
+    delta: f64,
+) -> Result<SMatrix<f64, 2, 2>, StabilityError> {
+    // z = (v, r | v̇, ṙ, ω_h, Δω, N_X); the residuals scaled as the solver scales them.
+    let [v, r, omega_h, delta_omega, n_x] = x;
+    let z = SVector::<f64, 7>::from([v, r, 0.0, 0.0, omega_h, delta_omega, n_x]);
+    let scale = vehicle.residual_scale();
+    let (_, jac) = jacobian(
+        |z: SVector<DualSVec64<7>, 7>| {
+            let rates = Rates {
+                u_dot: 0.0.into(),
+                v_dot: z[2],
+                r_dot: z[3],
+            };
+            let residual = vehicle
+                .transient(
+                    u.into(),
+                    ax_pseudo,
+                    [z[0], z[1], z[4], z[5], z[6]],
+                    delta.into(),
+                    rates,
+                )
+                .residual;
+            SVector::<DualSVec64<7>, 5>::from([0, 1, 2, 3, 4].map(|k| residual[k] / scale[k]))
+        },
+        &z,
+    );
+    let g_x: SMatrix<f64, 5, 2> = jac.fixed_columns::<2>(0).into_owned();
+    let g_w: SMatrix<f64, 5, 5> = jac.fixed_columns::<5>(2).into_owned();
+    let dw_dx = g_w.lu().solve(&g_x).ok_or(StabilityError::Singular)?;
+    let a = -dw_dx.fixed_rows::<2>(0).into_owned();
+    if a.iter().all(|x| x.is_finite()) {
+        Ok(a)
+    } else {
+        Err(StabilityError::Singular)
+    }
+}
+
+/// The two constant-speed modes of a steady state (arguments as
+/// [`constant_speed_matrix`]).
+pub fn constant_speed<T: Tyre>(
+    vehicle: &Vehicle<T>,
+    u: f64,
+    ax_pseudo: f64,
+    x: [f64; 5],
+    delta: f64,
+) -> Result<ConstantSpeedModes, StabilityError> {
+    let a = constant_speed_matrix(vehicle, u, ax_pseudo, x, delta)?;
+    Ok(Modes::sorted(eigenvalues_2x2(&a)))
+}
+
+/// The state matrix (1/s, rows and columns u, v, r) with the differential housing
+/// speed ω_h held at the steady state's (the chapter's inputs ω_h and δ_v): states
+/// (u, v, r), algebraic unknowns (u̇, v̇, ṙ, Δω, N_X). Arguments as
+/// [`constant_speed_matrix`].
+pub fn housing_speed_matrix<T: Tyre>(
+    vehicle: &Vehicle<T>,
+    u: f64,
+    ax_pseudo: f64,
+    x: [f64; 5],
+    delta: f64,
+) -> Result<SMatrix<f64, 3, 3>, StabilityError> {
+    // z = (u, v, r | u̇, v̇, ṙ, Δω, N_X).
+    let [v, r, omega_h, delta_omega, n_x] = x;
+    let z = SVector::<f64, 8>::from([u, v, r, 0.0, 0.0, 0.0, delta_omega, n_x]);
+    let scale = vehicle.residual_scale();
+    let (_, jac) = jacobian(
+        |z: SVector<DualSVec64<8>, 8>| {
+            let rates = Rates {
+                u_dot: z[3],
+                v_dot: z[4],
+                r_dot: z[5],
+            };
+            let residual = vehicle
+                .transient(
+                    z[0],
+                    ax_pseudo,
+                    [z[1], z[2], omega_h.into(), z[6], z[7]],
+                    delta.into(),
+                    rates,
+                )
+                .residual;
+            SVector::<DualSVec64<8>, 5>::from([0, 1, 2, 3, 4].map(|k| residual[k] / scale[k]))
+        },
+        &z,
+    );
+    let g_x: SMatrix<f64, 5, 3> = jac.fixed_columns::<3>(0).into_owned();
+    let g_w: SMatrix<f64, 5, 5> = jac.fixed_columns::<5>(3).into_owned();
+    let dw_dx = g_w.lu().solve(&g_x).ok_or(StabilityError::Singular)?;
+    let a = -dw_dx.fixed_rows::<3>(0).into_owned();
+    if a.iter().all(|x| x.is_finite()) {
+        Ok(a)
+    } else {
+        Err(StabilityError::Singular)
+    }
+}
+
+/// The three modes with the housing speed held (arguments as
+/// [`constant_speed_matrix`]).
+pub fn housing_speed<T: Tyre>(
+    vehicle: &Vehicle<T>,
+    u: f64,
+    ax_pseudo: f64,
+    x: [f64; 5],
+    delta: f64,
+) -> Result<HousingSpeedModes, StabilityError> {
+    let a = housing_speed_matrix(vehicle, u, ax_pseudo, x, delta)?;
+    let eigenvalues = a.complex_eigenvalues();
+    Ok(Modes::sorted([0, 1, 2].map(|k| {
+        let l = eigenvalues[k];
+        // A real eigenvalue of a real matrix: an exact 0 imaginary part.
+        let im = if l.im.abs() <= 1e-12 * l.norm() {
+            0.0
+        } else {
+            l.im
+        };
+        Eigenvalue { re: l.re, im }
+    })))
+}
+
+/// The eigenvalues of a real 2×2 matrix, by decreasing real part, then decreasing
+/// imaginary part.
+pub fn eigenvalues_2x2(a: &SMatrix<f64, 2, 2>) -> [Eigenvalue; 2] {
+    let half_trace = 0.5 * (a[(0, 0)] + a[(1, 1)]);
+    // (λ − half_trace)² = half_trace² − det = ((a − d)/2)² + b c, written with the
+    // difference of the diagonal so that a near-double root keeps its digits.
+    let half_gap = 0.5 * (a[(0, 0)] - a[(1, 1)]);
+    let disc = half_gap * half_gap + a[(0, 1)] * a[(1, 0)];
+    if disc >= 0.0 {
+        let root = disc.sqrt();
+        [
+            Eigenvalue {
+                re: half_trace + root,
+                im: 0.0,
+            },
+            Eigenvalue {
+                re: half_trace - root,
+                im: 0.0,
+            },
+        ]
+    } else {
+        let root = (-disc).sqrt();
+        [
+            Eigenvalue {
+                re: half_trace,
+                im: root,
+            },
+            Eigenvalue {
+                re: half_trace,
+                im: -root,
+            },
+        ]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn matrix(a: f64, b: f64, c: f64, d: f64) -> SMatrix<f64, 2, 2> {
+        SMatrix::<f64, 2, 2>::new(a, b, c, d)
+    }
+
+    #[test]
+    fn eigenvalues_of_known_matrices() {
+        // Real: diag(−1, −3) rotated keeps its eigenvalues.
+        let l = eigenvalues_2x2(&matrix(-2.0, 1.0, 1.0, -2.0));
+        assert_relative_eq!(l[0].re, -1.0, max_relative = 1e-15);
+        assert_relative_eq!(l[1].re, -3.0, max_relative = 1e-15);
+        assert_eq!((l[0].im, l[1].im), (0.0, 0.0));
+        // Complex: −1 ± 2j, the positive imaginary part first.
+        let l = eigenvalues_2x2(&matrix(-1.0, -2.0, 2.0, -1.0));
+        assert_eq!(
+            (l[0].re, l[0].im, l[1].re, l[1].im),
+            (-1.0, 2.0, -1.0, -2.0)
+        );
+        assert_relative_eq!(
+            l[0].natural_frequency_hz().expect("complex"),
+            5.0_f64.sqrt() / std::f64::consts::TAU
+        );
+        assert_relative_eq!(l[0].damping_ratio().expect("complex"), 1.0 / 5.0_f64.sqrt());
+        assert_eq!(Eigenvalue { re: -1.0, im: 0.0 }.damping_ratio(), None);
+    }
+}
+
+/// How stability is lost along a constant-speed line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LossKind {
+    /// A real eigenvalue crosses zero (at the fold, or before it).
+    Real,
+    /// A complex pair crosses the imaginary axis: the car starts to oscillate.
+    Oscillatory,
+}
+
+impl LossKind {
+    /// The name used at the API: `real`, `oscillatory`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Real => "real",
+            Self::Oscillatory => "oscillatory",
+        }
+    }
+}
+
+/// Where a constant-speed line first stops being stable.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StabilityLoss {
+    /// Road-wheel steer δ, rad (located to 1e-6° or better).
+    pub delta: f64,
+    /// ã_y = u r there, m/s².
+    pub ay: f64,
+    /// Real or oscillatory.
+    pub kind: LossKind,
+}
+
+/// Width in δ to which a loss of stability is located, rad (1e-6°).
+const LOSS_TOLERANCE: f64 = 1e-6 * std::f64::consts::PI / 180.0;
+
+/// The first steer along the traced primary `branch` of `problem` where the
+/// constant-speed modes stop being stable, or `None` if the whole branch is stable and
+/// does not end at a fold. A fold reached while still stable is a real loss at the
+/// fold (its real eigenvalue is zero there). Between two branch points the steer is
+/// bisected with solves at fixed δ.
+pub fn stability_loss<T: Tyre>(problem: &Problem<'_, T>, branch: &Branch) -> Option<StabilityLoss> {
+    let modes_at = |y: &Y| {
+        let (x, delta) = problem.si(y);
+        constant_speed(problem.vehicle, problem.u, problem.ax_pseudo, x, delta).ok()
+    };
+    let stable_at = |y: &Y| modes_at(y).is_some_and(|m| m.stable());
+    let loss = |y: &Y, kind| StabilityLoss {
+        delta: y[DELTA],
+        ay: problem.ay(y),
+        kind,
+    };
+    let points = &branch.points;
+    let first_unstable = points.iter().position(|p| !stable_at(&p.y));
+    let Some(k) = first_unstable else {
+        return match (branch.end, points.last()) {
+            (End::Fold, Some(fold)) => Some(loss(&fold.y, LossKind::Real)),
+            _ => None,
+        };
+    };
+    let kind = |y: &Y| match modes_at(y) {
+        Some(m) if m.oscillatory() => LossKind::Oscillatory,
+        _ => LossKind::Real,
+    };
+    if k == 0 || points[k].role == PointRole::Fold {
+        // Unstable from straight running on, or only at the fold itself.
+        return Some(loss(&points[k].y, kind(&points[k].y)));
+    }
+    // Bisect (stable, unstable] in δ with true solutions at fixed δ.
+    let (mut lo, mut hi) = (points[k - 1].y, points[k].y);
+    while (hi[DELTA] - lo[DELTA]).abs() > LOSS_TOLERANCE {
+        let mid = 0.5 * (lo[DELTA] + hi[DELTA]);
+        let Ok(s) = refine::at_delta(problem, branch, mid) else {
+            break;
+        };
+        if stable_at(&s.y) {
+            lo = s.y;
+        } else {
+            hi = s.y;
+        }
+    }
+    Some(loss(&hi, kind(&hi)))
+}
