@@ -484,6 +484,9 @@ paths:
           - gp2
           - fsae
           - road
+          - formula-mf
+          - gp2-mf
+          - fsae-mf
       responses:
         '200':
           description: The preset
@@ -933,6 +936,9 @@ components:
             - gp2
             - fsae
             - road
+            - formula-mf
+            - gp2-mf
+            - fsae-mf
             - null
           setup:
             oneOf:
@@ -986,6 +992,9 @@ components:
               - gp2
               - fsae
               - road
+              - formula-mf
+              - gp2-mf
+              - fsae-mf
             setup:
               type: 'null'
       - anyOf:
@@ -1449,6 +1458,9 @@ components:
             - gp2
             - fsae
             - road
+            - formula-mf
+            - gp2-mf
+            - fsae-mf
             - null
           setup:
             oneOf:
@@ -1480,6 +1492,9 @@ components:
               - gp2
               - fsae
               - road
+              - formula-mf
+              - gp2-mf
+              - fsae-mf
             setup:
               type: 'null'
       description: |-
@@ -2413,6 +2428,9 @@ components:
             - gp2
             - fsae
             - road
+            - formula-mf
+            - gp2-mf
+            - fsae-mf
             - null
           setup:
             oneOf:
@@ -2472,6 +2490,9 @@ components:
               - gp2
               - fsae
               - road
+              - formula-mf
+              - gp2-mf
+              - fsae-mf
             setup:
               type: 'null'
       description: |-
@@ -3161,6 +3182,9 @@ components:
             - gp2
             - fsae
             - road
+            - formula-mf
+            - gp2-mf
+            - fsae-mf
             - null
           setup:
             oneOf:
@@ -3198,6 +3222,9 @@ components:
               - gp2
               - fsae
               - road
+              - formula-mf
+              - gp2-mf
+              - fsae-mf
             setup:
               type: 'null'
       - oneOf:

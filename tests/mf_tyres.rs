@@ -157,7 +157,7 @@ fn every_point_of_every_mf_preset_map_is_a_verified_solution() {
         }
         // The MF tyre makes a different car from the section 4 one.
         let base = map(&setup(id.trim_end_matches("-mf")), &default_grid(id), 0.0);
-        let top = |m: &gripmap::map::Map| m.constant_speed[0].limit.as_ref().map(|p| p.ay);
+        let top = |m: &gripmap::map::Map| m.lines.constant_speed[0].limit.as_ref().map(|p| p.ay);
         assert_ne!(top(&m), top(&base), "{id}");
     }
 }

@@ -117,8 +117,9 @@ pub async fn get(id: Result<Path<String>, PathRejection>) -> Result<Json<TireDet
         super::error::TyreComputeErrors))]
 pub async fn post_forces(
     State(state): State<AppState>,
-    JsonBody(body): JsonBody,
+    body: JsonBody,
 ) -> Result<Json<ForcesAnswer>, AppError> {
+    let body = body.value()?;
     compute(&state, move |_| {
         crate::request::tyres::forces(body).map_err(AppError::from)
     })
@@ -134,8 +135,8 @@ pub async fn post_forces(
     responses(
         (status = 200, description = "The curves", body = Curves),
         super::error::TyreComputeErrors))]
-pub async fn post_curves(JsonBody(body): JsonBody) -> Result<Json<Curves>, AppError> {
-    crate::request::tyres::curves_of(body)
+pub async fn post_curves(body: JsonBody) -> Result<Json<Curves>, AppError> {
+    crate::request::tyres::curves_of(body.value()?)
         .map(Json)
         .map_err(AppError::from)
 }
