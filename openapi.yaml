@@ -1697,15 +1697,19 @@ components:
         fx:
           type: array
           items:
-            type: number
+            type:
+            - number
+            - 'null'
             format: double
-          description: Longitudinal force, N.
+          description: Longitudinal force, N (null where the model's force is not finite).
         fy:
           type: array
           items:
-            type: number
+            type:
+            - number
+            - 'null'
             format: double
-          description: Lateral force, N.
+          description: Lateral force, N (null where the model's force is not finite).
         fz:
           type: number
           format: double
@@ -1959,9 +1963,11 @@ components:
         fx:
           type: array
           items:
-            type: number
+            type:
+            - number
+            - 'null'
             format: double
-          description: Longitudinal force, N.
+          description: Longitudinal force, N (null where the model's force is not finite).
         fz:
           type: number
           format: double
@@ -1989,9 +1995,11 @@ components:
         fy:
           type: array
           items:
-            type: number
+            type:
+            - number
+            - 'null'
             format: double
-          description: Lateral force, N.
+          description: Lateral force, N (null where the model's force is not finite).
         fz:
           type: number
           format: double

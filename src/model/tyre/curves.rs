@@ -17,7 +17,8 @@ pub struct FyAlpha {
     pub fz: f64,
     /// Slip angle α, deg.
     pub alpha_deg: Vec<f64>,
-    /// Lateral force, N.
+    /// Lateral force, N (null where the model's force is not finite).
+    #[schema(value_type = Vec<Option<f64>>)]
     pub fy: Vec<f64>,
 }
 
@@ -28,7 +29,8 @@ pub struct FxKappa {
     pub fz: f64,
     /// Practical longitudinal slip κ (dimensionless).
     pub kappa: Vec<f64>,
-    /// Longitudinal force, N.
+    /// Longitudinal force, N (null where the model's force is not finite).
+    #[schema(value_type = Vec<Option<f64>>)]
     pub fx: Vec<f64>,
 }
 
@@ -39,9 +41,11 @@ pub struct FxKappa {
 pub struct Ellipse {
     /// Vertical load, N.
     pub fz: f64,
-    /// Longitudinal force, N.
+    /// Longitudinal force, N (null where the model's force is not finite).
+    #[schema(value_type = Vec<Option<f64>>)]
     pub fx: Vec<f64>,
-    /// Lateral force, N.
+    /// Lateral force, N (null where the model's force is not finite).
+    #[schema(value_type = Vec<Option<f64>>)]
     pub fy: Vec<f64>,
 }
 
