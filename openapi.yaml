@@ -190,6 +190,8 @@ paths:
         schema:
           type: number
           format: double
+          maximum: 5000
+          exclusiveMinimum: 0
       - name: yaw_inertia
         in: query
         description: 'CSV uploads: yaw inertia J_z, kg m², for x_N.'
@@ -197,6 +199,8 @@ paths:
         schema:
           type: number
           format: double
+          maximum: 100000
+          exclusiveMinimum: 0
       - name: r_dot_window_s
         in: query
         description: 'CSV uploads: window of the ṙ estimate, s (default 0.1).'
@@ -204,6 +208,8 @@ paths:
         schema:
           type: number
           format: double
+          maximum: 10
+          exclusiveMinimum: 0
       requestBody:
         content:
           application/json:

@@ -86,6 +86,9 @@ pub async fn post_kinematics(
     headers: HeaderMap,
     upload: Upload,
 ) -> Result<Response, AppError> {
+    // The query is checked whatever the body (the document gives its bounds for every
+    // upload; a JSON body carries its own options).
+    let csv_options = query.validate()?;
     let csv_out = wants_csv(&headers);
     let max_values = state.config.max_output_values;
     let (content_type, bytes) = compute(&state, move |job| {
@@ -96,7 +99,7 @@ pub async fn post_kinematics(
                     format!("the CSV is not UTF-8: {e}"),
                 )
             })?;
-            let options = query.validate()?;
+            let options = csv_options;
             (
                 analysis::parse_csv(text).map_err(kinematics_error)?,
                 options,

@@ -94,6 +94,33 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
         false,
     );
     preset_path_ids(doc, &presets);
+    query_bounds(doc);
+}
+
+/// The bounds of `/v1/kinematics`' query parameters, from [`kinematics::KinematicsQuery`]'s
+/// rules (the same the request layer checks).
+fn query_bounds(doc: &mut utoipa::openapi::OpenApi) {
+    use setup_rules::Ruled;
+    use utoipa::openapi::RefOr;
+    use utoipa::openapi::schema::Schema;
+    let Some(post) = doc
+        .paths
+        .paths
+        .get_mut("/v1/kinematics")
+        .and_then(|item| item.post.as_mut())
+    else {
+        return;
+    };
+    for parameter in post.parameters.iter_mut().flatten() {
+        if let RefOr::T(parameter) = parameter
+            && let Some(rule) = kinematics::KinematicsQuery::RULES
+                .iter()
+                .find(|rule| rule.name == parameter.name)
+            && let Some(RefOr::T(Schema::Object(number))) = parameter.schema.as_mut()
+        {
+            setup_rules::set_bounds(number, &rule.range);
+        }
+    }
 }
 
 /// The `{id}` of `/v1/presets/{id}` is one of the presets.

@@ -410,3 +410,50 @@ async fn every_numeric_request_bound_is_the_servers() {
     }
     assert!(probed >= 60, "{probed} probes");
 }
+
+/// The query parameters of a CSV `/v1/kinematics` upload: their bounds read from the
+/// document, the bound accepted and just outside it a 422 naming the parameter.
+#[tokio::test]
+async fn kinematics_query_bounds_are_the_servers() {
+    let base = start(Config::default()).await;
+    let doc = get(&base, "/openapi.json").await;
+    let parameters = doc["paths"]["/v1/kinematics"]["post"]["parameters"]
+        .as_array()
+        .expect("parameters");
+    let csv = "t,u,beta_hat_deg,r,ax,ay\n0,20,0,0.5,0,10\n0.01,20,0,0.5,0,10\n0.02,20,0,0.5,0,10\n";
+    let mut probed = 0;
+    for parameter in parameters {
+        let name = parameter["name"].as_str().expect("a name");
+        let (min, max, min_exclusive, max_exclusive) = bounds(&parameter["schema"]);
+        let (Some(min), Some(max)) = (min, max) else {
+            panic!("{name} has no finite range: {parameter}");
+        };
+        let inside_min = if min_exclusive { min.next_up() } else { min };
+        let outside_min = if min_exclusive { min } else { min.next_down() };
+        let inside_max = if max_exclusive { max.next_down() } else { max };
+        let outside_max = if max_exclusive { max } else { max.next_up() };
+        for (value, accepted) in [
+            (inside_min, true),
+            (outside_min, false),
+            (inside_max, true),
+            (outside_max, false),
+        ] {
+            let response = reqwest::Client::new()
+                .post(format!("{base}/v1/kinematics?{name}={value:e}"))
+                .header("content-type", "text/csv")
+                .body(csv)
+                .send()
+                .await
+                .expect("request");
+            let status = response.status().as_u16();
+            let answer: Value = response.json().await.expect("JSON");
+            assert_eq!(status == 200, accepted, "{name} = {value}: {answer}");
+            if !accepted {
+                assert_eq!(status, 422);
+                assert_eq!(answer["error"]["fields"][0]["path"], name, "{answer}");
+            }
+            probed += 1;
+        }
+    }
+    assert_eq!(probed, 12);
+}
