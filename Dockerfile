@@ -7,12 +7,13 @@ COPY .cargo ./.cargo
 COPY src ./src
 COPY benches ./benches
 COPY presets ./presets
+COPY tyres ./tyres
 COPY static ./static
 COPY openapi.yaml ./
 RUN cargo build --release --locked --bin gripmap
 
-# Run: a small Debian image, a non-root user, the one binary (the page and the
-# presets are embedded in it).
+# Run: a small Debian image, a non-root user, the one binary (the page, the presets
+# and the tyre library are embedded in it).
 FROM debian:bookworm-slim
 RUN apt-get update \
     && apt-get install -y --no-install-recommends curl=7.88.* ca-certificates=20230311* \
