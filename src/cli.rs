@@ -16,6 +16,16 @@ pub enum Car {
     SetUp(Box<SetUp>),
 }
 
+impl Car {
+    /// The body members `setup` and `preset` of this car (one of them given).
+    fn members(self) -> (Option<SetUp>, Option<String>) {
+        match self {
+            Car::Preset(id) => (None, Some(id)),
+            Car::SetUp(setup) => (Some(*setup), None),
+        }
+    }
+}
+
 /// A number of an option's text.
 fn number(s: &str) -> Result<f64, String> {
     s.trim()
@@ -87,10 +97,7 @@ fn option<T>(
 
 /// The `/v1/map` body of a car and options (only what was given).
 pub fn map_body(car: Car, grid: &GridOptions) -> Result<MapBody, String> {
-    let (setup, preset) = match car {
-        Car::Preset(id) => (None, Some(id)),
-        Car::SetUp(setup) => (Some(*setup), None),
-    };
+    let (setup, preset) = car.members();
     Ok(MapBody {
         setup,
         preset,
@@ -112,10 +119,7 @@ pub fn analyze_body(
     lateral_acceleration: Option<f64>,
     lateral_force: Option<f64>,
 ) -> AnalyzeBody {
-    let (setup, preset) = match car {
-        Car::Preset(id) => (None, Some(id)),
-        Car::SetUp(setup) => (Some(*setup), None),
-    };
+    let (setup, preset) = car.members();
     AnalyzeBody {
         setup,
         preset,

@@ -215,6 +215,23 @@ impl<T: Tyre> Vehicle<T> {
         [0, 1, 2, 3, 4].map(|k| r[k] / rs[k])
     }
 
+    /// The residuals of [`Self::transient`] divided by [`Self::residual_scale`], at SI
+    /// unknowns: what the linearisations of the steady state (stability, gradients)
+    /// differentiate, scaled as the solver scales its residuals.
+    #[inline]
+    pub fn scaled_transient<D: Scalar>(
+        &self,
+        u: D,
+        ax_pseudo: f64,
+        x: [D; 5],
+        delta: D,
+        rates: Rates<D>,
+    ) -> [D; 5] {
+        let r = self.transient(u, ax_pseudo, x, delta, rates).residual;
+        let rs = self.residual_scale();
+        [0, 1, 2, 3, 4].map(|k| r[k] / rs[k])
+    }
+
     /// Evaluates the model at SI unknowns `x = [v, r, ω_h, Δω, N_X]`, forward speed `u`
     /// (m/s), pseudo longitudinal acceleration `ax_pseudo` (m/s²) and road-wheel steer
     /// `delta` (rad).

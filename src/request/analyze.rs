@@ -61,15 +61,15 @@ impl Ruled for AnalyzeBody {
     ];
     const LISTS: &'static [ListRule<Self>] = &[
         ListRule {
-            min_items: 0,
             name: "speeds",
+            min_items: 0,
             max_items: MAX_SPEEDS,
             item: SPEED_MS,
             get: |b| b.speeds.as_deref(),
         },
         ListRule {
-            min_items: 0,
             name: "speeds_kmh",
+            min_items: 0,
             max_items: MAX_SPEEDS,
             item: SPEED_KMH,
             get: |b| b.speeds_kmh.as_deref(),

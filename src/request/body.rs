@@ -67,7 +67,8 @@ fn reject_positional(body: &Value) -> Result<(), RequestError> {
     Ok(())
 }
 
-/// The set-up (`setup`) and steer range (`steer_deg`) members of one object, if given.
+/// The `setup` member of one object, if given (a steer range refuses an array in its
+/// own `Deserialize`).
 fn check_object_members(members: &Map<String, Value>, prefix: &str) -> Result<(), FieldError> {
     if let Some(setup) = members.get("setup") {
         precheck_setup(setup).map_err(|e| e.within(&super::rules::join(prefix, "setup")))?;
@@ -223,16 +224,6 @@ struct RangeMembers {
     step: f64,
 }
 
-impl From<RangeMembers> for StepRange {
-    fn from(r: RangeMembers) -> Self {
-        StepRange {
-            from: r.from,
-            to: r.to,
-            step: r.step,
-        }
-    }
-}
-
 /// Deserialises a `{"from", "to", "step"}` object, refusing an array (which serde's
 /// derived structs would match by position).
 fn range_object<'de, D: Deserializer<'de>>(
@@ -329,6 +320,16 @@ impl<'de> Deserialize<'de> for SpeedRange {
             to: r.to,
             step: r.step,
         })
+    }
+}
+
+impl From<SpeedRange> for StepRange {
+    fn from(r: SpeedRange) -> Self {
+        StepRange {
+            from: r.from,
+            to: r.to,
+            step: r.step,
+        }
     }
 }
 
@@ -460,14 +461,7 @@ impl Speeds {
                     );
                     None
                 } else {
-                    Some(
-                        StepRange {
-                            from: range.from,
-                            to: range.to,
-                            step: range.step,
-                        }
-                        .values(),
-                    )
+                    Some(StepRange::from(range).values())
                 }
             }
         }

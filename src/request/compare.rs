@@ -7,11 +7,10 @@ use utoipa::ToSchema;
 use super::RequestError;
 use super::body::{CarMembers, SetUpPatch, Speeds, SteerRange, parse_body};
 use super::map::{
-    GridMembers, LONGITUDINAL_ACCELERATION, MAX_AY_LEVELS, MAX_STEER_LINES, check_solve_count,
-    default_grid,
+    GridMembers, LONGITUDINAL_ACCELERATION, check_solve_count, default_grid, grid_lists,
 };
 use super::setup_rules::{FieldRule, ListRule, Ruled};
-use super::validate::{AY_LEVEL, Report, STEER_LINE};
+use super::validate::Report;
 use crate::map::MapRequest;
 use crate::setup::SetUp;
 
@@ -62,22 +61,8 @@ pub struct CompareEntry {
 impl Ruled for CompareBody {
     const COMPONENT: &'static str = "CompareBody";
     const RULES: &'static [FieldRule<Self>] = &[];
-    const LISTS: &'static [ListRule<Self>] = &[
-        ListRule {
-            min_items: 0,
-            name: "steer_lines_deg",
-            max_items: MAX_STEER_LINES,
-            item: STEER_LINE,
-            get: |b| b.steer_lines_deg.as_deref(),
-        },
-        ListRule {
-            min_items: 0,
-            name: "ay_levels",
-            max_items: MAX_AY_LEVELS,
-            item: AY_LEVEL,
-            get: |b| b.ay_levels.as_deref(),
-        },
-    ];
+    const LISTS: &'static [ListRule<Self>] =
+        &grid_lists::<Self>(|b| b.steer_lines_deg.as_deref(), |b| b.ay_levels.as_deref());
 }
 
 impl Ruled for CompareEntry {
@@ -136,9 +121,6 @@ impl CompareBody {
         // them) so that the grid's errors keep its members' order.
         let mut rules = Report::default();
         rules.rules("", &self);
-        if let Some(range) = &self.steer_deg {
-            rules.rules("steer_deg", range);
-        }
         let entries = if ENTRIES.contains(&n) {
             self.entries
         } else {

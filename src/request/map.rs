@@ -58,22 +58,33 @@ impl Ruled for MapBody {
         range: LONGITUDINAL_ACCELERATION,
         get: |b| b.ax_pseudo,
     }];
-    const LISTS: &'static [ListRule<Self>] = &[
+    const LISTS: &'static [ListRule<Self>] =
+        &grid_lists::<Self>(|b| b.steer_lines_deg.as_deref(), |b| b.ay_levels.as_deref());
+}
+
+/// The rules of a body's grid lists (`steer_lines_deg`, `ay_levels`): their most items
+/// and their items' ranges, which [`validate_grid`] checks again on the grid built
+/// from them (the same constants, so an item out of range is reported once).
+pub const fn grid_lists<T>(
+    steer_lines_deg: fn(&T) -> Option<&[f64]>,
+    ay_levels: fn(&T) -> Option<&[f64]>,
+) -> [ListRule<T>; 2] {
+    [
         ListRule {
-            min_items: 0,
             name: "steer_lines_deg",
+            min_items: 0,
             max_items: MAX_STEER_LINES,
             item: STEER_LINE,
-            get: |b| b.steer_lines_deg.as_deref(),
+            get: steer_lines_deg,
         },
         ListRule {
-            min_items: 0,
             name: "ay_levels",
+            min_items: 0,
             max_items: MAX_AY_LEVELS,
             item: AY_LEVEL,
-            get: |b| b.ay_levels.as_deref(),
+            get: ay_levels,
         },
-    ];
+    ]
 }
 
 /// A parsed, validated map request: what to compute and whether the answer has
@@ -100,9 +111,6 @@ impl MapBody {
         // them) so that the grid's errors keep its members' order.
         let mut rules = Report::default();
         rules.rules("", &self);
-        if let Some(range) = &self.steer_deg {
-            rules.rules("steer_deg", range);
-        }
         let car = CarMembers {
             setup: self.setup,
             preset: self.preset,

@@ -45,19 +45,15 @@ pub fn gradients<T: Tyre>(
     }
     // z = (v, r, ω_h, Δω, N_X | u, δ); residuals scaled as the solver scales them.
     let z = SVector::<f64, 7>::from([x[0], x[1], x[2], x[3], x[4], u, delta]);
-    let scale = vehicle.residual_scale();
     let (_, jac) = jacobian(
         |z: SVector<DualSVec64<7>, 7>| {
-            let residual = vehicle
-                .transient(
-                    z[5],
-                    ax_pseudo,
-                    [z[0], z[1], z[2], z[3], z[4]],
-                    z[6],
-                    Rates::zero(),
-                )
-                .residual;
-            SVector::<DualSVec64<7>, 5>::from([0, 1, 2, 3, 4].map(|k| residual[k] / scale[k]))
+            SVector::from(vehicle.scaled_transient(
+                z[5],
+                ax_pseudo,
+                [z[0], z[1], z[2], z[3], z[4]],
+                z[6],
+                Rates::zero(),
+            ))
         },
         &z,
     );

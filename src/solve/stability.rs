@@ -90,7 +90,6 @@ pub fn constant_speed_matrix<T: Tyre>(
     // z = (v, r | v̇, ṙ, ω_h, Δω, N_X); the residuals scaled as the solver scales them.
     let [v, r, omega_h, delta_omega, n_x] = x;
     let z = SVector::<f64, 7>::from([v, r, 0.0, 0.0, omega_h, delta_omega, n_x]);
-    let scale = vehicle.residual_scale();
     let (_, jac) = jacobian(
         |z: SVector<DualSVec64<7>, 7>| {
             let rates = Rates {
@@ -98,23 +97,29 @@ pub fn constant_speed_matrix<T: Tyre>(
                 v_dot: z[2],
                 r_dot: z[3],
             };
-            let residual = vehicle
-                .transient(
-                    u.into(),
-                    ax_pseudo,
-                    [z[0], z[1], z[4], z[5], z[6]],
-                    delta.into(),
-                    rates,
-                )
-                .residual;
-            SVector::<DualSVec64<7>, 5>::from([0, 1, 2, 3, 4].map(|k| residual[k] / scale[k]))
+            SVector::from(vehicle.scaled_transient(
+                u.into(),
+                ax_pseudo,
+                [z[0], z[1], z[4], z[5], z[6]],
+                delta.into(),
+                rates,
+            ))
         },
         &z,
     );
-    let g_x: SMatrix<f64, 5, 2> = jac.fixed_columns::<2>(0).into_owned();
-    let g_w: SMatrix<f64, 5, 5> = jac.fixed_columns::<5>(2).into_owned();
+    state_matrix::<2, 7>(&jac)
+}
+
+/// The state matrix of a linearised transient whose Jacobian `jac` (5 × Z) has the
+/// `S` states first and the 5 algebraic unknowns after them, the state derivatives
+/// first among those: the first `S` rows of −(∂G/∂w)⁻¹ ∂G/∂x.
+fn state_matrix<const S: usize, const Z: usize>(
+    jac: &SMatrix<f64, 5, Z>,
+) -> Result<SMatrix<f64, S, S>, StabilityError> {
+    let g_x: SMatrix<f64, 5, S> = jac.fixed_columns::<S>(0).into_owned();
+    let g_w: SMatrix<f64, 5, 5> = jac.fixed_columns::<5>(S).into_owned();
     let dw_dx = g_w.lu().solve(&g_x).ok_or(StabilityError::Singular)?;
-    let a = -dw_dx.fixed_rows::<2>(0).into_owned();
+    let a = -dw_dx.fixed_rows::<S>(0).into_owned();
     if a.iter().all(|x| x.is_finite()) {
         Ok(a)
     } else {
@@ -149,7 +154,6 @@ pub fn housing_speed_matrix<T: Tyre>(
     // z = (u, v, r | u̇, v̇, ṙ, Δω, N_X).
     let [v, r, omega_h, delta_omega, n_x] = x;
     let z = SVector::<f64, 8>::from([u, v, r, 0.0, 0.0, 0.0, delta_omega, n_x]);
-    let scale = vehicle.residual_scale();
     let (_, jac) = jacobian(
         |z: SVector<DualSVec64<8>, 8>| {
             let rates = Rates {
@@ -157,28 +161,17 @@ pub fn housing_speed_matrix<T: Tyre>(
                 v_dot: z[4],
                 r_dot: z[5],
             };
-            let residual = vehicle
-                .transient(
-                    z[0],
-                    ax_pseudo,
-                    [z[1], z[2], omega_h.into(), z[6], z[7]],
-                    delta.into(),
-                    rates,
-                )
-                .residual;
-            SVector::<DualSVec64<8>, 5>::from([0, 1, 2, 3, 4].map(|k| residual[k] / scale[k]))
+            SVector::from(vehicle.scaled_transient(
+                z[0],
+                ax_pseudo,
+                [z[1], z[2], omega_h.into(), z[6], z[7]],
+                delta.into(),
+                rates,
+            ))
         },
         &z,
     );
-    let g_x: SMatrix<f64, 5, 3> = jac.fixed_columns::<3>(0).into_owned();
-    let g_w: SMatrix<f64, 5, 5> = jac.fixed_columns::<5>(3).into_owned();
-    let dw_dx = g_w.lu().solve(&g_x).ok_or(StabilityError::Singular)?;
-    let a = -dw_dx.fixed_rows::<3>(0).into_owned();
-    if a.iter().all(|x| x.is_finite()) {
-        Ok(a)
-    } else {
-        Err(StabilityError::Singular)
-    }
+    state_matrix::<3, 8>(&jac)
 }
 
 /// The three modes with the housing speed held (arguments as
