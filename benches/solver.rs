@@ -14,6 +14,7 @@ use gripmap::model::tyre::{AnyTyre, MagicFormula6, MfOptions, Tyre};
 use gripmap::setup::{Grid, SetUp, StepRange, preset};
 use gripmap::solve::Problem;
 use gripmap::solve::continuation::{hermite, hermite_crossing, trace};
+use gripmap::solve::linear::linearise;
 use gripmap::solve::newton::{Constraint, solve};
 use gripmap::solve::problem::{DELTA, Y};
 use std::hint::black_box;
@@ -88,6 +89,11 @@ fn solves<T: Tyre>(c: &mut Criterion, vehicle: &Vehicle<T>, suffix: &str) {
     });
     c.bench_function(&format!("jacobian_dual6{suffix}"), |b| {
         b.iter(|| problem.jacobian(black_box(&y)))
+    });
+    // What every reported point adds: its modes and gradients (model.md 13, 14).
+    let (x, delta) = problem.si(&y);
+    c.bench_function(&format!("linearise_dual8{suffix}"), |b| {
+        b.iter(|| linearise(vehicle, 40.0, 0.0, black_box(x), delta))
     });
 }
 

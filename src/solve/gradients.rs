@@ -59,7 +59,24 @@ pub fn gradients<T: Tyre>(
     );
     let j_x: SMatrix<f64, 5, 5> = jac.fixed_columns::<5>(0).into_owned();
     let j_p: SMatrix<f64, 5, 2> = jac.fixed_columns::<2>(5).into_owned();
-    let dx = -j_x.lu().solve(&j_p)?;
+    from_jacobian(vehicle, u, x, delta, &j_x, &j_p)
+}
+
+/// The gradients (arguments as [`gradients`]) from the scaled residuals' Jacobian with
+/// respect to the unknowns, `j_x` (columns v, r, ω_h, Δω, N_X, SI), and to the
+/// parameters, `j_p` (columns u, δ), both at the steady state.
+pub fn from_jacobian<T: Tyre>(
+    vehicle: &Vehicle<T>,
+    u: f64,
+    x: [f64; 5],
+    delta: f64,
+    j_x: &SMatrix<f64, 5, 5>,
+    j_p: &SMatrix<f64, 5, 2>,
+) -> Option<Gradients> {
+    if delta == 0.0 {
+        return None;
+    }
+    let dx = -j_x.lu().solve(j_p)?;
     let (v, r) = (x[0], x[1]);
     let (v_u, v_d, r_u, r_d) = (dx[(0, 0)], dx[(0, 1)], dx[(1, 0)], dx[(1, 1)]);
     // Partial derivatives with respect to (u, δ).

@@ -6,6 +6,7 @@
 
 pub mod continuation;
 pub mod gradients;
+pub mod linear;
 pub mod newton;
 pub mod problem;
 pub mod refine;

@@ -140,6 +140,16 @@ pub fn constant_speed<T: Tyre>(
     Ok(Modes::sorted(eigenvalues_2x2(&a)))
 }
 
+/// The two constant-speed modes from the scaled residuals' Jacobian `jac` at the
+/// steady state, columns (v, r | v̇, ṙ, ω_h, Δω, N_X), SI: what
+/// [`constant_speed`] computes, for a caller that has the Jacobian already.
+pub fn constant_speed_from_jacobian(
+    jac: &SMatrix<f64, 5, 7>,
+) -> Result<ConstantSpeedModes, StabilityError> {
+    let a = state_matrix::<2, 7>(jac)?;
+    Ok(Modes::sorted(eigenvalues_2x2(&a)))
+}
+
 /// The state matrix (1/s, rows and columns u, v, r) with the differential housing
 /// speed ω_h held at the steady state's (the chapter's inputs ω_h and δ_v): states
 /// (u, v, r), algebraic unknowns (u̇, v̇, ṙ, Δω, N_X). Arguments as
@@ -328,17 +338,46 @@ pub fn stability_loss<T: Tyre>(problem: &Problem<'_, T>, branch: &Branch) -> Opt
         // Unstable from straight running on, or only at the fold itself.
         return Some(loss(&points[k].y, kind(&points[k].y)));
     }
-    // Bisect (stable, unstable] in δ with true solutions at fixed δ.
+    // Locate the crossing in (stable, unstable] with true solutions at fixed δ:
+    // regula falsi on the largest real part, Illinois-style (an end kept twice in a
+    // row has its value halved, so both ends converge), bisecting where the modes are
+    // not defined or two steps did not halve the bracket.
+    let growth = |y: &Y| modes_at(y).map(|m| m.eigenvalues[0].re);
     let (mut lo, mut hi) = (points[k - 1].y, points[k].y);
-    while (hi[DELTA] - lo[DELTA]).abs() > LOSS_TOLERANCE {
-        let mid = 0.5 * (lo[DELTA] + hi[DELTA]);
-        let Ok(s) = refine::at_delta(problem, branch, mid) else {
+    let (mut g_lo, mut g_hi) = (growth(&lo), growth(&hi));
+    // Which end the last step kept (lo: −1, hi: +1), and the widths of two steps.
+    let mut kept = 0_i8;
+    let mut widths = [f64::INFINITY; 2];
+    let width = |lo: &Y, hi: &Y| (hi[DELTA] - lo[DELTA]).abs();
+    while width(&lo, &hi) > LOSS_TOLERANCE {
+        let (a, b) = (lo[DELTA], hi[DELTA]);
+        let w = width(&lo, &hi);
+        let fraction = match (g_lo, g_hi) {
+            (Some(ga), Some(gb)) if ga < 0.0 && gb >= 0.0 && w <= 0.5 * widths[1] => {
+                // At least half the tolerance from either end, so that a crossing
+                // next to an end closes the bracket on the next step.
+                let margin = (0.5 * LOSS_TOLERANCE / w).min(0.5);
+                (ga / (ga - gb)).clamp(margin, 1.0 - margin)
+            }
+            _ => 0.5,
+        };
+        widths = [w, widths[0]];
+        let Ok(s) = refine::at_delta(problem, branch, a + fraction * (b - a)) else {
             break;
         };
-        if stable_at(&s.y) {
-            lo = s.y;
+        let g = growth(&s.y);
+        if g.is_some_and(|g| g < 0.0) {
+            (lo, g_lo) = (s.y, g);
+            if kept == 1 {
+                g_hi = g_hi.map(|v| 0.5 * v);
+            }
+            kept = 1;
         } else {
-            hi = s.y;
+            (hi, g_hi) = (s.y, g);
+            if kept == -1 {
+                g_lo = g_lo.map(|v| 0.5 * v);
+            }
+            kept = -1;
         }
     }
     Some(loss(&hi, kind(&hi)))
