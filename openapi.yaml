@@ -2560,6 +2560,42 @@ components:
           type: number
           format: double
           description: Wall time of the computation, ms.
+    ModesReport:
+      type: object
+      description: The eigenvalues of one linearisation.
+      required:
+      - eigenvalues
+      - stable
+      properties:
+        damping_ratio:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: |-
+            −Re λ/|λ| of the complex pair (dimensionless); null when every eigenvalue is
+            real.
+        eigenvalues:
+          type: array
+          items:
+            type: array
+            items:
+              type: number
+              format: double
+          description: |-
+            Each eigenvalue as [Re λ in 1/s, Im λ in rad/s], by decreasing real part, then
+            decreasing imaginary part.
+        natural_frequency_hz:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: '|λ|/2π of the complex pair, Hz; null when every eigenvalue is real.'
+        stable:
+          type: boolean
+          description: |-
+            Every real part is negative (at constant speed false at a fold, where one is
+            zero).
     MuYLoad:
       type: object
       description: Peak lateral friction coefficient against load.
@@ -2661,10 +2697,22 @@ components:
           type: number
           format: double
           description: Lateral acceleration ã_y = u r, m/s².
+        beta_ay:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: ∂β/∂ã_y at constant steering-wheel angle, rad per m/s²; null as `rho_ay`.
         beta_deg:
           type: number
           format: double
           description: Vehicle slip angle degrees(v/u), deg.
+        beta_delta_v:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: ∂β/∂δ_v at constant ã_y, rad per rad; null as `rho_ay`.
         delta_deg:
           type: number
           format: double
@@ -2677,10 +2725,48 @@ components:
           type: number
           format: double
           description: Rear drive force F_x21 + F_x22, N.
+        eig1_im:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'Im λ1, rad/s (non-zero: λ1 and λ2 are a complex pair, the car oscillates).'
+        eig1_re:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'Re λ1 of the least stable constant-speed mode, 1/s (positive: it grows).'
+        eig2_im:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Im λ2, rad/s.
+        eig2_re:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Re λ2, 1/s.
+        handling_ay:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: |-
+            ∂(δ − lρ)/∂ã_y at constant lρ: the understeer gradient of the handling
+            surface, rad per m/s² (positive: understeer); null as `rho_ay`.
         handling_deg:
           type: number
           format: double
           description: degrees(δ − lρ), deg.
+        handling_lrho:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: ∂(δ − lρ)/∂(lρ) at constant ã_y (dimensionless); null as `rho_ay`.
         l_over_r:
           type: number
           format: double
@@ -2719,6 +2805,40 @@ components:
           type: number
           format: double
           description: Curvature ρ = r/u, 1/m.
+        rho_ay:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: |-
+            ∂ρ/∂ã_y at constant steering-wheel angle, 1/m per m/s² (model.md section 14);
+            null at δ = 0 and at a fold.
+        rho_delta_v:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: |-
+            ∂ρ/∂δ_v at constant ã_y, 1/m per rad of steering-wheel angle; null as
+            `rho_ay`.
+        stability:
+          oneOf:
+          - $ref: '#/components/schemas/Stability'
+            description: |-
+              The constant-speed and housing-speed modes with their frequency and
+              damping (model.md section 13): given for a line's limit and by
+              `/v1/solve`, absent from the points of a line (their columns say
+              `stable` and `eig*`).
+          - type: 'null'
+        stable:
+          type:
+          - boolean
+          - 'null'
+          description: |-
+            Both constant-speed eigenvalues have a negative real part (model.md section
+            13): the car holds this turn at this speed, a small disturbance dies out.
+            False at a fold (a real eigenvalue is zero there); null where the modes are not
+            defined (the accelerations are not determined by the state).
         steering_wheel_deg:
           type: number
           format: double
@@ -2770,6 +2890,17 @@ components:
       - wheel_lift
       - tire_outside_range
       - residual
+      - stable
+      - eig1_re
+      - eig1_im
+      - eig2_re
+      - eig2_im
+      - rho_ay
+      - rho_delta_v
+      - beta_ay
+      - beta_delta_v
+      - handling_ay
+      - handling_lrho
       properties:
         alpha1_deg:
           type: array
@@ -2795,12 +2926,28 @@ components:
             type: number
             format: double
           description: Lateral acceleration ã_y = u r, m/s².
+        beta_ay:
+          type: array
+          items:
+            type:
+            - number
+            - 'null'
+            format: double
+          description: ∂β/∂ã_y at constant steering-wheel angle, rad per m/s²; null as `rho_ay`.
         beta_deg:
           type: array
           items:
             type: number
             format: double
           description: Vehicle slip angle degrees(v/u), deg.
+        beta_delta_v:
+          type: array
+          items:
+            type:
+            - number
+            - 'null'
+            format: double
+          description: ∂β/∂δ_v at constant ã_y, rad per rad; null as `rho_ay`.
         delta_deg:
           type: array
           items:
@@ -2819,12 +2966,62 @@ components:
             type: number
             format: double
           description: Rear drive force F_x21 + F_x22, N.
+        eig1_im:
+          type: array
+          items:
+            type:
+            - number
+            - 'null'
+            format: double
+          description: 'Im λ1, rad/s (non-zero: λ1 and λ2 are a complex pair, the car oscillates).'
+        eig1_re:
+          type: array
+          items:
+            type:
+            - number
+            - 'null'
+            format: double
+          description: 'Re λ1 of the least stable constant-speed mode, 1/s (positive: it grows).'
+        eig2_im:
+          type: array
+          items:
+            type:
+            - number
+            - 'null'
+            format: double
+          description: Im λ2, rad/s.
+        eig2_re:
+          type: array
+          items:
+            type:
+            - number
+            - 'null'
+            format: double
+          description: Re λ2, 1/s.
+        handling_ay:
+          type: array
+          items:
+            type:
+            - number
+            - 'null'
+            format: double
+          description: |-
+            ∂(δ − lρ)/∂ã_y at constant lρ: the understeer gradient of the handling
+            surface, rad per m/s² (positive: understeer); null as `rho_ay`.
         handling_deg:
           type: array
           items:
             type: number
             format: double
           description: degrees(δ − lρ), deg.
+        handling_lrho:
+          type: array
+          items:
+            type:
+            - number
+            - 'null'
+            format: double
+          description: ∂(δ − lρ)/∂(lρ) at constant ã_y (dimensionless); null as `rho_ay`.
         l_over_r:
           type: array
           items:
@@ -2881,6 +3078,37 @@ components:
             type: number
             format: double
           description: Curvature ρ = r/u, 1/m.
+        rho_ay:
+          type: array
+          items:
+            type:
+            - number
+            - 'null'
+            format: double
+          description: |-
+            ∂ρ/∂ã_y at constant steering-wheel angle, 1/m per m/s² (model.md section 14);
+            null at δ = 0 and at a fold.
+        rho_delta_v:
+          type: array
+          items:
+            type:
+            - number
+            - 'null'
+            format: double
+          description: |-
+            ∂ρ/∂δ_v at constant ã_y, 1/m per rad of steering-wheel angle; null as
+            `rho_ay`.
+        stable:
+          type: array
+          items:
+            type:
+            - boolean
+            - 'null'
+          description: |-
+            Both constant-speed eigenvalues have a negative real part (model.md section
+            13): the car holds this turn at this speed, a small disturbance dies out.
+            False at a fold (a real eigenvalue is zero there); null where the modes are not
+            defined (the accelerations are not determined by the state).
         steering_wheel_deg:
           type: array
           items:
@@ -3294,6 +3522,14 @@ components:
         points:
           $ref: '#/components/schemas/PointColumns'
           description: The grid points reached, with the limit (and the fold) inserted in δ order.
+        stability_loss:
+          oneOf:
+          - $ref: '#/components/schemas/StabilityLossPoint'
+            description: |-
+              The first steer on the primary branch where the car stops being stable at
+              this speed (model.md section 13); null when the whole line is stable and does
+              not end at a fold.
+          - type: 'null'
         u:
           type: number
           format: double
@@ -3373,6 +3609,44 @@ components:
         minItems: 1
       - $ref: '#/components/schemas/SpeedRange'
       description: 'Forward speeds, m/s: a list, or evenly spaced values.'
+    Stability:
+      type: object
+      description: The modes of one steady state (model.md section 13).
+      properties:
+        constant_speed:
+          oneOf:
+          - $ref: '#/components/schemas/ModesReport'
+            description: With the forward speed held (states v, r); null where not defined.
+          - type: 'null'
+        housing_speed:
+          oneOf:
+          - $ref: '#/components/schemas/ModesReport'
+            description: |-
+              With the differential housing speed held (states u, v, r); null where not
+              defined.
+          - type: 'null'
+    StabilityLossPoint:
+      type: object
+      description: Where a constant-speed line stops being stable.
+      required:
+      - delta_deg
+      - ay
+      - kind
+      properties:
+        ay:
+          type: number
+          format: double
+          description: Lateral acceleration ã_y there, m/s².
+        delta_deg:
+          type: number
+          format: double
+          description: Road-wheel steer δ, deg, located to 1e-6°.
+        kind:
+          type: string
+          description: |-
+            `real` (a real eigenvalue crosses zero: at the fold, or the fold reached while
+            still stable) or `oscillatory` (a complex pair crosses: the car starts to
+            oscillate).
     SteerLineOut:
       type: object
       description: 'A constant-steer line: the primary-branch points at one δ across the speeds.'

@@ -105,3 +105,99 @@ proptest! {
         }
     }
 }
+
+/// (ρ, ã_y, β, lρ) of the steady state at (u, δ), m/s and deg; `None` beyond the
+/// line's reach.
+fn state(s: &SetUp, u: f64, delta_deg: f64) -> Option<[f64; 4]> {
+    use gripmap::map::{Target, solve_point};
+    let p = solve_point(s, u, 0.0, Target::SteerDeg(delta_deg), &|| false).ok()?;
+    Some([p.rho, p.ay, p.v / p.u, p.l_over_r])
+}
+
+/// The six gradients of section 14 from central differences of [`state`] in u and δ
+/// with relative step `h`, turned into the derivatives at constant δ_v, ã_y or lρ by
+/// the chain rule, each with the size of the terms that make it (for a tolerance):
+/// `[(rho_ay, size), (beta_ay, …), (rho_delta_v, …), (beta_delta_v, …),
+/// (handling_ay, …), (handling_lrho, …)]`. `dd_dv` is dδ/dδ_v.
+fn differenced(s: &SetUp, u: f64, delta_deg: f64, h: f64, dd_dv: f64) -> Option<[(f64, f64); 6]> {
+    let (hu, hd) = (h * u, h * delta_deg);
+    let up = state(s, u + hu, delta_deg)?;
+    let um = state(s, u - hu, delta_deg)?;
+    let dp = state(s, u, delta_deg + hd)?;
+    let dm = state(s, u, delta_deg - hd)?;
+    // d/du and d/dδ (per rad) of ρ, ã_y, β, lρ
+    let d_u: [f64; 4] = std::array::from_fn(|k| (up[k] - um[k]) / (2.0 * hu));
+    let d_d: [f64; 4] = std::array::from_fn(|k| (dp[k] - dm[k]) / (2.0 * hd.to_radians()));
+    let (rho, ay, beta, lrho) = (0, 1, 2, 3);
+    // at constant δ_v: along u
+    let along_u = |k: usize| (d_u[k] / d_u[ay], (d_u[k] / d_u[ay]).abs());
+    // at constant ã_y: δ with u following, du/dδ = −ã_y,δ / ã_y,u
+    let follow = -d_d[ay] / d_u[ay];
+    let along_ay = |k: usize| {
+        (
+            (d_d[k] + d_u[k] * follow) * dd_dv,
+            (d_d[k].abs() + (d_u[k] * follow).abs()) * dd_dv.abs(),
+        )
+    };
+    // the handling surface z = δ − lρ over (ã_y, lρ):
+    // [z_u, z_δ] = [z_a, z_q] [[a_u, a_δ], [q_u, q_δ]]
+    let (z_u, z_d) = (-d_u[lrho], 1.0 - d_d[lrho]);
+    let (a_u, a_d, q_u, q_d) = (d_u[ay], d_d[ay], d_u[lrho], d_d[lrho]);
+    let det = a_u * q_d - a_d * q_u;
+    let z_a = (
+        (z_u * q_d - z_d * q_u) / det,
+        ((z_u * q_d).abs() + (z_d * q_u).abs()) / det.abs(),
+    );
+    let z_q = (
+        (z_d * a_u - z_u * a_d) / det,
+        ((z_d * a_u).abs() + (z_u * a_d).abs()) / det.abs(),
+    );
+    Some([
+        along_u(rho),
+        along_u(beta),
+        along_ay(rho),
+        along_ay(beta),
+        z_a,
+        z_q,
+    ])
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    /// The six gradients of every point (model.md section 14, exact by the implicit
+    /// function theorem) agree with central differences of our own solves. The
+    /// tolerance is set by the difference step: 1e-6 of the size of the terms (the
+    /// differences' rounding, about 1e-8 relative at a step of 5e-5) plus the change
+    /// of the estimate from step 1e-4 to 5e-5 (its truncation, large where a sharp
+    /// limited-slip differential bends the response).
+    #[test]
+    fn gradients_agree_with_central_differences(
+        s in random_setup(),
+        u in 15.0..50.0_f64,
+        delta_deg in 0.3..3.0_f64,
+    ) {
+        use gripmap::map::{Target, solve_point};
+        let p = solve_point(&s, u, 0.0, Target::SteerDeg(delta_deg), &|| false);
+        prop_assume!(p.is_ok());
+        let p = p.expect("solved");
+        prop_assume!(p.rho_ay.is_some());
+        let dd_dv = p.delta_deg / p.steering_wheel_deg;
+        let coarse = differenced(&s, u, delta_deg, 1e-4, dd_dv);
+        let fine = differenced(&s, u, delta_deg, 5e-5, dd_dv);
+        prop_assume!(coarse.is_some() && fine.is_some());
+        let (coarse, fine) = (coarse.expect("solved"), fine.expect("solved"));
+        let exact = [p.rho_ay, p.beta_ay, p.rho_delta_v, p.beta_delta_v, p.handling_ay, p.handling_lrho];
+        let names = ["rho_ay", "beta_ay", "rho_delta_v", "beta_delta_v", "handling_ay", "handling_lrho"];
+        for k in 0..6 {
+            let exact = exact[k].expect("a gradient off δ = 0 and off the fold");
+            let ((c, _), (f, size)) = (coarse[k], fine[k]);
+            let tolerance = 1e-6 * size.max(exact.abs()) + (c - f).abs();
+            prop_assert!(
+                (exact - f).abs() <= tolerance,
+                "{}: exact {} vs differences {} (step 1e-4: {}) at u {} δ {}",
+                names[k], exact, f, c, u, delta_deg
+            );
+        }
+    }
+}

@@ -153,6 +153,16 @@ fn loss_and_scan(id: &str, u: f64, delta_end_deg: f64) {
             assert_eq!(l.kind, LossKind::Real, "a loss at the fold is real");
         }
         Some(l) => {
+            // Located to 1e-6°: stable 2e-6° before (unless unstable from straight
+            // running), unstable just after.
+            if l.delta.to_degrees() > 1e-3 {
+                let before = stable_at(l.delta.to_degrees() - 2e-6);
+                assert_eq!(
+                    before,
+                    Some(true),
+                    "{id} {u} m/s: unstable just before {l:?}"
+                );
+            }
             let after = stable_at(l.delta.to_degrees() + 1e-5);
             assert_ne!(
                 after,
@@ -214,5 +224,117 @@ fn stability_losses_agree_with_a_scan_of_the_modes() {
     assert!(
         loss.delta < fold - 1e-3,
         "{loss:?} before the fold at {fold}"
+    );
+}
+
+mod common;
+
+/// The presets with a section 4 tyre and their Magic Formula variants.
+const PRESETS: [&str; 7] = [
+    "formula",
+    "gp2",
+    "fsae",
+    "road",
+    "formula-mf",
+    "gp2-mf",
+    "fsae-mf",
+];
+
+/// At every fold of every preset's default MAP a real eigenvalue is zero within 1e-6
+/// of the scale of the eigenvalues (issue 11's check; model.md section 13: the
+/// determinant of the state matrix is that of the residuals' Jacobian, singular at a
+/// fold), the point says `stable: false` and its gradients are null (section 14).
+#[test]
+fn every_fold_has_a_zero_real_eigenvalue() {
+    use gripmap::solve::continuation::End;
+    let mut folds = 0;
+    for id in PRESETS {
+        let m = common::map(&common::setup(id), &common::default_grid(id), 0.0);
+        for line in m.lines.constant_speed.iter().filter(|l| l.end == End::Fold) {
+            let fold = line.points.last().expect("a fold point");
+            let what = format!("{id} at {} m/s, fold at {}°", line.u, fold.delta_deg);
+            assert_eq!(fold.stable, Some(false), "{what}");
+            assert_eq!(fold.rho_ay, None, "{what}: no gradients at a fold");
+            assert_eq!(fold.handling_ay, None, "{what}");
+            let eig = [
+                (fold.eig1_re.expect("modes"), fold.eig1_im.expect("modes")),
+                (fold.eig2_re.expect("modes"), fold.eig2_im.expect("modes")),
+            ];
+            let scale = eig.iter().map(|(re, im)| re.hypot(*im)).fold(0.0, f64::max);
+            let zero = eig
+                .iter()
+                .filter(|(_, im)| *im == 0.0)
+                .map(|(re, _)| re.abs())
+                .fold(f64::INFINITY, f64::min);
+            assert!(zero <= 1e-6 * scale, "{what}: eigenvalues {eig:?}");
+            folds += 1;
+        }
+    }
+    assert!(
+        folds >= 10,
+        "the default MAPs have folds to check ({folds})"
+    );
+}
+
+/// Each line's `stability_loss` in the MAP answer lies between its last stable grid
+/// point and its first unstable one; a line without a loss is stable throughout and
+/// does not end at a fold; the limit's `stability` object agrees with its columns.
+#[test]
+fn line_stability_losses_agree_with_their_points() {
+    use gripmap::solve::continuation::End;
+    let mut losses = 0;
+    for id in PRESETS {
+        let m = common::map(&common::setup(id), &common::default_grid(id), 0.0);
+        for line in &m.lines.constant_speed {
+            let what = format!("{id} at {} m/s", line.u);
+            let grid: Vec<_> = line
+                .grid
+                .iter()
+                .flatten()
+                .map(|&k| &line.points[k])
+                .collect();
+            match line.stability_loss {
+                None => {
+                    assert_ne!(line.end, End::Fold, "{what}");
+                    assert!(grid.iter().all(|p| p.stable == Some(true)), "{what}");
+                }
+                Some(loss) => {
+                    losses += 1;
+                    let before =
+                        |p: &&&gripmap::map::Point| p.delta_deg.abs() < loss.delta_deg.abs();
+                    assert!(
+                        grid.iter().filter(before).all(|p| p.stable == Some(true)),
+                        "{what}: unstable before the loss {loss:?}"
+                    );
+                    if let Some(after) = grid.iter().find(|p| !before(p)) {
+                        assert_ne!(after.stable, Some(true), "{what}: stable after {loss:?}");
+                    }
+                }
+            }
+            if let Some(limit) = &line.limit {
+                let s = limit
+                    .stability
+                    .as_ref()
+                    .expect("the limit's stability object");
+                let c = s.constant_speed.as_ref().expect("constant-speed modes");
+                assert_eq!(Some(c.stable), limit.stable, "{what}");
+                assert_eq!(
+                    c.eigenvalues[0],
+                    [limit.eig1_re.unwrap(), limit.eig1_im.unwrap()]
+                );
+                assert_eq!(
+                    s.housing_speed
+                        .as_ref()
+                        .expect("housing modes")
+                        .eigenvalues
+                        .len(),
+                    3
+                );
+            }
+        }
+    }
+    assert!(
+        losses >= 10,
+        "the default MAPs lose stability somewhere ({losses})"
     );
 }

@@ -7,6 +7,7 @@ use crate::model::tyre::Tyre;
 use crate::solve::continuation::{self, Branch, BranchPoint, Cancelled, End, PointRole};
 use crate::solve::problem::DELTA;
 use crate::solve::refine::{self, RefineError};
+use crate::solve::stability::{self, LossKind};
 use crate::solve::{Problem, Solution};
 use serde::Serialize;
 
@@ -25,6 +26,10 @@ pub struct SpeedLine<P = Vec<Point>> {
     pub limit: Option<Point>,
     /// The limit is a lower bound: ã_y was still rising where the line ended.
     pub limit_is_bound: bool,
+    /// The first steer on the primary branch where the car stops being stable at
+    /// this speed (model.md section 13); null when the whole line is stable and does
+    /// not end at a fold.
+    pub stability_loss: Option<StabilityLossPoint>,
     /// The grid points reached, with the limit (and the fold) inserted in δ order.
     #[schema(value_type = PointColumns)]
     pub points: P,
@@ -41,10 +46,30 @@ impl SpeedLine {
             end: self.end,
             limit: self.limit.clone(),
             limit_is_bound: self.limit_is_bound,
+            stability_loss: self.stability_loss,
             points: Columns::new(&self.points, wheels),
             grid: self.grid.clone(),
         }
     }
+}
+
+/// Where a constant-speed line stops being stable.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, utoipa::ToSchema)]
+pub struct StabilityLossPoint {
+    /// Road-wheel steer δ, deg, located to 1e-6°.
+    pub delta_deg: f64,
+    /// Lateral acceleration ã_y there, m/s².
+    pub ay: f64,
+    /// `real` (a real eigenvalue crosses zero: at the fold, or the fold reached while
+    /// still stable) or `oscillatory` (a complex pair crosses: the car starts to
+    /// oscillate).
+    #[schema(value_type = String)]
+    #[serde(serialize_with = "loss_kind")]
+    pub kind: LossKind,
+}
+
+fn loss_kind<S: serde::Serializer>(kind: &LossKind, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_str(kind.as_str())
 }
 
 /// A speed line with the constant-steer and constant-ã_y points at its speed.
@@ -109,8 +134,16 @@ pub fn speed_line<T: Tyre>(
         poll(k, cancelled)?;
         grid_points.push(solver.at_delta(delta, reach));
     }
-    let limit = solver.limit(reach, &grid_points);
-    let line = assemble(&problem, &branch, u, grid_points, limit);
+    let limit = solver
+        .limit(reach, &grid_points)
+        .map(|(p, bound)| (p.with_stability(&problem), bound));
+    let loss = stability::stability_loss(&problem, &branch).map(|l| StabilityLossPoint {
+        delta_deg: l.delta.to_degrees(),
+        ay: l.ay,
+        kind: l.kind,
+    });
+    let mut line = assemble(&problem, &branch, u, grid_points, limit);
+    line.stability_loss = loss;
     let limit_ay = line
         .limit
         .as_ref()
@@ -232,7 +265,17 @@ impl<T: Tyre> LineSolver<'_, '_, T> {
     }
 
     fn branch_point(&self, p: &BranchPoint) -> Point {
-        Point::new(self.problem, &p.solution())
+        branch_point(self.problem, p)
+    }
+}
+
+/// The reported point of a branch point (a fold's as a fold).
+fn branch_point<T: Tyre>(problem: &Problem<'_, T>, p: &BranchPoint) -> Point {
+    let point = Point::new(problem, &p.solution());
+    if p.role == PointRole::Fold {
+        point.at_fold()
+    } else {
+        point
     }
 }
 
@@ -251,7 +294,7 @@ fn assemble<T: Tyre>(
     let fold = (branch.end == End::Fold)
         .then(|| branch.points.last())
         .flatten()
-        .map(|p| Point::new(problem, &p.solution()));
+        .map(|p| branch_point(problem, p));
     let mut extra: Vec<Point> = limit.iter().cloned().collect();
     if let Some(f) = fold
         && limit.as_ref().is_none_or(|l| l.delta_deg != f.delta_deg)
@@ -281,6 +324,7 @@ fn assemble<T: Tyre>(
         end: branch.end,
         limit,
         limit_is_bound,
+        stability_loss: None,
         points,
         grid,
     }

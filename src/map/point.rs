@@ -5,6 +5,8 @@
 
 use crate::model::Vehicle;
 use crate::model::tyre::Tyre;
+use crate::solve::linear::{self, Linearisation};
+use crate::solve::stability::{self, Eigenvalue, Modes};
 use crate::solve::{Problem, Solution};
 use serde::ser::SerializeStruct;
 use serde::{Serialize, Serializer};
@@ -51,6 +53,12 @@ macro_rules! point_fields {
             $($(#[doc = $doc])* pub $name: $ty,)*
             /// Per-wheel loads, slips and forces.
             pub wheels: Wheels,
+            /// The constant-speed and housing-speed modes with their frequency and
+            /// damping (model.md section 13): given for a line's limit and by
+            /// `/v1/solve`, absent from the points of a line (their columns say
+            /// `stable` and `eig*`).
+            #[serde(skip_serializing_if = "Option::is_none")]
+            pub stability: Option<Stability>,
         }
 
         /// Points of a line, one equal-length array per field of [`Point`].
@@ -249,6 +257,72 @@ point_fields! {
     tire_outside_range: bool,
     /// Largest scaled residual (dimensionless, ≤ 1e-9).
     residual: f64,
+    /// Both constant-speed eigenvalues have a negative real part (model.md section
+    /// 13): the car holds this turn at this speed, a small disturbance dies out.
+    /// False at a fold (a real eigenvalue is zero there); null where the modes are not
+    /// defined (the accelerations are not determined by the state).
+    stable: Option<bool>,
+    /// Re λ1 of the least stable constant-speed mode, 1/s (positive: it grows).
+    eig1_re: Option<f64>,
+    /// Im λ1, rad/s (non-zero: λ1 and λ2 are a complex pair, the car oscillates).
+    eig1_im: Option<f64>,
+    /// Re λ2, 1/s.
+    eig2_re: Option<f64>,
+    /// Im λ2, rad/s.
+    eig2_im: Option<f64>,
+    /// ∂ρ/∂ã_y at constant steering-wheel angle, 1/m per m/s² (model.md section 14);
+    /// null at δ = 0 and at a fold.
+    rho_ay: Option<f64>,
+    /// ∂ρ/∂δ_v at constant ã_y, 1/m per rad of steering-wheel angle; null as
+    /// `rho_ay`.
+    rho_delta_v: Option<f64>,
+    /// ∂β/∂ã_y at constant steering-wheel angle, rad per m/s²; null as `rho_ay`.
+    beta_ay: Option<f64>,
+    /// ∂β/∂δ_v at constant ã_y, rad per rad; null as `rho_ay`.
+    beta_delta_v: Option<f64>,
+    /// ∂(δ − lρ)/∂ã_y at constant lρ: the understeer gradient of the handling
+    /// surface, rad per m/s² (positive: understeer); null as `rho_ay`.
+    handling_ay: Option<f64>,
+    /// ∂(δ − lρ)/∂(lρ) at constant ã_y (dimensionless); null as `rho_ay`.
+    handling_lrho: Option<f64>,
+}
+
+/// The modes of one steady state (model.md section 13).
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
+pub struct Stability {
+    /// With the forward speed held (states v, r); null where not defined.
+    pub constant_speed: Option<ModesReport>,
+    /// With the differential housing speed held (states u, v, r); null where not
+    /// defined.
+    pub housing_speed: Option<ModesReport>,
+}
+
+/// The eigenvalues of one linearisation.
+#[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
+pub struct ModesReport {
+    /// Each eigenvalue as [Re λ in 1/s, Im λ in rad/s], by decreasing real part, then
+    /// decreasing imaginary part.
+    pub eigenvalues: Vec<[f64; 2]>,
+    /// Every real part is negative (at constant speed false at a fold, where one is
+    /// zero).
+    pub stable: bool,
+    /// |λ|/2π of the complex pair, Hz; null when every eigenvalue is real.
+    pub natural_frequency_hz: Option<f64>,
+    /// −Re λ/|λ| of the complex pair (dimensionless); null when every eigenvalue is
+    /// real.
+    pub damping_ratio: Option<f64>,
+}
+
+impl ModesReport {
+    fn new<const N: usize>(modes: &Modes<N>) -> Self {
+        let pair = modes.eigenvalues.iter().find(|l| l.im != 0.0);
+        Self {
+            eigenvalues: modes.eigenvalues.iter().map(|l| [l.re, l.im]).collect(),
+            stable: modes.stable(),
+            natural_frequency_hz: pair.and_then(Eigenvalue::natural_frequency_hz),
+            damping_ratio: pair.and_then(Eigenvalue::damping_ratio),
+        }
+    }
 }
 
 /// Per-wheel columns: one [`WheelColumn`] per wheel.
@@ -312,6 +386,11 @@ impl Point {
         let (x, delta) = problem.si(&solution.y);
         let [v, r, omega_h, delta_omega, n_x] = x;
         let eq = vehicle.equilibrium(u, problem.ax_pseudo, x, delta);
+        let Linearisation { modes, gradients } =
+            linear::linearise(vehicle, u, problem.ax_pseudo, x, delta);
+        let modes = modes.ok();
+        let eig = modes.map(|m| m.eigenvalues);
+        let g = gradients;
         let w = eq.wheels.map(|w| Wheel {
             z: w.z,
             gamma_deg: w.gamma.to_degrees(),
@@ -351,13 +430,73 @@ impl Point {
             wheel_lift: w.iter().any(|w| w.z < 0.0),
             tire_outside_range: vehicle.tyre_outside_range(&eq.wheels),
             residual: solution.residual,
+            stable: modes.map(|m| m.stable()),
+            eig1_re: eig.map(|l| l[0].re),
+            eig1_im: eig.map(|l| l[0].im),
+            eig2_re: eig.map(|l| l[1].re),
+            eig2_im: eig.map(|l| l[1].im),
+            rho_ay: g.map(|g| g.rho_ay),
+            rho_delta_v: g.map(|g| g.rho_delta_v),
+            beta_ay: g.map(|g| g.beta_ay),
+            beta_delta_v: g.map(|g| g.beta_delta_v),
+            handling_ay: g.map(|g| g.handling_ay),
+            handling_lrho: g.map(|g| g.handling_lrho),
             wheels: Wheels {
                 fl: w[0],
                 fr: w[1],
                 rl: w[2],
                 rr: w[3],
             },
+            stability: None,
         }
+    }
+
+    /// The point as the fold of its line: a real eigenvalue is zero there, so it is
+    /// not stable, and the gradients are not defined (model.md sections 13 and 14).
+    pub fn at_fold(mut self) -> Self {
+        if self.stable.is_some() {
+            self.stable = Some(false);
+        }
+        self.rho_ay = None;
+        self.rho_delta_v = None;
+        self.beta_ay = None;
+        self.beta_delta_v = None;
+        self.handling_ay = None;
+        self.handling_lrho = None;
+        if let Some(m) = self
+            .stability
+            .as_mut()
+            .and_then(|s| s.constant_speed.as_mut())
+        {
+            m.stable = false;
+        }
+        self
+    }
+
+    /// The point with its [`Stability`] object: the constant-speed modes are the
+    /// point's columns (its `stable` is false at a fold), the housing-speed modes are
+    /// computed here (they are not part of the columns).
+    pub fn with_stability<T: Tyre>(mut self, problem: &Problem<'_, T>) -> Self {
+        let x = [self.v, self.r, self.omega_h, self.delta_omega, self.n_x];
+        let delta = self.delta_deg.to_radians();
+        let (vehicle, u, ax) = (problem.vehicle, problem.u, problem.ax_pseudo);
+        let eigenvalue = |re: Option<f64>, im: Option<f64>| Some(Eigenvalue { re: re?, im: im? });
+        let constant_speed = eigenvalue(self.eig1_re, self.eig1_im)
+            .zip(eigenvalue(self.eig2_re, self.eig2_im))
+            .map(|(l1, l2)| ModesReport {
+                stable: self.stable == Some(true),
+                ..ModesReport::new(&Modes {
+                    eigenvalues: [l1, l2],
+                })
+            });
+        let housing_speed = stability::housing_speed(vehicle, u, ax, x, delta)
+            .ok()
+            .map(|m| ModesReport::new(&m));
+        self.stability = Some(Stability {
+            constant_speed,
+            housing_speed,
+        });
+        self
     }
 }
 

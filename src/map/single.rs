@@ -5,6 +5,7 @@ use super::line::{LineRequest, speed_line};
 use super::point::Point;
 use crate::model::Vehicle;
 use crate::setup::SetUp;
+use crate::solve::Problem;
 use crate::solve::continuation::Cancelled;
 
 /// The fixed quantity of a single solve.
@@ -74,7 +75,12 @@ pub fn solve_point(
         Target::Ay(_) => result.ay[0].clone(),
     };
     if let Some(p) = point {
-        return Ok(p);
+        let problem = Problem {
+            vehicle: &vehicle,
+            u,
+            ax_pseudo,
+        };
+        return Ok(p.with_stability(&problem));
     }
     if result.failures > 0 {
         return Err(SinglePointError::NoSolution(what));
