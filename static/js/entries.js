@@ -5,6 +5,7 @@ import { ENTRY_DASHARRAY } from './colors.js';
 import { flatten, presets } from './state.js';
 import { compact } from './units.js';
 import { esc } from './html.js';
+import { isMagicFormula } from './tyre-label.js';
 
 
 /** Power condition in words. */
@@ -29,6 +30,8 @@ const SHORT = {
   'rear.static_toe_deg': ['rear toe', 1],
   'front.tire.friction': ['front μ', 1],
   'rear.tire.friction': ['rear μ', 1],
+  'front.tire.pressure': ['front tyre kPa', 1e-3],
+  'rear.tire.pressure': ['rear tyre kPa', 1e-3],
   'steering.ratio': ['steering ratio', 1],
 };
 
@@ -39,9 +42,20 @@ export function differences(baseline, setup) {
   const out = [];
   const diffType = b['driveline.differential.type'];
   if (diffType !== a['driveline.differential.type']) out.push({ limited_slip: 'LSD', locked: 'locked diff', open: 'open diff' }[diffType] || `diff ${diffType}`);
+  // Another tyre on an axle is one difference ("rear tyre race_slick"), not one per
+  // key of the two tyre objects (nor a file's text).
+  const otherTyre = new Set();
+  for (const side of ['front', 'rear']) {
+    const [ta, tb] = [baseline?.[side]?.tire, setup?.[side]?.tire];
+    const kind = (t) => (isMagicFormula(t) ? `mf ${t.tir_id ?? ''} ${t.tir ?? ''}` : 'theoretical_slip');
+    if (kind(ta) === kind(tb)) continue;
+    otherTyre.add(side);
+    out.push(`${side} tyre ${!isMagicFormula(tb) ? 'theoretical slip' : tb.tir_id ?? '.tir'}`);
+  }
   for (const path of new Set([...Object.keys(a), ...Object.keys(b)])) {
     // The set-up's own name and description are no difference of the car.
     if (['driveline.differential.type', 'name', 'description'].includes(path) || JSON.stringify(a[path]) === JSON.stringify(b[path])) continue;
+    if (otherTyre.has(path.split('.')[0]) && path.split('.')[1] === 'tire') continue;
     const [name, scale] = SHORT[path] || [path.split('.').slice(-2).join(' ').replace(/_/g, ' '), 1];
     const v = b[path];
     out.push(typeof v === 'number' ? `${name} ${compact(v * scale)}` : v === undefined ? `no ${name}` : `${name} ${v}`);

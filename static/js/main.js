@@ -18,6 +18,7 @@ import { downloadCSV, downloadJSON } from './export.js';
 import { downloadReport as saveReport } from './report.js';
 import { Analysis } from './analysis.js';
 import { Telemetry } from './telemetry.js';
+import { Tyres } from './tyres.js';
 import { distribute, noErrors } from './errors.js';
 import { esc } from './html.js';
 import { plotly2d } from './figures/plotly.js';
@@ -54,6 +55,8 @@ function fromSaved(saved) {
 
 const setupForm = new SetupForm($('setup-fields'), {
   onEdit: (edit) => store.update((s) => edit(active(s).setup, unreadOf(s).fields)),
+  // Built-in tyres by their names, uploaded files by theirs (the Tyres tab knows them).
+  label: (tire) => tyres.label(tire),
 });
 const jsonEditor = new JsonEditor($('setup-json'), $('json-errors'), {
   onSetup: (value) => store.update((s) => {
@@ -524,7 +527,7 @@ async function solvePoint(u, delta, entryIndex) {
   }
 }
 
-// ---------- tabs: the MAP, the set-up analysis, telemetry ----------
+// ---------- tabs: the MAP, the set-up analysis, telemetry, tyres ----------
 const currentTab = () => $('figures').dataset.tab;
 
 function showTab(tab) {
@@ -537,16 +540,42 @@ function showTab(tab) {
   else requestAnimationFrame(() => window.dispatchEvent(new Event('resize')));
   if (tab === 'analysis') analysis.shown();
   if (tab === 'telemetry') telemetry.shown();
+  if (tab === 'tyres') tyres.shown();
 }
 
 /** The set-up the form holds changed (or another one is selected). */
 function setupChanged() {
   analysis.schedule();
   telemetry.prefill(active().setup);
+  tyres.axles();
 }
 
 const analysis = new Analysis({ setup: () => (store.state ? active().setup : null), label: () => (store.state ? active().label : ''), shown: () => currentTab() === 'analysis' });
 const telemetry = new Telemetry({ setup: () => (store.state ? active().setup : null), shown: () => currentTab() === 'telemetry' });
+
+/** Puts the tyre object `tire` on the axles `sides` of the set-up being edited (what was typed for the old tyre goes). */
+function useTyre(sides, tire) {
+  store.update((s) => {
+    const fields = unreadOf(s).fields;
+    for (const side of sides) {
+      active(s).setup[side].tire = S.clone(tire);
+      for (const key of ['friction', 'pressure']) delete fields[`${side}.tire.${key}`];
+    }
+  });
+}
+
+const tyres = new Tyres({
+  setup: () => (store.state ? active().setup : null),
+  shown: () => currentTab() === 'tyres',
+  use: useTyre,
+  restore: () => {
+    const preset = S.presets.get(active().base);
+    if (!preset) return;
+    for (const side of ['front', 'rear']) useTyre([side], preset.setup[side].tire);
+  },
+});
+// The form names the built-in tyres once their list is here.
+tyres.onNames = () => store.state && fillEntry(store.state);
 for (const b of document.querySelectorAll('.tabs button')) b.addEventListener('click', () => showTab(b.dataset.tab));
 
 // ---------- start ----------
@@ -589,6 +618,8 @@ async function start() {
   });
   window.gripmap = { get state() { return store.state; }, get result() { return view.result; }, view, store };
   await compute(early);
+  // The names of the built-in tyres, for the form (after the first MAP: not its cost).
+  tyres.loadCatalogue().catch((err) => console.warn('no tyre list:', err.message));
 }
 
 start();

@@ -5,6 +5,7 @@
 import { compact, fmt } from './units.js';
 import { fieldMessage } from './field-words.js';
 import { boundsOf, within } from './bounds.js';
+import { isMagicFormula, tyreLabel } from './tyre-label.js';
 
 const num = (x) => (typeof x === 'number' ? x : null);
 const round = (x) => Number.parseFloat(x.toPrecision(10));
@@ -35,10 +36,11 @@ function scaleBounds(b, k = 1, invert = false) {
 /**
  * One input: where it sits, how it reads and writes the set-up, and its bounds in the
  * form's units from the OpenAPI document (`bounds(doc)`; by default those of its one
- * path times `k`).
+ * path times `k`); `optional`: empty is a value (`set(s, null)`: the default);
+ * `enabled(s)`: whether the set-up has what the input edits.
  */
-function field(id, { get, set, paths, step = 'any', digits = null, k = 1, bounds = null }) {
-  return { id, get, set, paths, step, digits, bounds: bounds || ((doc) => (paths.length === 1 ? scaleBounds(boundsOf(doc, paths[0]), k) : null)) };
+function field(id, { get, set, paths, step = 'any', digits = null, k = 1, bounds = null, optional = false, enabled = null, placeholder = '' }) {
+  return { id, get, set, paths, step, digits, optional, enabled, placeholder, bounds: bounds || ((doc) => (paths.length === 1 ? scaleBounds(boundsOf(doc, paths[0]), k) : null)) };
 }
 
 const axle = (side, key, scale = 1) =>
@@ -51,14 +53,32 @@ const axle = (side, key, scale = 1) =>
     k: 1 / scale,
   });
 
+/** The friction of a theoretical-slip tyre (a Magic Formula tyre has its file's instead). */
 const tyre = (side) =>
   field(`${side}.tire.friction`, {
-    get: (s) => num(s[side]?.tire?.friction),
+    get: (s) => (isMagicFormula(s[side]?.tire) ? null : num(s[side]?.tire?.friction)),
     set: (s, v) => {
       s[side].tire.friction = v;
     },
     paths: [`${side}.tire.friction`],
     step: 0.01,
+    enabled: (s) => !isMagicFormula(s[side]?.tire),
+  });
+
+/** The inflation pressure of a Magic Formula tyre, kPa (empty: the file's INFLPRES). */
+const pressure = (side) =>
+  field(`${side}.tire.pressure`, {
+    get: (s) => (isMagicFormula(s[side]?.tire) && num(s[side].tire.pressure) != null ? s[side].tire.pressure / 1000 : null),
+    set: (s, v) => {
+      if (v == null) delete s[side].tire.pressure;
+      else s[side].tire.pressure = round(v * 1000);
+    },
+    paths: [`${side}.tire.pressure`],
+    step: 1,
+    k: 1 / 1000,
+    optional: true,
+    enabled: (s) => isMagicFormula(s[side]?.tire),
+    placeholder: 'file',
   });
 
 /** Rows of the form: a label, a unit and one input, or one per axle. */
@@ -113,7 +133,9 @@ const ROWS = [
   { label: 'Roll stiffness', unit: 'kN·m/rad', fields: [axle('front', 'roll_stiffness', 1000), axle('rear', 'roll_stiffness', 1000)], derived: rollBalance },
   { label: 'Static camber', unit: '°', fields: [axle('front', 'static_camber_deg'), axle('rear', 'static_camber_deg')] },
   { label: 'Static toe (+ in)', unit: '°', fields: [axle('front', 'static_toe_deg'), axle('rear', 'static_toe_deg')] },
+  { label: 'Tyre', tyres: true },
   { label: 'Tyre friction μ', unit: '', fields: [tyre('front'), tyre('rear')] },
+  { label: 'Tyre pressure', unit: 'kPa', fields: [pressure('front'), pressure('rear')] },
   { legend: 'Driveline and steering' },
   { label: 'Differential', select: true },
   {
@@ -158,9 +180,12 @@ const DIFFERENTIALS = [
  * `onEdit((setup, unread) => …)`, which applies it to the selected set-up's.
  */
 export class SetupForm {
-  constructor(container, { onEdit }) {
+  /** `label(tire)`: what to call an axle's tyre (default: tyreLabel without names). */
+  constructor(container, { onEdit, label = (tire) => tyreLabel(tire) }) {
     this.container = container;
     this.onEdit = onEdit;
+    this.label = label;
+    this.tyreNames = [];
     this.inputs = new Map(); // field id -> {field, input, row}
     this.rows = [];
     this.unread = {};
@@ -179,7 +204,7 @@ export class SetupForm {
         frag.append(fieldset);
         continue;
       }
-      fieldset.append(row.select ? this.differentialRow() : this.inputRow(row));
+      fieldset.append(row.select ? this.differentialRow() : row.tyres ? this.tyreRow(row) : this.inputRow(row));
     }
     this.container.replaceChildren(frag);
   }
@@ -200,6 +225,7 @@ export class SetupForm {
       input.name = f.id;
       input.dataset.paths = f.paths.join(' ');
       if (pair) input.setAttribute('aria-label', `${row.label}, ${k === 0 ? 'front' : 'rear'}`);
+      if (f.placeholder) input.placeholder = f.placeholder;
       input.addEventListener('change', () => this.edit(f, input));
       if (pair) {
         el.append(input);
@@ -213,6 +239,24 @@ export class SetupForm {
       this.inputs.set(f.id, { field: f, input, row: el });
     });
     el.insertAdjacentHTML('beforeend', '<div class="derived"></div><div class="field-error" role="alert"></div>');
+    this.rows.push({ el, row });
+    return el;
+  }
+
+  /** Which tyre each axle runs (the Tyres tab changes it); the errors of a tyre's file show here. */
+  tyreRow(row) {
+    const el = document.createElement('div');
+    el.className = 'row tyres';
+    el.innerHTML = `<span class="label">${row.label}</span>`;
+    for (const side of ['front', 'rear']) {
+      const name = document.createElement('span');
+      name.className = 'tyre-name';
+      name.dataset.side = side;
+      name.dataset.paths = ['tir', 'tir_id', 'tir_sha256', 'model', 'scaling', 'alpha_star'].map((k) => `${side}.tire.${k}`).join(' ');
+      el.append(name);
+      this.tyreNames.push(name);
+    }
+    el.insertAdjacentHTML('beforeend', '<div class="field-error" role="alert"></div>');
     this.rows.push({ el, row });
     return el;
   }
@@ -247,6 +291,14 @@ export class SetupForm {
   /** An input changed: write it to the set-up, or keep its text and why it cannot be read. */
   edit(f, input) {
     const text = input.value;
+    if (f.optional && text.trim() === '' && input.validity.valid) {
+      // Empty is the default (badInput: the browser holds text that is not a number).
+      this.onEdit((setup, unread) => {
+        delete unread[f.id];
+        f.set(setup, null);
+      });
+      return;
+    }
     const v = input.valueAsNumber;
     const problem = !Number.isFinite(v)
       ? text.trim() === '' ? 'enter a number (the field is empty)' : `"${text}" is not a number`
@@ -294,6 +346,7 @@ export class SetupForm {
     const s = setup;
     this.unread = unread;
     for (const { field: f, input } of this.inputs.values()) {
+      input.disabled = f.enabled ? !f.enabled(s) : false;
       if (unread[f.id]) {
         input.value = unread[f.id].text;
         continue;
@@ -305,6 +358,11 @@ export class SetupForm {
         v = null;
       }
       if (document.activeElement !== input || input.value === '') input.value = v == null ? '' : f.digits == null ? compact(v) : compact(Number(v.toFixed(f.digits)));
+    }
+    for (const name of this.tyreNames) {
+      const tire = s[name.dataset.side]?.tire;
+      name.textContent = `${name.dataset.side}: ${this.label(tire)}`;
+      name.title = isMagicFormula(tire) ? 'A Magic Formula tyre: its friction is its file\'s; the Tyres tab shows its curves' : 'The theoretical-slip tyre of model §4; the Tyres tab puts a Magic Formula tyre on an axle';
     }
     const type = s.driveline?.differential?.type ?? 'open';
     this.differential.value = type;

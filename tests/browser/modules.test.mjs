@@ -16,6 +16,7 @@ import { differences } from '../../static/js/entries.js';
 import { applyLimits, limits, roomFor } from '../../static/js/limits.js';
 import { renderDifferences } from '../../static/js/compare.js';
 import { boundsOf, within } from '../../static/js/bounds.js';
+import { isMagicFormula, tirValue, tyreLabel } from '../../static/js/tyre-label.js';
 
 test('grid lists: from:to:step ranges and comma lists', () => {
   assert.deepEqual(parseList('20:80:2'), { from: 20, to: 80, step: 2 });
@@ -83,6 +84,15 @@ test('the set-up chips say what differs from the baseline', () => {
   assert.ok(d.includes('LSD'), JSON.stringify(d));
   assert.deepEqual(differences(base, base), []);
   assert.deepEqual(differences({ ...base, name: 'GP2' }, { ...base, name: 'Formula' }), [], 'the name is no difference');
+  // Another tyre is one difference per axle, never the keys (or the text) of a tyre file.
+  const slip = { nominal_load: 4000, friction: 1.6, slip_stiffness: 1e5 };
+  const tyred = (front, rear) => ({ ...base, front: { tire: front }, rear: { roll_stiffness: 150000, tire: rear } });
+  const tir = '[MODEL]\nFITTYP = 61\n[VERTICAL]\nFNOMIN = 4000\n';
+  assert.deepEqual(differences(tyred(slip, slip), tyred(slip, { model: 'magic_formula', tir })), ['rear tyre .tir']);
+  assert.deepEqual(differences(tyred(slip, slip), tyred({ model: 'magic_formula', tir_id: 'race_slick', pressure: 150000 }, slip)), ['front tyre race_slick']);
+  assert.deepEqual(differences(tyred(slip, { model: 'magic_formula', tir }), tyred(slip, { model: 'magic_formula', tir, pressure: 240000 })), ['rear tyre kPa 240']);
+  assert.deepEqual(differences(tyred(slip, { model: 'magic_formula', tir }), tyred(slip, { ...slip, friction: 1.4 })), ['rear tyre theoretical slip']);
+  assert.deepEqual(differences(tyred(slip, slip), tyred(slip, { ...slip, friction: 1.4 })), ['rear μ 1.4']);
 });
 
 test('the page takes its limits from the server, and knows none without it', () => {
@@ -207,4 +217,20 @@ test('bounds from an OpenAPI document: $ref, oneOf, exclusive bounds (3.1 and 3.
   assert.equal(boundsOf(doc, 'front.nothing'), null);
   assert.ok(within(boundsOf(doc, 'mass'), 50) && !within(boundsOf(doc, 'mass'), 49.9));
   assert.ok(!within(boundsOf(doc, 'front.roll_stiffness'), 0) && within(boundsOf(doc, 'front.roll_stiffness'), 1));
+});
+
+test('tyre labels: theoretical slip by its friction, built-ins by name, an uploaded .tir by FITTYP and FNOMIN, the pressure in kPa', () => {
+  assert.equal(tyreLabel({ nominal_load: 4000, friction: 1.6, slip_stiffness: 1e5 }), 'theoretical slip, μ 1.6');
+  assert.equal(tyreLabel({ model: 'theoretical_slip', friction: 1.45 }), 'theoretical slip, μ 1.45');
+  assert.equal(tyreLabel(undefined), 'theoretical slip');
+  const names = new Map([['race_slick', 'Racing slick']]);
+  assert.equal(tyreLabel({ model: 'magic_formula', tir_id: 'race_slick' }, names), 'Racing slick');
+  assert.equal(tyreLabel({ model: 'magic_formula', tir_id: 'unknown_one', pressure: 140000 }, names), 'unknown_one at 140 kPa');
+  // Comments, quotes, case and CRLF as .tir files have them; the first FNOMIN counts.
+  const tir = "[MODEL]\r\nfittyp  = 62 $ Magic Formula 6.2\r\n[VERTICAL]\r\nFNOMIN = 4000.0   $nominal load\r\nFNOMIN = 5\r\n";
+  assert.equal(tyreLabel({ model: 'magic_formula', tir }), 'uploaded .tir (FITTYP 62, FNOMIN 4000.0 N)');
+  assert.equal(tyreLabel({ model: 'magic_formula', tir, pressure: 165000 }, names, 'slick.tir'), 'slick.tir (FITTYP 62, FNOMIN 4000.0 N) at 165 kPa');
+  assert.equal(tyreLabel({ model: 'magic_formula', tir: '[MODEL]\nFITTYP = \n' }), 'uploaded .tir');
+  assert.equal(tirValue("TYRESIDE = 'RIGHT' $ side", 'TYRESIDE'), 'RIGHT');
+  assert.ok(isMagicFormula({ model: 'magic_formula' }) && !isMagicFormula({ friction: 1 }) && !isMagicFormula(null));
 });

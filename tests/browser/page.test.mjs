@@ -829,6 +829,128 @@ await step('the handling curves: colour bars beside the figure, clear of the axi
   check(!overlap(boxes.bars[0], boxes.bars[1]), 'the two colour bars overlap');
 });
 
+/** In the page: the data each 2-D MAP figure draws (the y of its traces), by figure, as text. */
+function mapSignature() {
+  return page.evaluate(() => Object.fromEntries(['fig-rho-delta', 'fig-beta-rho', 'fig-limits', 'fig-handling', 'fig-yaw'].map((id) => {
+    const el = document.getElementById(id);
+    return [id, JSON.stringify((el.data || []).map((t) => Array.from(t.y || [])))];
+  })));
+}
+
+/** In the page: what the Tyres tab's figures hold (traces with real data, their names, axis titles). */
+function tyreFigures() {
+  return page.evaluate(() => ['fig-tyre-fy', 'fig-tyre-fx', 'fig-tyre-ellipse', 'fig-tyre-mu'].map((id) => {
+    const el = document.getElementById(id);
+    const real = (a) => Array.isArray(a) && a.length > 1 && a.every((v) => typeof v === 'number' && Number.isFinite(v));
+    const data = el.data || [];
+    return {
+      id,
+      real: data.filter((t) => real(t.x) && real(t.y)).length,
+      names: data.map((t) => t.name || ''),
+      titles: el._fullLayout ? [el._fullLayout.xaxis.title.text, el._fullLayout.yaxis.title.text] : [],
+    };
+  }));
+}
+
+await step('tyres: a built-in tyre\'s curves, an uploaded .tir on the rear axle, a bad file\'s line, a MAP computed with the uploaded tyre', async () => {
+  // What the MAP figures show before the tyre changes (they must show another MAP after).
+  await drawAll();
+  const before = await mapSignature();
+  await page.setViewportSize({ width: 1600, height: 1000 });
+  await page.click('#tab-tyres-button');
+  await page.waitForFunction(() => document.body.dataset.tyres === 'ready');
+  // A built-in tyre: the race slick, curves at 0.5, 1 and 1.5 × its FNOMIN.
+  const slick = await page.evaluate(() => fetch('/v1/tires').then((r) => r.json()).then((l) => l.find((t) => t.id === 'race_slick')));
+  await page.selectOption('#tyre-builtin', 'race_slick');
+  await page.waitForFunction((fz) => document.body.dataset.tyres === 'ready' && document.getElementById('fig-tyre-fy').data?.[1]?.name.includes(String(fz)), slick.fnomin);
+  let figs = await tyreFigures();
+  for (const f of figs) {
+    check(f.real >= 1, `${f.id} has no curve with data`);
+    check(f.titles.length === 2 && f.titles.every((t) => /\(.+\)/.test(t)), `${f.id} axis titles lack units: ${f.titles}`);
+  }
+  const loads = [0.5, 1, 1.5].map((k) => String(Math.round(k * slick.fnomin)));
+  check(figs[0].real === 3 && loads.every((fz, k) => figs[0].names[k].includes(`${fz} N`)), `F_y–α curves of ${slick.id}: ${figs[0].names}`);
+  const how = await page.$$eval('#tab-tyres details.how p', (ps) => ps.map((p) => p.textContent.length));
+  check(how.length === 4 && how.every((n) => n > 200), `How to read this of the tyre figures: ${how}`);
+  await shot('13-tyres-builtin-1600x1000');
+
+  // An uploaded file, put on the rear axle of the set-up being edited.
+  const tir = await readFile('tyres/MagicFormula61_Parameters.tir', 'utf8');
+  const fnomin = Number(/^FNOMIN\s*=\s*([\d.]+)/m.exec(tir)[1]);
+  await page.setInputFiles('#tyre-file', { name: 'supplier-61.tir', mimeType: 'text/plain', buffer: Buffer.from(tir) });
+  await page.waitForFunction(() => document.body.dataset.tyres === 'ready' && /supplier-61\.tir/.test(document.getElementById('tyre-status').textContent));
+  figs = await tyreFigures();
+  check(figs.every((f) => f.real >= 1) && figs[0].names[1].includes(`${Math.round(fnomin)} N`), `curves of the uploaded file: ${JSON.stringify(figs.map((f) => f.names))}`);
+  await page.click('#tyre-use-rear');
+  const rear = await page.evaluate(() => window.gripmap.state.entries[window.gripmap.state.active].setup.rear.tire);
+  check(rear.model === 'magic_formula' && rear.tir === tir && rear.tir_id === undefined, `the rear tyre is ${JSON.stringify(rear).slice(0, 120)}`);
+  const names = await page.$$eval('.tyre-name', (els) => els.map((e) => e.textContent));
+  check(/^front: theoretical slip/.test(names[0]) && names[1].startsWith(`rear: supplier-61.tir (FITTYP 61, FNOMIN ${fnomin} N)`), `the form says the axles run ${names}`);
+  check(/rear supplier-61\.tir/.test(await page.textContent('#tyre-axles')), `the tab says ${await page.textContent('#tyre-axles')}`);
+  check((await page.isDisabled('input[name="rear.tire.friction"]')) && !(await page.isDisabled('input[name="rear.tire.pressure"]')) && (await page.isDisabled('input[name="front.tire.pressure"]')), 'friction and pressure inputs do not follow the tyre models');
+  await shot('13-tyres-upload-1600x1000');
+
+  // A file with a value that is not a number: the error names its line; the old curves go.
+  expected = [/status of 422/];
+  const lines = tir.split(/\r?\n/);
+  const at = lines.findIndex((l) => /^PKY1\b/.test(l));
+  lines[at] = lines[at].replace(/=\s*\S+/, '= fast');
+  await page.setInputFiles('#tyre-file', { name: 'broken.tir', mimeType: 'text/plain', buffer: Buffer.from(lines.join('\n')) });
+  await page.waitForFunction(() => document.body.dataset.tyres === 'error');
+  const error = await page.textContent('#tyre-errors');
+  check(new RegExp(`line ${at + 1}\\b.*PKY1`).test(error) && /broken\.tir/.test(error), `the bad file's error says: ${error}`);
+  figs = await tyreFigures();
+  check(figs.every((f) => f.real === 0) && (await page.isDisabled('#tyre-use-both')), 'the curves of the previous tyre stay beside the bad file\'s error');
+  await shot('13-tyres-bad-file-1600x1000');
+  expected = [];
+
+  // The three sizes: nothing scrolls sideways.
+  for (const [width, height] of [[1024, 768], [390, 844]]) {
+    await page.setViewportSize({ width, height });
+    await page.selectOption('#tyre-builtin', 'race_slick');
+    await page.waitForFunction(() => document.body.dataset.tyres === 'ready');
+    // Plotly resizes the figures on the window's resize event, debounced: up to 3 s for
+    // that (on a busy machine 300 ms were not always enough); an overflow stays.
+    const overflowing = () => [document.documentElement, document.body, document.getElementById('figures')].filter((el) => el.scrollWidth > el.clientWidth).map((el) => `${el.id || el.tagName}: ${el.scrollWidth} > ${el.clientWidth}`);
+    let sideways = await page.evaluate(overflowing);
+    for (let waited = 0; sideways.length && waited < 3000; waited += 100) {
+      await page.waitForTimeout(100);
+      sideways = await page.evaluate(overflowing);
+    }
+    const wide = await page.evaluate((w) => [...document.querySelectorAll('#tab-tyres *')].filter((el) => el.getBoundingClientRect().right > w + 1).slice(0, 5).map((el) => `${el.tagName}#${el.id}.${el.className?.baseVal ?? el.className} ${Math.round(el.getBoundingClientRect().right)}`), width);
+    check(sideways.length === 0, `the Tyres tab at ${width}×${height} scrolls sideways: ${sideways.join(', ')} (${wide.join('; ')})`);
+    await shot(`13-tyres-${width}x${height}`);
+  }
+  await page.setViewportSize({ width: 1366, height: 768 });
+
+  // The rear pressure (kPa in the form, Pa in the set-up), then the MAP with the uploaded tyre.
+  await page.click('.tabs button[data-tab="map"]');
+  await setInput('input[name="rear.tire.pressure"]', 240);
+  const pressure = await page.evaluate(() => window.gripmap.state.entries[window.gripmap.state.active].setup.rear.tire.pressure);
+  check(pressure === 240000, `the rear pressure in the set-up: ${pressure}`);
+  check((await compute()) === 'ready', `Compute with the uploaded tyre: ${await page.textContent('#status')}`);
+  const used = await page.evaluate(() => {
+    const s = window.gripmap.state;
+    const e = window.gripmap.result.entries.find((x) => x.label === s.entries[s.active].label);
+    const t = e.map.provenance.setup.rear.tire;
+    return { tir: t.tir, sha: t.tir_sha256, pressure: t.pressure, front: e.map.provenance.setup.front.tire.model ?? 'theoretical_slip' };
+  });
+  check(used.tir === tir && /^[0-9a-f]{64}$/.test(used.sha || '') && used.pressure === 240000 && used.front === 'theoretical_slip', `the MAP was computed with ${JSON.stringify({ ...used, tir: used.tir?.slice(0, 40) })}`);
+  const mapFigs = await figureSummary();
+  for (const [id, f] of Object.entries(mapFigs)) check(f.withData > 0, `${id} has no trace with data after the MAP with the uploaded tyre`);
+  const after = await mapSignature();
+  const same = Object.keys(before).filter((id) => before[id] === after[id]);
+  check(same.length === 0, `figures not redrawn with the uploaded tyre's MAP: ${same.join(', ')}`);
+  await shot('13-map-with-uploaded-tyre');
+
+  // The preset's tyres come back.
+  await page.click('#tab-tyres-button');
+  await page.click('#tyre-restore');
+  const back = await page.$$eval('.tyre-name', (els) => els.map((e) => e.textContent));
+  check(back.every((n) => /theoretical slip/.test(n)), `after "preset's tyres" the form says ${back}`);
+  await page.click('.tabs button[data-tab="map"]');
+});
+
 await step('no console errors, page errors or failed requests', async () => {
   check(problems.length === 0, problems.join('\n'));
 });
