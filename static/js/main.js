@@ -439,6 +439,8 @@ async function compute(early = null) {
       raw = await pending;
     }
     if (computing !== job) return;
+    // Where the time goes, for the browser test's report (with view.js's draw measures).
+    performance.measure('map request', { start: started, end: performance.now() });
     setStatus('Drawing…');
     store.update((s) => {
       s.shown = snapshot;

@@ -26,6 +26,12 @@ const CSP = "default-src 'self'; script-src 'self'; style-src 'self' 'unsafe-inl
  */
 const FIRST_DRAW_GOAL_MS = 1500;
 const FIRST_DRAW_FAIL_MS = 4000;
+/**
+ * Runs of the first-screen measure (3 in CI). `FIRST_SCREEN_RUNS=9 FIRST_SCREEN_ONLY=1`
+ * runs that measure alone, more often, to compare two builds of the page.
+ */
+const FIRST_SCREEN_RUNS = Number(process.env.FIRST_SCREEN_RUNS || 3);
+const FIRST_SCREEN_ONLY = process.env.FIRST_SCREEN_ONLY === '1';
 /** Click to the last visible figure redrawn, for units and tabs. */
 const REDRAW_GOAL_MS = 300;
 
@@ -170,10 +176,10 @@ function firstScreenDrawn(atLeast) {
   return shown.length >= atLeast && drawn ? performance.now() : false;
 }
 
-await step(`first screen drawn in a fresh browser at 1600×1000: median of 3 ≤ ${FIRST_DRAW_GOAL_MS} ms (fails beyond ${FIRST_DRAW_FAIL_MS} ms)`, async () => {
+await step(`first screen drawn in a fresh browser at 1600×1000: median of ${FIRST_SCREEN_RUNS} ≤ ${FIRST_DRAW_GOAL_MS} ms (fails beyond ${FIRST_DRAW_FAIL_MS} ms)`, async () => {
   const times = [];
   let figures = 0;
-  for (let run = 0; run < 3; run++) {
+  for (let run = 0; run < FIRST_SCREEN_RUNS; run++) {
     const ctx = await newContext({ viewport: { width: 1600, height: 1000 } });
     const p = await ctx.newPage();
     const errors = [];
@@ -187,14 +193,23 @@ await step(`first screen drawn in a fresh browser at 1600×1000: median of 3 ≤
     }));
     times.push(Math.round(ms));
     await p.waitForFunction(() => document.body.dataset.status === 'ready', null, { timeout: STEP_TIMEOUT });
+    // Where the time went (ms from navigation, start–end): the MAP request to its answer
+    // read, each figure's draw.
+    const parts = await p.evaluate(() => performance.getEntriesByType('measure').filter((m) => /^(map request|draw )/.test(m.name)).map((m) => `${m.name.replace('draw fig-', '')} ${Math.round(m.startTime)}–${Math.round(m.startTime + m.duration)}`));
+    console.log(`     run ${run + 1}: ${Math.round(ms)} ms; ${parts.join(', ')}`);
     if (run === 0) await p.screenshot({ path: join(ARTIFACTS, '00-first-screen-1600.png') });
     await ctx.close();
     check(errors.length === 0, `errors in run ${run + 1}: ${errors.join('; ')}`);
   }
-  const median = [...times].sort((a, b) => a - b)[1];
+  const median = [...times].sort((a, b) => a - b)[Math.floor(times.length / 2)];
   console.log(`     first screen (${figures.join(', ')}) drawn in ${times.join(', ')} ms: median ${median} ms (goal ${FIRST_DRAW_GOAL_MS} ms)`);
   check(median <= FIRST_DRAW_FAIL_MS, `median ${median} ms is beyond ${FIRST_DRAW_FAIL_MS} ms`);
 });
+
+if (FIRST_SCREEN_ONLY) {
+  await browser.close();
+  process.exit(results.every((r) => r.ok) ? 0 : 1);
+}
 
 await step('first visit draws the formula MAP with no click', async () => {
   await page.goto(`${BASE}/`);
@@ -368,6 +383,8 @@ await step('an unreadable field blocks Compute, keeps its error; edits mark the 
   await setInput('#g-speeds', speeds);
   await setInput('input[name="mass"]', 702);
   check((await compute()) === 'ready', `status ${await page.textContent('#status')}`);
+  // The count the checks above rely on sees a MAP request when there is one.
+  check((await maps()) > before, 'Compute made no MAP request that maps() counts');
   check(!(await page.isVisible('#outdated')) && !(await page.$eval('#figures', (el) => el.classList.contains('outdated'))), 'still marked out of date');
 });
 
