@@ -572,8 +572,9 @@ const tyres = new Tyres({
   use: useTyre,
   restore: () => {
     const preset = S.presets.get(active().base);
-    if (!preset) return;
+    if (!preset) return false;
     for (const side of ['front', 'rear']) useTyre([side], preset.setup[side].tire);
+    return true;
   },
 });
 // The form names the built-in tyres once their list is here.

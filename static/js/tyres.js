@@ -23,7 +23,8 @@ export class Tyres {
   /**
    * `ctx`: `setup()` of the selected set-up, `shown()` whether the tab is shown,
    * `use(sides, tire)` to put the tyre object `tire` on the axles `sides`
-   * (['front'], ['rear'] or both), `restore()` to put the preset's tyres back.
+   * (['front'], ['rear'] or both), `restore()` to put the preset's tyres back (false:
+   * the set-up started from no preset).
    */
   constructor(ctx) {
     this.ctx = ctx;
@@ -65,8 +66,7 @@ export class Tyres {
       });
     }
     $('tyre-restore').addEventListener('click', () => {
-      this.ctx.restore();
-      $('tyre-status').textContent = "The preset's tyres are back on both axles.";
+      $('tyre-status').textContent = this.ctx.restore() ? "The preset's tyres are back on both axles." : 'This set-up started from no preset: there are no preset tyres to put back.';
     });
   }
 

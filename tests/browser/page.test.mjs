@@ -965,6 +965,7 @@ await step('tyres: a built-in tyre\'s curves, an uploaded .tir on the rear axle,
   await page.click('#tyre-restore');
   const back = await page.$$eval('.tyre-name', (els) => els.map((e) => e.textContent));
   check(back.every((n) => /theoretical slip/.test(n)), `after "preset's tyres" the form says ${back}`);
+  check(/back on both axles/.test(await page.textContent('#tyre-status')), `after "preset's tyres" the tab says ${await page.textContent('#tyre-status')}`);
   await page.click('.tabs button[data-tab="map"]');
 });
 
