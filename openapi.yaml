@@ -664,6 +664,156 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+  /v1/sweep:
+    post:
+      tags:
+      - maps
+      summary: |-
+        A sweep of one or two set-up fields: for every combination of their values, the
+        limit ã_y of each speed line, what kind of limit it is, and where the line loses
+        stability. A combination whose set-up breaks a rule carries its `errors`; the
+        others are computed.
+      operationId: post_sweep
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/SweepBody'
+        required: true
+      responses:
+        '200':
+          description: The sweep
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/SweepResponse'
+        '400':
+          description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: '`unknown_preset`: no such preset; the message names the known ones'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '413':
+          description: '`body_too_large`: the body is over the size limit (`GET /v1/limits`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest); `too_many_solves`: the grid asks for more solves than allowed (`GET /v1/limits`), counted before computing'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+  /v1/sweep/stream:
+    post:
+      tags:
+      - maps
+      summary: |-
+        The sweep as NDJSON: progress over its lines, then `{"result": …}` (the body of
+        `/v1/sweep`) or `{"error": …}`.
+      operationId: post_sweep_stream
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/SweepBody'
+        required: true
+      responses:
+        '200':
+          description: NDJSON lines
+          content:
+            application/x-ndjson:
+              schema:
+                $ref: '#/components/schemas/StreamLine'
+        '400':
+          description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: '`unknown_preset`: no such preset; the message names the known ones'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '413':
+          description: '`body_too_large`: the body is over the size limit (`GET /v1/limits`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest); `too_many_solves`: the grid asks for more solves than allowed (`GET /v1/limits`), counted before computing'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
   /v1/tires:
     get:
       tags:
@@ -2266,6 +2416,14 @@ components:
           type: number
           format: double
           description: Body roll angle φ, deg.
+    LimitKind:
+      type: string
+      description: What a line's limit is (model.md section 15's kinds).
+      enum:
+      - maximum
+      - fold
+      - range
+      - none
     Limits:
       type: object
       description: |-
@@ -3744,7 +3902,249 @@ components:
             description: Lines finished so far (`done`) of `total`, as they finish.
           - type: 'null'
         result:
-          description: 'The final result: the body of the plain endpoint (`/v1/map` or `/v1/compare`).'
+          description: |-
+            The final result: the body of the plain endpoint (`/v1/map`, `/v1/compare` or
+            `/v1/sweep`).
+    SweepBody:
+      allOf:
+      - type: object
+        required:
+        - fields
+        properties:
+          fields:
+            type: array
+            items:
+              $ref: '#/components/schemas/SweepField'
+            description: |-
+              The fields varied, one or two: every combination of their values is computed
+              (at most 2000 combinations, and at most 20000 lines of combinations × speeds).
+            maxItems: 2
+            minItems: 1
+          longitudinal_acceleration:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: Pseudo longitudinal acceleration a_x^p, m/s²; default 0.
+            maximum: 5
+            minimum: -5
+          patch:
+            oneOf:
+            - $ref: '#/components/schemas/SetUpPatch'
+              description: 'With `preset` only: a JSON Merge Patch of the preset''s set-up.'
+            - type: 'null'
+          preset:
+            type:
+            - string
+            - 'null'
+            description: A preset id.
+            enum:
+            - formula
+            - gp2
+            - fsae
+            - road
+            - formula-mf
+            - gp2-mf
+            - fsae-mf
+            - null
+          setup:
+            oneOf:
+            - $ref: '#/components/schemas/SetUp'
+              description: A complete set-up.
+            - type: 'null'
+          speeds:
+            oneOf:
+            - $ref: '#/components/schemas/Speeds'
+              description: Speeds of the limit lines, m/s.
+            - type: 'null'
+          steer_deg:
+            oneOf:
+            - $ref: '#/components/schemas/SteerRange'
+              description: |-
+                Road-wheel steer range of every line, deg (only its end matters: the limit
+                is looked for up to it).
+            - type: 'null'
+        additionalProperties: false
+      - oneOf:
+        - type: object
+          title: a set-up
+          required:
+          - setup
+          properties:
+            patch:
+              type: 'null'
+            preset:
+              type: 'null'
+            setup:
+              $ref: '#/components/schemas/SetUp'
+        - type: object
+          title: a preset
+          required:
+          - preset
+          properties:
+            preset:
+              type: string
+              enum:
+              - formula
+              - gp2
+              - fsae
+              - road
+              - formula-mf
+              - gp2-mf
+              - fsae-mf
+            setup:
+              type: 'null'
+      description: |-
+        Body of `POST /v1/sweep`. Give exactly one of `setup` and `preset` (the preset
+        optionally with a `patch`); `speeds` and `steer_deg` default to the preset's grid
+        (the `formula` grid for a custom set-up).
+    SweepField:
+      type: object
+      description: One swept field.
+      required:
+      - path
+      - values
+      properties:
+        path:
+          type: string
+          description: |-
+            The field's path in the set-up, dot-separated JSON names
+            (`rear.roll_stiffness`, `aero.front_downforce_area`, `front.tire.friction`): a
+            number of the set-up (or a member left null, such as `front.camber_arm`).
+        values:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: -1000000000000
+          description: The values to try, in the field's unit (1 to 2000).
+          maxItems: 2000
+          minItems: 1
+      additionalProperties: false
+    SweepResponse:
+      type: object
+      description: The answer of `/v1/sweep`.
+      required:
+      - fields
+      - speeds
+      - results
+      - stats
+      properties:
+        fields:
+          type: array
+          items:
+            $ref: '#/components/schemas/SweptField'
+          description: The swept fields, in the request's order.
+        results:
+          type: array
+          items:
+            $ref: '#/components/schemas/SweepResult'
+          description: One per combination of values, the first field's values outermost.
+        speeds:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Speeds of the lines, m/s; each result has one value per speed.
+        stats:
+          $ref: '#/components/schemas/SweepStats'
+          description: Counts and time.
+    SweepResult:
+      type: object
+      description: The lines of one combination of values.
+      required:
+      - values
+      properties:
+        errors:
+          type: array
+          items:
+            $ref: '#/components/schemas/FieldError'
+          description: The rules this combination's set-up breaks (it was not computed).
+        kinds:
+          type: array
+          items:
+            $ref: '#/components/schemas/LimitKind'
+          description: |-
+            Per speed: what the limit is (`maximum`, `fold`, `range`: a lower bound,
+            `none`); absent as `limits`.
+        limits:
+          type: array
+          items:
+            type:
+            - number
+            - 'null'
+            format: double
+          description: |-
+            Per speed: the line's limit ã_y, m/s² (model.md section 9; 0 when straight
+            running is the limit, kind `none`), null when the line has no solution; absent
+            when the combination's set-up is invalid.
+        stability_loss_ay:
+          type: array
+          items:
+            type:
+            - number
+            - 'null'
+            format: double
+          description: 'Per speed: ã_y at the stability loss, m/s²; absent as `limits`.'
+        stability_loss_delta_deg:
+          type: array
+          items:
+            type:
+            - number
+            - 'null'
+            format: double
+          description: |-
+            Per speed: the steer where the car stops being stable, deg (model.md section
+            13), null where the whole line is stable; absent as `limits`.
+        values:
+          type: array
+          items:
+            type: number
+            format: double
+          description: One value per field.
+    SweepStats:
+      type: object
+      description: Counts of a sweep.
+      required:
+      - combinations
+      - lines
+      - solves
+      - time_ms
+      properties:
+        combinations:
+          type: integer
+          description: Combinations of values.
+          minimum: 0
+        lines:
+          type: integer
+          description: Limit lines computed (valid combinations × speeds).
+          minimum: 0
+        solves:
+          type: integer
+          format: int64
+          description: Newton solves made.
+          minimum: 0
+        time_ms:
+          type: number
+          format: double
+          description: Wall time of the computation, ms.
+    SweptField:
+      type: object
+      description: A swept field.
+      required:
+      - path
+      - values
+      properties:
+        path:
+          type: string
+          description: Its path in the set-up.
+        values:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Its values, in its unit.
     TheoreticalSlipTag:
       type: string
       description: 'The `model` tag of a theoretical-slip tyre (optional: it is the default).'

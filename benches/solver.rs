@@ -134,5 +134,38 @@ fn reference_map(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, single_solve, one_line, reference_map);
+/// Issue 11's sweep figure: one field (`rear.roll_stiffness`) over 20 values at the
+/// reference grid's 31 speeds and steer range, as limit-only lines (goal: at most 25×
+/// the reference MAP).
+fn sweep(c: &mut Criterion) {
+    let mut group = c.benchmark_group("d_sweep");
+    group.sample_size(10);
+    let base = preset("formula").expect("ships").setup.clone();
+    let setups: Vec<SetUp> = (0..20)
+        .map(|k| {
+            let mut s = base.clone();
+            s.rear.roll_stiffness = base.rear.roll_stiffness * (0.5 + 0.05 * f64::from(k));
+            s
+        })
+        .collect();
+    let refs: Vec<Option<&SetUp>> = setups.iter().map(Some).collect();
+    let grid = reference_grid();
+    let deltas = grid.steer_deg.values();
+    group.bench_function("formula_rear_roll_20x31", |b| {
+        b.iter(|| {
+            gripmap::map::sweep::limits(
+                black_box(&refs),
+                &grid.speeds,
+                &deltas,
+                0.0,
+                &|_, _| {},
+                &|| false,
+            )
+            .expect("not cancelled")
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, single_solve, one_line, reference_map, sweep);
 criterion_main!(benches);

@@ -19,6 +19,7 @@ pub mod presets;
 pub mod server;
 pub mod solve;
 pub mod stream;
+pub mod sweep;
 pub mod tyres;
 
 pub use error::{AppError, ErrorCode};
@@ -161,6 +162,8 @@ fn routes() -> OpenApiRouter<AppState> {
         .routes(routes!(solve::post_solve))
         .routes(routes!(compare::post_compare))
         .routes(routes!(compare::post_compare_stream))
+        .routes(routes!(sweep::post_sweep))
+        .routes(routes!(sweep::post_sweep_stream))
         .routes(routes!(analysis::post_analyze))
         .routes(routes!(analysis::post_kinematics))
 }

@@ -136,12 +136,8 @@ pub fn speed_line<T: Tyre>(
     }
     let limit = solver
         .limit(reach, &grid_points)
-        .map(|(p, bound)| (p.with_stability(&problem), bound));
-    let loss = stability::stability_loss(&problem, &branch).map(|l| StabilityLossPoint {
-        delta_deg: l.delta.to_degrees(),
-        ay: l.ay,
-        kind: l.kind,
-    });
+        .map(|(p, bound, _)| (p.with_stability(&problem), bound));
+    let loss = stability_loss(&problem, &branch);
     let mut line = assemble(&problem, &branch, u, grid_points, limit);
     line.stability_loss = loss;
     let limit_ay = line
@@ -169,6 +165,97 @@ pub fn speed_line<T: Tyre>(
         ay,
         solves: solver.solves,
         failures: solver.failures,
+    })
+}
+
+/// What a line's limit is (model.md section 15's kinds).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, utoipa::ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum LimitKind {
+    /// An interior maximum of ã_y along the line (also when the line then ends at the
+    /// range).
+    Maximum,
+    /// The fold: the line ends where more steer cannot hold the turn.
+    Fold,
+    /// The end of the steer range (or the last point solved, where the branch was
+    /// lost): ã_y was still rising, so the limit is a lower bound.
+    Range,
+    /// No limit: no solution, or straight running (ã_y = 0) above an oversteering
+    /// car's critical speed.
+    None,
+}
+
+/// The limit of one constant-speed line and where it loses stability, without its
+/// points.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LineLimit {
+    /// Largest ã_y on the line in its turn's direction, m/s² (0 for straight running);
+    /// `None` when the line has no point at all.
+    pub ay: Option<f64>,
+    /// What the limit is.
+    pub kind: LimitKind,
+    /// The first steer where the car stops being stable (see [`SpeedLine`]).
+    pub stability_loss: Option<StabilityLossPoint>,
+    /// Newton solves made.
+    pub solves: u64,
+}
+
+/// The limit and stability loss of the line at speed `u` (m/s) over the steer grid
+/// `grid_deg` (deg, as [`LineRequest::grid_deg`]), with pseudo longitudinal
+/// acceleration `ax_pseudo` (m/s²): the same numbers as the line of [`speed_line`]
+/// with that grid, at the cost of its trace alone.
+pub fn line_limit<T: Tyre>(
+    vehicle: &Vehicle<T>,
+    u: f64,
+    ax_pseudo: f64,
+    grid_deg: &[f64],
+    cancelled: &dyn Fn() -> bool,
+) -> Result<LineLimit, Cancelled> {
+    let problem = Problem {
+        vehicle,
+        u,
+        ax_pseudo,
+    };
+    let Some(&last_deg) = grid_deg.last() else {
+        return Ok(LineLimit {
+            ay: None,
+            kind: LimitKind::None,
+            stability_loss: None,
+            solves: 0,
+        });
+    };
+    let branch = continuation::trace(&problem, last_deg.to_radians(), cancelled)?;
+    let mut solver = LineSolver {
+        problem: &problem,
+        branch: &branch,
+        solves: branch.solves as u64,
+        failures: 0,
+    };
+    let reach = solver.reach(last_deg.to_radians());
+    // The limit needs the last grid point only (at a range end).
+    let last = solver.at_delta(last_deg, reach);
+    let limit = solver.limit(reach, &[last]);
+    let (ay, kind) = match limit {
+        None => (None, LimitKind::None),
+        Some((p, _, kind)) => (Some(p.ay), kind),
+    };
+    Ok(LineLimit {
+        ay,
+        kind,
+        stability_loss: stability_loss(&problem, &branch),
+        solves: solver.solves,
+    })
+}
+
+/// Where the traced `branch` of `problem` loses stability, for the answer.
+fn stability_loss<T: Tyre>(
+    problem: &Problem<'_, T>,
+    branch: &Branch,
+) -> Option<StabilityLossPoint> {
+    stability::stability_loss(problem, branch).map(|l| StabilityLossPoint {
+        delta_deg: l.delta.to_degrees(),
+        ay: l.ay,
+        kind: l.kind,
     })
 }
 
@@ -237,17 +324,24 @@ impl<T: Tyre> LineSolver<'_, '_, T> {
     /// the range: straight running, located maxima, and the end of the branch (fold,
     /// range end, or last point). Above an oversteering car's critical speed the branch
     /// can turn the other way from δ = 0, and then straight running is the limit.
-    fn limit(&self, reach: f64, grid_points: &[Option<Point>]) -> Option<(Point, bool)> {
+    fn limit(&self, reach: f64, grid_points: &[Option<Point>]) -> Option<(Point, bool, LimitKind)> {
         let d = self.branch.direction;
         let inside = |p: &&BranchPoint| d * (reach - p.y[DELTA]) >= 0.0;
-        let mut best: Option<Point> = self
+        let mut best: Option<(Point, LimitKind)> = self
             .branch
             .points
             .iter()
             .filter(inside)
             .filter(|p| matches!(p.role, PointRole::Start | PointRole::AyMaximum))
-            .map(|p| self.branch_point(p))
-            .reduce(|a, b| if d * b.ay > d * a.ay { b } else { a });
+            .map(|p| {
+                let kind = if p.role == PointRole::AyMaximum {
+                    LimitKind::Maximum
+                } else {
+                    LimitKind::None
+                };
+                (self.branch_point(p), kind)
+            })
+            .reduce(|a, b| if d * b.0.ay > d * a.0.ay { b } else { a });
         // At a range end the end point is the last grid point, solved at exactly the
         // last requested δ (the last branch point lies past it).
         let end = match self.branch.end {
@@ -256,12 +350,17 @@ impl<T: Tyre> LineSolver<'_, '_, T> {
         };
         let mut is_bound = false;
         if let Some(end) = end
-            && best.as_ref().is_none_or(|b| d * end.ay > d * b.ay)
+            && best.as_ref().is_none_or(|b| d * end.ay > d * b.0.ay)
         {
             is_bound = self.branch.end != End::Fold;
-            best = Some(end);
+            let kind = if is_bound {
+                LimitKind::Range
+            } else {
+                LimitKind::Fold
+            };
+            best = Some((end, kind));
         }
-        best.map(|p| (p, is_bound))
+        best.map(|(p, kind)| (p, is_bound, kind))
     }
 
     fn branch_point(&self, p: &BranchPoint) -> Point {

@@ -16,6 +16,7 @@ pub mod line;
 pub mod point;
 pub mod single;
 pub mod surface;
+pub mod sweep;
 
 pub use compare::Difference;
 pub use grip::PhysicalGrip;

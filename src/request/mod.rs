@@ -12,7 +12,8 @@
 //!   beside their bodies), and how they are written into the OpenAPI document.
 //! - [`validate`](mod@validate): set-up and grid validation, every violation reported.
 //! - [`body`]: what every body shares (reading, the car, the grid ranges).
-//! - [`map`], [`compare`], [`solve`], [`analyze`], [`kinematics`]: one body each.
+//! - [`map`], [`compare`], [`solve`], [`analyze`], [`kinematics`], [`sweep`]: one body
+//!   each.
 //! - [`parse`]: JSON → validated [`crate::setup::SetUp`], with paths for structural
 //!   errors; [`patch`]: JSON Merge Patch; [`error`]: why a request is refused.
 
@@ -27,6 +28,7 @@ pub mod patch;
 pub mod rules;
 pub mod setup_rules;
 pub mod solve;
+pub mod sweep;
 pub mod tyre;
 pub mod tyres;
 pub mod validate;
@@ -52,6 +54,7 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
     apply::<solve::SolveBody>(doc);
     apply::<analyze::AnalyzeBody>(doc);
     apply::<kinematics::KinematicsBody>(doc);
+    sweep::apply_bounds(doc);
     let Some(components) = doc.components.as_mut() else {
         return;
     };
@@ -71,7 +74,13 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
         .iter()
         .map(|p| serde_json::Value::from(p.id))
         .collect();
-    for component in ["MapBody", "SolveBody", "AnalyzeBody", "CompareEntry"] {
+    for component in [
+        "MapBody",
+        "SolveBody",
+        "AnalyzeBody",
+        "CompareEntry",
+        "SweepBody",
+    ] {
         if let Some(RefOr::T(Schema::Object(body))) = components.schemas.get_mut(component)
             && let Some(RefOr::T(Schema::Object(preset))) = body.properties.get_mut("preset")
         {

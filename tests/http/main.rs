@@ -13,4 +13,5 @@ mod patch;
 mod robustness;
 mod schema_bounds;
 mod service;
+mod sweep;
 mod tyres;
