@@ -1029,10 +1029,16 @@ components:
       - tire
       properties:
         camber_arm:
-          type:
-          - number
-          - 'null'
-          format: double
+          oneOf:
+          - type: number
+            title: negative
+            format: double
+            exclusiveMaximum: 0
+          - type: number
+            title: positive
+            format: double
+            exclusiveMinimum: 0
+          - type: 'null'
           description: |-
             Camber arm c_i of (7.15), m, positive inboard; not 0; `None` (null) = infinite
             (wheel stays parallel to the body).
@@ -1543,31 +1549,49 @@ components:
           description: Fewest (count).
           minimum: 0
     CurvesBody:
-      type: object
-      description: Body of `POST /v1/tires/curves`.
-      required:
-      - tire
-      properties:
-        fz:
-          type:
-          - array
-          - 'null'
-          items:
-            type: number
+      allOf:
+      - type: object
+        required:
+        - tire
+        properties:
+          fz:
+            type:
+            - array
+            - 'null'
+            items:
+              type: number
+              format: double
+              maximum: 1000000
+              exclusiveMinimum: 0
+            description: |-
+              Loads of the curves, N (at most 20); default 0.5, 1 and 1.5 × FNOMIN (or
+              `nominal_load`).
+            maxItems: 20
+            minItems: 1
+          pressure:
+            type:
+            - number
+            - 'null'
             format: double
-          description: |-
-            Loads of the curves, N (at most 20); default 0.5, 1 and 1.5 × FNOMIN (or
-            `nominal_load`).
-        pressure:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: Inflation pressure, Pa, overriding the tyre object's (Magic Formula tyres only).
-        tire:
-          $ref: '#/components/schemas/Tire'
-          description: A tyre object, as on an axle.
-      additionalProperties: false
+            description: Inflation pressure, Pa, overriding the tyre object's (Magic Formula tyres only).
+          tire:
+            $ref: '#/components/schemas/Tire'
+            description: A tyre object, as on an axle.
+        additionalProperties: false
+      - oneOf:
+        - type: object
+          title: a theoretical_slip tyre
+          properties:
+            pressure:
+              type: 'null'
+            tire:
+              $ref: '#/components/schemas/TireParams'
+        - type: object
+          title: a magic_formula tyre
+          properties:
+            tire:
+              $ref: '#/components/schemas/MagicFormulaTire'
+      description: Body of `POST /v1/tires/curves`.
     Difference:
       type: object
       description: Per-speed differences of one entry to the baseline; null where a line has no value.
@@ -1900,25 +1924,37 @@ components:
           items:
             type: number
             format: double
+            maximum: 89
+            minimum: -89
           description: Slip angles α, deg.
+          maxItems: 100000
         fz:
           type: array
           items:
             type: number
             format: double
+            maximum: 1000000
+            exclusiveMinimum: 0
           description: Vertical loads F_z, N (each > 0).
+          maxItems: 100000
         gamma_deg:
           type: array
           items:
             type: number
             format: double
+            maximum: 89
+            minimum: -89
           description: Inclinations γ, deg (ISO-W, model.md section 1's sign).
+          maxItems: 100000
         kappa:
           type: array
           items:
             type: number
             format: double
+            maximum: 10
+            minimum: -1
           description: Practical longitudinal slips κ (dimensionless).
+          maxItems: 100000
         pressure:
           type:
           - array
@@ -1940,24 +1976,41 @@ components:
           $ref: '#/components/schemas/ForceColumns'
           description: One entry per point.
     ForcesBody:
-      type: object
+      allOf:
+      - type: object
+        required:
+        - tire
+        - points
+        properties:
+          points:
+            $ref: '#/components/schemas/ForcePoints'
+            description: The points, at most 100 000.
+          side:
+            oneOf:
+            - $ref: '#/components/schemas/Side'
+              description: The wheel's side; default the file's own (nothing mirrored).
+            - type: 'null'
+          tire:
+            $ref: '#/components/schemas/Tire'
+            description: A tyre object, as on an axle.
+        additionalProperties: false
+      - oneOf:
+        - type: object
+          title: a theoretical_slip tyre
+          properties:
+            points:
+              type: object
+              properties:
+                pressure:
+                  type: 'null'
+            tire:
+              $ref: '#/components/schemas/TireParams'
+        - type: object
+          title: a magic_formula tyre
+          properties:
+            tire:
+              $ref: '#/components/schemas/MagicFormulaTire'
       description: Body of `POST /v1/tires/forces`.
-      required:
-      - tire
-      - points
-      properties:
-        points:
-          $ref: '#/components/schemas/ForcePoints'
-          description: The points, at most 100 000.
-        side:
-          oneOf:
-          - $ref: '#/components/schemas/Side'
-            description: The wheel's side; default the file's own (nothing mirrored).
-          - type: 'null'
-        tire:
-          $ref: '#/components/schemas/Tire'
-          description: A tyre object, as on an axle.
-      additionalProperties: false
     FxKappa:
       type: object
       description: F_x against κ at one load.
@@ -2351,57 +2404,163 @@ components:
       enum:
       - magic_formula
     MagicFormulaTire:
-      type: object
+      allOf:
+      - type: object
+        required:
+        - model
+        properties:
+          alpha_star:
+            type: boolean
+            description: 'MFeval''s α* mode: α* = tan α and γ* = sin γ (else α* = α, γ* = γ).'
+          model:
+            $ref: '#/components/schemas/MagicFormulaTag'
+            description: '`magic_formula`.'
+          pressure:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: |-
+              Inflation pressure, Pa; default the file's INFLPRES. Range: the file's
+              PRESMIN–PRESMAX when it has them, else 0.3–3 × NOMPRES.
+            exclusiveMinimum: 0
+          scaling:
+            type: object
+            description: |-
+              λ overrides (dimensionless, each > 0 and ≤ 10) replacing the file's values;
+              keys among the `[SCALING_COEFFICIENTS]` names (`LMUX`, `LMUY`, `LKX`, `LKY`, …).
+            additionalProperties:
+              type: number
+              format: double
+              maximum: 10
+              exclusiveMinimum: 0
+            propertyNames:
+              type: string
+              pattern: ^(?:[Ll][Ff][Zz][Oo]|[Ll][Cc][Xx]|[Ll][Mm][Uu][Xx]|[Ll][Ee][Xx]|[Ll][Kk][Xx]|[Ll][Hh][Xx]|[Ll][Vv][Xx]|[Ll][Cc][Yy]|[Ll][Mm][Uu][Yy]|[Ll][Ee][Yy]|[Ll][Kk][Yy]|[Ll][Kk][Yy][Cc]|[Ll][Kk][Zz][Cc]|[Ll][Hh][Yy]|[Ll][Vv][Yy]|[Ll][Tt][Rr]|[Ll][Rr][Ee][Ss]|[Ll][Xx][Aa][Ll]|[Ll][Yy][Kk][Aa]|[Ll][Vv][Yy][Kk][Aa]|[Ll][Ss]|[Ll][Mm][Xx]|[Ll][Vv][Mm][Xx]|[Ll][Mm][Yy]|[Ll][Mm][Pp])$
+          tir:
+            type:
+            - string
+            - 'null'
+            description: The text of a `.tir` file (MSC ADAMS tyre property file, FITTYP 61 or 62).
+          tir_id:
+            type:
+            - string
+            - 'null'
+            description: The id of a built-in tyre (`GET /v1/tires` lists them).
+          tir_sha256:
+            type:
+            - string
+            - 'null'
+            description: |-
+              SHA-256 of the file's text (hex). Answers fill it in; a request that gives it
+              is refused unless the file has that hash (so a recorded set-up cannot silently
+              run a changed built-in tyre).
+        additionalProperties: false
+      - oneOf:
+        - type: object
+          title: a posted file
+          required:
+          - tir
+          properties:
+            tir:
+              type: string
+            tir_id:
+              type: 'null'
+        - type: object
+          title: built-in `mf61_sample`
+          required:
+          - tir_id
+          properties:
+            pressure:
+              oneOf:
+              - type: number
+                format: double
+                maximum: 400000
+                minimum: 200000
+              - type: 'null'
+            tir:
+              type: 'null'
+            tir_id:
+              type: string
+              enum:
+              - mf61_sample
+            tir_sha256:
+              type:
+              - string
+              - 'null'
+              pattern: ^[Aa]7[Dd]1[Dd][Bb][Bb][Bb]0[Aa]660[Ff]8[Aa]81[Cc][Ee]69[Aa]492740[Aa][Ee][Cc]5[Ff]25[Dd]1[Dd]5[Ff][Aa]7390[Cc][Aa]9[Aa][Cc]13[Cc]3[Aa][Ee]5[Bb]53[Bb][Ee][Ee]$
+        - type: object
+          title: built-in `mf62_sample`
+          required:
+          - tir_id
+          properties:
+            pressure:
+              oneOf:
+              - type: number
+                format: double
+                maximum: 400000
+                minimum: 200000
+              - type: 'null'
+            tir:
+              type: 'null'
+            tir_id:
+              type: string
+              enum:
+              - mf62_sample
+            tir_sha256:
+              type:
+              - string
+              - 'null'
+              pattern: ^57[Ee][Bb]8[Ff]4[Dd]577895542[Ff][Dd]6[Ee]968[Bb]6253[Dd]87[Ff]44[Bb]75[Dd][Bb]26[Aa]0[Ff]3[Dd][Ee][Ff][Cc]770[Bb][Cc][Ee][Dd][Ff]0427[Bb]9$
+        - type: object
+          title: built-in `race_slick`
+          required:
+          - tir_id
+          properties:
+            pressure:
+              oneOf:
+              - type: number
+                format: double
+                maximum: 200000
+                minimum: 100000
+              - type: 'null'
+            tir:
+              type: 'null'
+            tir_id:
+              type: string
+              enum:
+              - race_slick
+            tir_sha256:
+              type:
+              - string
+              - 'null'
+              pattern: ^[Ee]699[Ee]182[Aa]635482[Dd]7[Ff][Ee]425[Ff][Dd][Bb][Bb]71116[Aa][Ff][Bb]47[Cc]956[Dd][Ee]4071524[Ff]27[Aa][Cc]7[Aa]04[Ff]674[Aa][Cc]$
+        - type: object
+          title: built-in `fsae_slick`
+          required:
+          - tir_id
+          properties:
+            pressure:
+              oneOf:
+              - type: number
+                format: double
+                maximum: 140000
+                minimum: 55000
+              - type: 'null'
+            tir:
+              type: 'null'
+            tir_id:
+              type: string
+              enum:
+              - fsae_slick
+            tir_sha256:
+              type:
+              - string
+              - 'null'
+              pattern: ^25[Ff]01[Dd]81[Bb][Ff][Aa]948[Dd]43082[Bb][Cc][Cc]8[Cc][Ee][Aa][Ee]77[Ff][Cc]4[Aa][Aa][Aa]004[Aa]075[Ff][Cc]0[Cc][Bb][Cc]52481[Ff]19[Ee][Dd]6[Bb][Bb]59$
       description: |-
         A Magic Formula 6.1 / 6.2 tyre object as posted (model.md section 12): exactly one
         of `tir` and `tir_id`, and options.
-      required:
-      - model
-      properties:
-        alpha_star:
-          type: boolean
-          description: 'MFeval''s α* mode: α* = tan α and γ* = sin γ (else α* = α, γ* = γ).'
-        model:
-          $ref: '#/components/schemas/MagicFormulaTag'
-          description: '`magic_formula`.'
-        pressure:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: |-
-            Inflation pressure, Pa; default the file's INFLPRES. Range: the file's
-            PRESMIN–PRESMAX when it has them, else 0.3–3 × NOMPRES.
-          exclusiveMinimum: 0
-        scaling:
-          type: object
-          description: |-
-            λ overrides (dimensionless, each > 0 and ≤ 10) replacing the file's values;
-            keys among the `[SCALING_COEFFICIENTS]` names (`LMUX`, `LMUY`, `LKX`, `LKY`, …).
-          additionalProperties:
-            type: number
-            format: double
-          propertyNames:
-            type: string
-        tir:
-          type:
-          - string
-          - 'null'
-          description: The text of a `.tir` file (MSC ADAMS tyre property file, FITTYP 61 or 62).
-        tir_id:
-          type:
-          - string
-          - 'null'
-          description: The id of a built-in tyre (`GET /v1/tires` lists them).
-        tir_sha256:
-          type:
-          - string
-          - 'null'
-          description: |-
-            SHA-256 of the file's text (hex). Answers fill it in; a request that gives it
-            is refused unless the file has that hash (so a recorded set-up cannot silently
-            run a changed built-in tyre).
-      additionalProperties: false
     MapBody:
       allOf:
       - type: object
@@ -3353,13 +3512,14 @@ components:
           format: double
           description: Speed step, m/s.
           maximum: 150
-          minimum: 0.015
+          minimum: 0.015001500150015001
         to:
           type: number
           format: double
           description: Last speed, m/s (at least `from`).
           maximum: 150
           exclusiveMinimum: 0
+      additionalProperties: false
     Speeds:
       oneOf:
       - type: array
@@ -3417,6 +3577,7 @@ components:
           description: Last steer, deg (greater than `from`).
           maximum: 45
           exclusiveMinimum: 0
+      additionalProperties: false
     Steering:
       type: object
       description: Steering system of (7.16).

@@ -297,9 +297,10 @@ impl Ruled for SteerRange {
     ];
 }
 
-/// The step of a speed range, m/s: at least 150/10000, so that a range within
-/// (0, 150] never expands to more than 10 000 speeds.
-pub const SPEED_STEP: Range = Range::between(150.0 / 10_000.0, 150.0, "m/s");
+/// The step of a speed range, m/s: at least 150/9999, so that a range within (0, 150]
+/// never expands to more than 10 000 speeds ([`StepRange::count`] takes `to` within
+/// 1e-9 of a step as on the grid, so 150/10000 over (5e-324, 150] gives 10 001).
+pub const SPEED_STEP: Range = Range::between(150.0 / 9_999.0, 150.0, "m/s");
 
 /// Evenly spaced speeds, m/s: `from`, `from + step`, … up to `to`.
 #[derive(Clone, Copy, Debug, PartialEq, ToSchema)]
@@ -441,8 +442,7 @@ impl Speeds {
                 if report.len() > before {
                     return None;
                 }
-                let count = (range.to - range.from) / range.step;
-                if count < 0.0 {
+                if range.to < range.from {
                     report.push(
                         format!("{path}.to"),
                         format!(
@@ -451,7 +451,7 @@ impl Speeds {
                         ),
                     );
                     None
-                } else if count >= max_values as f64 {
+                } else if StepRange::from(range).count() > max_values {
                     report.push(
                         format!("{path}.step"),
                         format!(
@@ -471,12 +471,19 @@ impl Speeds {
 /// Writes the shared body types' rules into the document.
 pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
     use utoipa::openapi::RefOr;
+    use utoipa::openapi::schema::AdditionalProperties;
     use utoipa::openapi::schema::Schema;
     super::setup_rules::apply::<SteerRange>(doc);
     super::setup_rules::apply::<SpeedRange>(doc);
     let Some(components) = doc.components.as_mut() else {
         return;
     };
+    // `range_object` refuses any member but `from`, `to` and `step`.
+    for name in ["SteerRange", "SpeedRange"] {
+        if let Some(RefOr::T(Schema::Object(range))) = components.schemas.get_mut(name) {
+            range.additional_properties = Some(Box::new(AdditionalProperties::FreeForm(false)));
+        }
+    }
     if let Some(RefOr::T(Schema::OneOf(speeds))) = components.schemas.get_mut("Speeds") {
         for variant in &mut speeds.items {
             if let RefOr::T(Schema::Array(array)) = variant {
@@ -484,5 +491,55 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
                 array.min_items = Some(1);
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::request::map::MAX_SPEEDS;
+
+    /// The speeds of a range, at most `max`, or the paths of its errors.
+    fn expand(from: f64, to: f64, step: f64, max: usize) -> Result<Vec<f64>, Vec<String>> {
+        let mut report = Report::default();
+        let values =
+            Speeds::Range(SpeedRange { from, to, step }).values("speeds", max, &mut report);
+        match report.finish() {
+            Ok(()) => Ok(values.expect("values without errors")),
+            Err(errors) => Err(errors.into_iter().map(|e| e.path).collect()),
+        }
+    }
+
+    #[test]
+    fn the_smallest_step_over_the_widest_span_fits_the_speed_limit() {
+        // schemathesis found 150/10000 over (5e-324, 150] refused as 10 001 speeds.
+        let min = SPEED_STEP.lo.value().0.expect("a minimum");
+        let values = expand(5e-324, 150.0, min, MAX_SPEEDS).expect("the smallest step");
+        assert_eq!((values.len(), values.last()), (MAX_SPEEDS, Some(&150.0)));
+    }
+
+    #[test]
+    fn the_limit_counts_the_speeds_the_range_gives() {
+        assert_eq!(expand(1.0, 10.0, 1.0, 10).map(|v| v.len()), Ok(10));
+        assert_eq!(
+            expand(1.0, 11.0, 1.0, 10),
+            Err(vec!["speeds.step".to_owned()])
+        );
+        // `to` within 1e-9 of a step is on the grid: 11 speeds, refused as such.
+        let near = 11.0 - 1e-12;
+        assert_eq!(
+            StepRange::from(SpeedRange {
+                from: 1.0,
+                to: near,
+                step: 1.0
+            })
+            .values()
+            .len(),
+            11
+        );
+        assert_eq!(
+            expand(1.0, near, 1.0, 10),
+            Err(vec!["speeds.step".to_owned()])
+        );
     }
 }

@@ -38,13 +38,15 @@ pub use rules::{Bound, FieldError, Range};
 pub use validate::{validate, validate_grid};
 
 /// Writes every request rule into the OpenAPI document: the set-up types' bounds, the
-/// bodies' numbers and lists, the grid ranges, the entries of a comparison and the
+/// Magic Formula tyre's choice of file and its options, the bodies' numbers and lists, the grid ranges, the entries of a comparison and the
 /// length of a label.
 pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
     use setup_rules::apply;
     use utoipa::openapi::RefOr;
     use utoipa::openapi::schema::Schema;
     setup_rules::apply_bounds(doc);
+    tyre::apply_bounds(doc);
+    tyres::apply_bounds(doc);
     body::apply_bounds(doc);
     apply::<map::MapBody>(doc);
     apply::<compare::CompareBody>(doc);

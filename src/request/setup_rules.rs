@@ -3,9 +3,12 @@
 //! [`apply_bounds`] writes them into the OpenAPI document as `minimum`/`maximum`
 //! (or their exclusive forms), so the server and the contract cannot disagree.
 //!
-//! Rules a range cannot state are written in the fields' descriptions and checked in
-//! `validate`: `roll_center_height` ≤ `cg_height`, `camber_arm` ≠ 0, and
-//! `camber_grip_loss` keeping the peak force factor above zero within ±10° of camber.
+//! A number that may be anything but 0 (`camber_arm`) has a [`NonZeroRule`]: the
+//! schema says it as `oneOf` a negative and a positive number (or null).
+//!
+//! Rules no schema keyword states are written in the fields' descriptions and checked
+//! in `validate`: `roll_center_height` ≤ `cg_height` and `camber_grip_loss` keeping
+//! the peak force factor above zero within ±10° of camber.
 
 use utoipa::openapi::schema::{Object, Schema};
 use utoipa::openapi::{OpenApi, RefOr};
@@ -39,6 +42,16 @@ pub struct ListRule<T> {
     pub get: fn(&T) -> Option<&[f64]>,
 }
 
+/// A numeric member that may be any finite number but 0 (model.md's "≠ 0"), or null.
+pub struct NonZeroRule<T> {
+    /// The member's JSON name.
+    pub name: &'static str,
+    /// What it must be, for the message: "a non-zero length in m, or null for …".
+    pub allowed: &'static str,
+    /// Its value in a set-up; `None` when absent or null.
+    pub get: fn(&T) -> Option<f64>,
+}
+
 /// A schema type with a rules table.
 pub trait Ruled: Sized + 'static {
     /// Name of its OpenAPI component schema.
@@ -47,6 +60,8 @@ pub trait Ruled: Sized + 'static {
     const RULES: &'static [FieldRule<Self>];
     /// Its list-of-numbers members' rules.
     const LISTS: &'static [ListRule<Self>] = &[];
+    /// Its members that may be any number but 0.
+    const NON_ZERO: &'static [NonZeroRule<Self>] = &[];
 }
 
 /// Largest sharpness χ of a limited-slip differential, s. model.md states no upper
@@ -128,6 +143,12 @@ impl Ruled for Axle {
             get: |a| Some(a.roll_steer),
         },
     ];
+    // `null` is the way to say "infinite camber arm"; 0 would divide by zero in (7.15).
+    const NON_ZERO: &'static [NonZeroRule<Self>] = &[NonZeroRule {
+        name: "camber_arm",
+        allowed: "a non-zero length in m, or null for an infinite camber arm",
+        get: |a| a.camber_arm,
+    }];
 }
 
 impl Ruled for TyreParams {
@@ -276,7 +297,8 @@ pub fn apply_bounds(doc: &mut OpenApi) {
 }
 
 /// Writes `T`'s rules into its component schema: each number's bounds, each list's
-/// `maxItems` and its items' bounds.
+/// `maxItems` and its items' bounds, each non-zero number as `oneOf` a negative and a
+/// positive one.
 pub fn apply<T: Ruled>(doc: &mut OpenApi) {
     let Some(components) = doc.components.as_mut() else {
         return;
@@ -298,7 +320,48 @@ pub fn apply<T: Ruled>(doc: &mut OpenApi) {
                 }
             }
         }
+        for rule in T::NON_ZERO {
+            if let Some(RefOr::T(Schema::Object(property))) = object.properties.get(rule.name) {
+                let non_zero = non_zero(property);
+                object
+                    .properties
+                    .insert(rule.name.to_owned(), RefOr::T(non_zero));
+            }
+        }
     }
+}
+
+/// A number that is not 0: `oneOf` a negative and a positive number, and `null` when
+/// `property` allows it, with `property`'s description. (JSON Schema's `not: {const:
+/// 0}` says the same, but utoipa's schema model has no `not`.)
+fn non_zero(property: &Object) -> Schema {
+    use utoipa::openapi::schema::{ObjectBuilder, OneOfBuilder, SchemaType, Type};
+    let number = || {
+        ObjectBuilder::new()
+            .schema_type(Type::Number)
+            .format(property.format.clone())
+    };
+    let mut one_of = OneOfBuilder::new()
+        .item(
+            number()
+                .exclusive_maximum(Some(0.0))
+                .title(Some("negative")),
+        )
+        .item(
+            number()
+                .exclusive_minimum(Some(0.0))
+                .title(Some("positive")),
+        )
+        .description(property.description.clone());
+    let nullable = match &property.schema_type {
+        SchemaType::Array(types) => types.contains(&Type::Null),
+        SchemaType::Type(t) => *t == Type::Null,
+        SchemaType::AnyValue => false,
+    };
+    if nullable {
+        one_of = one_of.item(ObjectBuilder::new().schema_type(Type::Null));
+    }
+    one_of.into()
 }
 
 /// `maxItems` of a list and the bounds of its (number) items.

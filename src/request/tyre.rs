@@ -46,7 +46,12 @@ impl TyreObjectError {
 /// # Errors
 /// A shape error, or every problem of the file and options.
 pub fn read(value: Value) -> Result<TyreModel, TyreObjectError> {
-    match value.get("model").map(Value::as_str) {
+    // `null` for an optional member means absent, as everywhere in a body.
+    match value
+        .get("model")
+        .filter(|m| !m.is_null())
+        .map(Value::as_str)
+    {
         None | Some(Some("theoretical_slip")) => {
             deserialize::<TyreParams>(value).map(TyreModel::TheoreticalSlip)
         }
@@ -218,6 +223,116 @@ pub fn pressure_range(file: &TirFile) -> Option<Range> {
     })
 }
 
+/// Writes the Magic Formula tyre object's rules into its component schema
+/// (`MagicFormulaTire`), from the same tables and files the reader checks against:
+/// - exactly one of `tir` and `tir_id` (`allOf` the object and `oneOf` a posted text
+///   or one branch per built-in tyre);
+/// - a built-in tyre's branch: its id, its pressure range ([`pressure_range`]) and its
+///   `tir_sha256` (any case), so that every rule of a built-in is in the document; a
+///   posted file's pressure range and hash depend on its text, which no schema states;
+/// - each λ override's name (case-insensitive, among [`SCALING_NAMES`]) and range
+///   ([`SCALING`]).
+pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
+    use utoipa::openapi::RefOr;
+    use utoipa::openapi::schema::{
+        AdditionalProperties, AllOfBuilder, ObjectBuilder, OneOfBuilder, Schema, Type,
+    };
+    let Some(components) = doc.components.as_mut() else {
+        return;
+    };
+    let Some(RefOr::T(Schema::Object(object))) = components.schemas.get("MagicFormulaTire") else {
+        return;
+    };
+    let mut object = object.clone();
+    if let Some(RefOr::T(Schema::Object(scaling))) = object.properties.get_mut("scaling") {
+        let mut value = ObjectBuilder::new()
+            .schema_type(Type::Number)
+            .format(Some(utoipa::openapi::schema::SchemaFormat::KnownFormat(
+                utoipa::openapi::schema::KnownFormat::Double,
+            )))
+            .build();
+        super::setup_rules::set_bounds(&mut value, &SCALING);
+        scaling.additional_properties = Some(Box::new(AdditionalProperties::RefOr(RefOr::T(
+            Schema::Object(value),
+        ))));
+        let names: Vec<String> = SCALING_NAMES.iter().map(|n| any_case(n)).collect();
+        scaling.property_names = Some(Box::new(Schema::Object(
+            ObjectBuilder::new()
+                .schema_type(Type::String)
+                .pattern(Some(format!("^(?:{})$", names.join("|"))))
+                .build(),
+        )));
+    }
+    let null = || ObjectBuilder::new().schema_type(Type::Null);
+    let string = || ObjectBuilder::new().schema_type(Type::String);
+    let mut choice = OneOfBuilder::new().item(
+        ObjectBuilder::new()
+            .title(Some("a posted file"))
+            .required("tir")
+            .property("tir", string())
+            .property("tir_id", null()),
+    );
+    for builtin in library::BUILTIN {
+        let mut branch = ObjectBuilder::new()
+            .title(Some(format!("built-in `{}`", builtin.id)))
+            .required("tir_id")
+            .property("tir_id", string().enum_values(Some([builtin.id])))
+            .property("tir", null())
+            .property(
+                "tir_sha256",
+                ObjectBuilder::new()
+                    .schema_type(utoipa::openapi::schema::SchemaType::from_iter([
+                        Type::String,
+                        Type::Null,
+                    ]))
+                    .pattern(Some(format!("^{}$", any_case(&sha256_hex(builtin.tir))))),
+            );
+        // Every built-in reads (the library's `every_builtin_reads` test); a file that
+        // did not would leave its pressure unstated rather than fail the document.
+        if let Ok(file) = builtin.file() {
+            let mut pressure = ObjectBuilder::new()
+                .schema_type(Type::Number)
+                .format(Some(utoipa::openapi::schema::SchemaFormat::KnownFormat(
+                    utoipa::openapi::schema::KnownFormat::Double,
+                )))
+                .build();
+            match pressure_range(&file) {
+                Some(range) => {
+                    super::setup_rules::set_bounds(&mut pressure, &range);
+                    branch = branch
+                        .property("pressure", OneOfBuilder::new().item(pressure).item(null()));
+                }
+                None => branch = branch.property("pressure", null()),
+            }
+        }
+        choice = choice.item(branch);
+    }
+    let description = object.description.take();
+    let schema = AllOfBuilder::new()
+        .item(object)
+        .item(choice)
+        .description(description)
+        .build();
+    components.schemas.insert(
+        "MagicFormulaTire".to_owned(),
+        RefOr::T(Schema::AllOf(schema)),
+    );
+}
+
+/// A regular expression matching `text` in any case (`LMUY` → `[Ll][Mm][Uu][Yy]`):
+/// JSON Schema's patterns have no case-insensitive flag.
+fn any_case(text: &str) -> String {
+    text.chars()
+        .map(|c| {
+            if c.is_ascii_alphabetic() {
+                format!("[{}{}]", c.to_ascii_uppercase(), c.to_ascii_lowercase())
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
+}
+
 /// SHA-256 of a text, lower-case hex.
 pub fn sha256_hex(text: &str) -> String {
     format!("{:x}", Sha256::digest(text.as_bytes()))
@@ -277,6 +392,15 @@ mod tests {
             panic!("a shape error")
         };
         assert_eq!(e.path, "tir_id");
+    }
+
+    #[test]
+    fn a_null_model_is_absent() {
+        // The schema says `model` is nullable (schemathesis posted `"model": null`).
+        let members = json!({"nominal_load": 3000.0, "friction": 1.6, "slip_stiffness": 9e4});
+        let mut null = members.clone();
+        null["model"] = Value::Null;
+        assert_eq!(read(null).expect("reads"), read(members).expect("reads"));
     }
 
     #[test]

@@ -9,6 +9,7 @@ use utoipa::ToSchema;
 use super::RequestError;
 use super::body::parse_body;
 use super::rules::{FieldError, Range};
+use super::setup_rules::{FieldRule, ListRule, Ruled};
 use super::tyre::{TyreObjectError, pressure_range, read};
 use super::validate::Report;
 use crate::model::tyre::curves::{Curves, Sweeps, curves};
@@ -76,6 +77,110 @@ pub struct CurvesBody {
     pub fz: Option<Vec<f64>>,
     /// Inflation pressure, Pa, overriding the tyre object's (Magic Formula tyres only).
     pub pressure: Option<f64>,
+}
+
+impl Ruled for ForcePoints {
+    const COMPONENT: &'static str = "ForcePoints";
+    const RULES: &'static [FieldRule<Self>] = &[];
+    const LISTS: &'static [ListRule<Self>] = &[
+        ListRule {
+            name: "fz",
+            min_items: 0,
+            max_items: MAX_POINTS,
+            item: FZ,
+            get: |p| Some(&p.fz),
+        },
+        ListRule {
+            name: "kappa",
+            min_items: 0,
+            max_items: MAX_POINTS,
+            item: KAPPA,
+            get: |p| Some(&p.kappa),
+        },
+        ListRule {
+            name: "alpha_deg",
+            min_items: 0,
+            max_items: MAX_POINTS,
+            item: ANGLE_DEG,
+            get: |p| Some(&p.alpha_deg),
+        },
+        ListRule {
+            name: "gamma_deg",
+            min_items: 0,
+            max_items: MAX_POINTS,
+            item: ANGLE_DEG,
+            get: |p| Some(&p.gamma_deg),
+        },
+    ];
+}
+
+impl Ruled for CurvesBody {
+    const COMPONENT: &'static str = "CurvesBody";
+    const RULES: &'static [FieldRule<Self>] = &[];
+    const LISTS: &'static [ListRule<Self>] = &[ListRule {
+        name: "fz",
+        min_items: 1,
+        max_items: MAX_LOADS,
+        item: FZ,
+        get: |b| b.fz.as_deref(),
+    }];
+}
+
+/// Writes the tyre bodies' rules into their schemas: the points' and loads' tables,
+/// and "a pressure only with a Magic Formula tyre" (`oneOf` a theoretical-slip tyre
+/// without pressures and a Magic Formula one; a Magic Formula pressure's range is its
+/// file's, see [`super::tyre::apply_bounds`]).
+pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
+    use super::setup_rules::apply;
+    use utoipa::openapi::schema::{AllOfBuilder, ObjectBuilder, OneOfBuilder, Schema, Type};
+    use utoipa::openapi::{Ref, RefOr};
+    apply::<ForcePoints>(doc);
+    apply::<CurvesBody>(doc);
+    let Some(components) = doc.components.as_mut() else {
+        return;
+    };
+    let null = || ObjectBuilder::new().schema_type(Type::Null);
+    let branches = |without_pressure: ObjectBuilder| {
+        OneOfBuilder::new()
+            .item(
+                without_pressure
+                    .title(Some("a theoretical_slip tyre"))
+                    .property("tire", Ref::from_schema_name("TireParams")),
+            )
+            .item(
+                ObjectBuilder::new()
+                    .title(Some("a magic_formula tyre"))
+                    .property("tire", Ref::from_schema_name("MagicFormulaTire")),
+            )
+    };
+    let choices = [
+        (
+            "CurvesBody",
+            branches(ObjectBuilder::new().property("pressure", null())),
+        ),
+        (
+            "ForcesBody",
+            branches(
+                ObjectBuilder::new()
+                    .property("points", ObjectBuilder::new().property("pressure", null())),
+            ),
+        ),
+    ];
+    for (component, choice) in choices {
+        let Some(RefOr::T(Schema::Object(object))) = components.schemas.get(component) else {
+            continue;
+        };
+        let mut object = object.clone();
+        let description = object.description.take();
+        let schema = AllOfBuilder::new()
+            .item(object)
+            .item(choice)
+            .description(description)
+            .build();
+        components
+            .schemas
+            .insert(component.to_owned(), RefOr::T(Schema::AllOf(schema)));
+    }
 }
 
 /// The forces at each point: columns.
@@ -181,17 +286,8 @@ pub fn forces(body: Value) -> Result<ForcesAnswer, RequestError> {
     if let Some(e) = take_errors(&mut report) {
         return Err(RequestError::Invalid(e));
     }
-    let columns: [(&str, &[f64], Range); 4] = [
-        ("fz", &p.fz, FZ),
-        ("kappa", &p.kappa, KAPPA),
-        ("alpha_deg", &p.alpha_deg, ANGLE_DEG),
-        ("gamma_deg", &p.gamma_deg, ANGLE_DEG),
-    ];
-    for (name, values, range) in columns {
-        for (k, &x) in values.iter().enumerate() {
-            report.number(&format!("points.{name}[{k}]"), x, range);
-        }
-    }
+    report.rules("points", p);
+    super::validate::check_tyre(&mut report, "tire", &body.tire);
     // One tyre per distinct pressure (a sweep has few).
     let base = body.tire.build();
     let mut tyres: Vec<(f64, AnyTyre)> = Vec::new();
@@ -283,17 +379,8 @@ pub fn curves_of(body: Value) -> Result<Curves, RequestError> {
             }
         },
     };
-    if let Some(loads) = &body.fz {
-        if loads.is_empty() || loads.len() > MAX_LOADS {
-            report.push(
-                "fz",
-                format!("give 1 to {MAX_LOADS} loads (got {})", loads.len()),
-            );
-        }
-        for (k, &fz) in loads.iter().enumerate() {
-            report.number(&format!("fz[{k}]"), fz, FZ);
-        }
-    }
+    report.rules("", &body);
+    super::validate::check_tyre(&mut report, "tire", &body.tire);
     if let Some(errors) = take_errors(&mut report) {
         return Err(RequestError::Invalid(errors));
     }

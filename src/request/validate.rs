@@ -6,7 +6,7 @@
 //! checked object (`front.tire.friction`, `speeds[3]`).
 
 use super::rules::{Bound, FieldError, Range, join, num};
-use super::setup_rules::{FieldRule, ListRule, ROLL_CENTER_HEIGHT, Ruled};
+use super::setup_rules::{FieldRule, ListRule, NonZeroRule, ROLL_CENTER_HEIGHT, Ruled};
 use crate::setup::{Axle, Grid, SetUp, StepRange, TyreModel};
 
 /// Checks every rule of model.md section 2 (set-up) and section 4 (tyre) plus the
@@ -116,9 +116,6 @@ fn check_axle(report: &mut Report, axle_path: &str, axle: &Axle, cg_height: f64)
             cg_height,
         );
     }
-    if let Some(c) = axle.camber_arm {
-        check_camber_arm(report, &path("camber_arm"), c);
-    }
     check_tyre(report, &path("tire"), &axle.tyre);
 }
 
@@ -139,22 +136,10 @@ fn check_roll_center_below_cg(report: &mut Report, path: &str, q: f64, cg_height
     }
 }
 
-/// `null` is the way to say "infinite camber arm"; 0 would divide by zero in (7.15).
-fn check_camber_arm(report: &mut Report, path: &str, c: f64) {
-    let allowed = "a non-zero length in m, or null for an infinite camber arm";
-    if !c.is_finite() {
-        report.push(
-            path,
-            format!("must be finite and {allowed} (got {})", num(c)),
-        );
-    } else if c == 0.0 {
-        report.push(path, format!("must be {allowed} (got 0)"));
-    }
-}
-
 /// A Magic Formula tyre was checked when it was read (its rules depend on its file,
-/// see [`super::tyre`]); the section 4 tyre is checked here.
-fn check_tyre(report: &mut Report, tyre_path: &str, tyre: &TyreModel) {
+/// see [`super::tyre`]); the section 4 tyre is checked here (for a set-up, and for
+/// the tyre bodies of `/v1/tires/*`).
+pub(crate) fn check_tyre(report: &mut Report, tyre_path: &str, tyre: &TyreModel) {
     let Some(tyre) = tyre.theoretical_slip() else {
         return;
     };
@@ -318,6 +303,18 @@ impl Report {
             }
             for (k, &x) in items.iter().enumerate() {
                 self.number(&format!("{path}[{k}]"), x, *item);
+            }
+        }
+        for NonZeroRule { name, allowed, get } in T::NON_ZERO {
+            match get(value) {
+                Some(x) if !x.is_finite() => self.push(
+                    join(prefix, name),
+                    format!("must be finite and {allowed} (got {})", num(x)),
+                ),
+                Some(0.0) => {
+                    self.push(join(prefix, name), format!("must be {allowed} (got 0)"))
+                }
+                _ => {}
             }
         }
     }

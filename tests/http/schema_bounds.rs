@@ -190,6 +190,20 @@ async fn rules_no_range_can_state() {
             .expect("described")
             .contains("not 0")
     );
+    // camber_arm ≠ 0 is in the schema too: a negative, a positive number, or null.
+    let branches = axle["camber_arm"]["oneOf"].as_array().expect("oneOf");
+    let sides: Vec<(&Value, &Value, &Value)> = branches
+        .iter()
+        .map(|b| (&b["type"], &b["exclusiveMaximum"], &b["exclusiveMinimum"]))
+        .collect();
+    assert_eq!(
+        sides,
+        [
+            (&json!("number"), &json!(0), &Value::Null),
+            (&json!("number"), &Value::Null, &json!(0)),
+            (&json!("null"), &Value::Null, &Value::Null)
+        ]
+    );
     let gp2 = base_setup(&base).await;
 
     // roll_center_height ≤ cg_height.
@@ -211,6 +225,8 @@ async fn rules_no_range_can_state() {
         (json!(-0.5), true),
         (Value::Null, true),
         (json!(0), false),
+        (json!(-0.0), false),
+        (json!(5e-324), true),
     ] {
         let mut setup = gp2.clone();
         setup["front"]["camber_arm"] = arm.clone();
@@ -456,4 +472,175 @@ async fn kinematics_query_bounds_are_the_servers() {
         }
     }
     assert_eq!(probed, 12);
+}
+
+/// `/v1/tires/curves` on a tyre object (cheap: one tyre, no solve).
+async fn curves(base: &str, tyre: &Value) -> (u16, Value) {
+    post(base, "/v1/tires/curves", &json!({ "tire": tyre })).await
+}
+
+/// The Magic Formula tyre object's rules, read from the document: each λ override's
+/// range (model.md section 12: > 0 and ≤ 10), each built-in tyre's pressure range and
+/// hash, and exactly one of `tir` and `tir_id`; the bound is accepted, just outside it
+/// is a 422 naming the member with the same range.
+#[tokio::test]
+async fn magic_formula_tyre_bounds_are_the_servers() {
+    let base = start(Config::default()).await;
+    let doc = get(&base, "/openapi.json").await;
+    let schema = &doc["components"]["schemas"]["MagicFormulaTire"];
+    let object = &schema["allOf"][0];
+    let choice = schema["allOf"][1]["oneOf"].as_array().expect("oneOf");
+
+    // λ overrides: bounds and names.
+    let scaling = &object["properties"]["scaling"];
+    let (min, max, min_exclusive, max_exclusive) = bounds(&scaling["additionalProperties"]);
+    let (Some(min), Some(max)) = (min, max) else {
+        panic!("scaling has no finite range: {scaling}");
+    };
+    let inside_min = if min_exclusive { min.next_up() } else { min };
+    let outside_min = if min_exclusive { min } else { min.next_down() };
+    let inside_max = if max_exclusive { max.next_down() } else { max };
+    let outside_max = if max_exclusive { max } else { max.next_up() };
+    let mut probed = 0;
+    for name in ["LMUY", "lkx"] {
+        for (value, accepted) in [
+            (inside_min, true),
+            (outside_min, false),
+            (inside_max, true),
+            (outside_max, false),
+        ] {
+            let tyre = json!({"model": "magic_formula", "tir_id": "race_slick",
+                              "scaling": { name: value }});
+            let (status, answer) = curves(&base, &tyre).await;
+            assert_eq!(status == 200, accepted, "{name} = {value}: {answer}");
+            if !accepted {
+                let e = &answer["error"]["fields"][0];
+                assert_eq!(e["path"], format!("tire.scaling.{name}"), "{answer}");
+                assert_eq!(
+                    (e["min"].as_f64(), e["max"].as_f64()),
+                    (Some(min), Some(max))
+                );
+                assert_eq!(e["min_exclusive"], min_exclusive);
+                assert_eq!(e["max_exclusive"], max_exclusive);
+            }
+            probed += 1;
+        }
+    }
+    // The pattern of the names matches a known one in any case, and only those.
+    let pattern = scaling["propertyNames"]["pattern"]
+        .as_str()
+        .expect("a pattern");
+    assert!(pattern.contains("[Ll][Mm][Uu][Yy]"), "{pattern}");
+    let (status, answer) = curves(
+        &base,
+        &json!({"model": "magic_formula", "tir_id": "race_slick", "scaling": {"PKY1": 1.0}}),
+    )
+    .await;
+    assert_eq!(status, 422, "{answer}");
+    assert_eq!(answer["error"]["fields"][0]["path"], "tire.scaling.PKY1");
+
+    // A posted file, or one branch per built-in tyre with its pressure range and hash.
+    assert_eq!(choice[0]["required"], json!(["tir"]));
+    let builtins: Vec<&Value> = choice[1..].iter().collect();
+    let listed = get(&base, "/v1/tires").await;
+    assert_eq!(
+        builtins.len(),
+        listed.as_array().map_or(0, Vec::len),
+        "one branch per built-in tyre"
+    );
+    for branch in builtins {
+        let id = branch["properties"]["tir_id"]["enum"][0]
+            .as_str()
+            .expect("an id");
+        let pressure = &branch["properties"]["pressure"]["oneOf"][0];
+        let (Some(lo), Some(hi), false, false) = bounds(pressure) else {
+            panic!("{id}: an inclusive pressure range: {pressure}");
+        };
+        for (value, accepted) in [
+            (lo, true),
+            (lo.next_down(), false),
+            (hi, true),
+            (hi.next_up(), false),
+        ] {
+            let tyre = json!({"model": "magic_formula", "tir_id": id, "pressure": value});
+            let (status, answer) = curves(&base, &tyre).await;
+            assert_eq!(status == 200, accepted, "{id} at {value} Pa: {answer}");
+            if !accepted {
+                let e = &answer["error"]["fields"][0];
+                assert_eq!(e["path"], "tire.pressure", "{answer}");
+                assert_eq!((e["min"].as_f64(), e["max"].as_f64()), (Some(lo), Some(hi)));
+            }
+            probed += 1;
+        }
+        // The hash the document states is the one the server checks.
+        let pattern = branch["properties"]["tir_sha256"]["pattern"]
+            .as_str()
+            .expect("a hash pattern");
+        // Digits as themselves, each letter as `[Aa]`: the lower-case letters and
+        // the digits spell the hash.
+        let hash: String = pattern
+            .chars()
+            .filter(|c| c.is_ascii_digit() || c.is_ascii_lowercase())
+            .collect();
+        assert_eq!(hash.len(), 64, "{id}: {pattern}");
+        let (status, answer) = curves(
+            &base,
+            &json!({"model": "magic_formula", "tir_id": id, "tir_sha256": hash.to_uppercase()}),
+        )
+        .await;
+        assert_eq!(status, 200, "{id}: the stated hash is accepted: {answer}");
+        let wrong = "0".repeat(64);
+        let (status, answer) = curves(
+            &base,
+            &json!({"model": "magic_formula", "tir_id": id, "tir_sha256": wrong}),
+        )
+        .await;
+        assert_eq!(status, 422, "{id}: another hash is refused: {answer}");
+    }
+    assert!(probed >= 24, "{probed} probes");
+
+    // Neither file nor id (no branch of the document) is refused, naming `tir`.
+    let (status, answer) = curves(&base, &json!({"model": "magic_formula"})).await;
+    assert_eq!(status, 422);
+    assert_eq!(answer["error"]["fields"][0]["path"], "tire.tir");
+}
+
+/// The grid ranges refuse members other than `from`, `to` and `step`, and the
+/// document says so (schemathesis posted `steer_deg` with an empty-named member).
+#[tokio::test]
+async fn grid_ranges_have_no_other_members() {
+    let base = start(Config::default()).await;
+    let doc = get(&base, "/openapi.json").await;
+    for (name, member, range) in [
+        (
+            "SteerRange",
+            "steer_deg",
+            json!({"from": 0, "to": 4, "step": 1}),
+        ),
+        (
+            "SpeedRange",
+            "speeds",
+            json!({"from": 20, "to": 40, "step": 10}),
+        ),
+    ] {
+        let schema = &doc["components"]["schemas"][name];
+        assert_eq!(
+            schema["additionalProperties"],
+            json!(false),
+            "{name}: {schema}"
+        );
+        let body = json!({"preset": "formula", member: range.clone()});
+        let (status, answer) = post(&base, "/v1/map", &body).await;
+        assert_eq!(status, 200, "{name}: {answer}");
+        let mut extra = range;
+        extra[""] = json!(1);
+        let (status, answer) = post(
+            &base,
+            "/v1/map",
+            &json!({"preset": "formula", member: extra}),
+        )
+        .await;
+        assert_eq!(status, 422, "{name}: {answer}");
+        assert_eq!(answer["error"]["fields"][0]["path"], format!("{member}."));
+    }
 }

@@ -132,7 +132,14 @@ async fn the_schema_describes_the_tagged_tyre() {
             "#/components/schemas/MagicFormulaTire"
         ]
     );
-    assert_eq!(schemas["MagicFormulaTire"]["required"], json!(["model"]));
+    // The object's members, and `oneOf` a posted file or a built-in (the rules of
+    // each are probed in schema_bounds).
+    let mf = &schemas["MagicFormulaTire"]["allOf"];
+    assert_eq!(mf[0]["required"], json!(["model"]));
+    assert!(
+        mf[1]["oneOf"].as_array().is_some_and(|b| b.len() > 1),
+        "{mf}"
+    );
     assert_eq!(
         schemas["Axle"]["properties"]["tire"]["$ref"],
         "#/components/schemas/Tire"
@@ -297,4 +304,38 @@ async fn curves_have_the_documented_shape() {
             .contains("FITTYP"),
         "{refused}"
     );
+}
+
+/// A theoretical-slip tyre posted to the tyre endpoints is checked by the section 4
+/// rules, as in a set-up (schemathesis found `stiffness_peak_load_ratio: -0.5`
+/// answered 200), with `model` absent or null.
+#[tokio::test]
+async fn a_theoretical_slip_tyre_body_is_range_checked() {
+    let base = start(Config::default()).await;
+    for model in [None, Some(Value::Null), Some(json!("theoretical_slip"))] {
+        let mut tyre = json!({"nominal_load": 3000.0, "friction": 1.6, "slip_stiffness": 9e4,
+                              "stiffness_peak_load_ratio": -0.5});
+        if let Some(m) = &model {
+            tyre["model"] = m.clone();
+        }
+        for (path, body) in [
+            ("/v1/tires/curves", json!({"tire": tyre})),
+            (
+                "/v1/tires/forces",
+                json!({"tire": tyre, "points": {"fz": [3000.0], "kappa": [0.0],
+                                                "alpha_deg": [2.0], "gamma_deg": [0.0]}}),
+            ),
+        ] {
+            let (status, answer) = post(&base, path, &body).await;
+            assert_eq!(status, 422, "{path} {model:?}: {answer}");
+            let e = &answer["error"]["fields"][0];
+            assert_eq!(e["path"], "tire.stiffness_peak_load_ratio", "{answer}");
+            assert_eq!(e["got"], -0.5);
+            // In range, it is answered.
+            let mut good = body.clone();
+            good["tire"]["stiffness_peak_load_ratio"] = json!(0.5);
+            let (status, answer) = post(&base, path, &good).await;
+            assert_eq!(status, 200, "{path} {model:?}: {answer}");
+        }
+    }
 }
