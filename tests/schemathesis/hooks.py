@@ -1,4 +1,6 @@
-"""schemathesis hooks for gripmap (loaded by run.sh through SCHEMATHESIS_HOOKS).
+"""schemathesis hooks for gripmap (loaded by run.sh through SCHEMATHESIS_HOOKS): a
+deserializer for the NDJSON streams, and the check of schema-valid requests refused
+with the refusals the contract documents accepted (below).
 
 The streamed endpoints answer NDJSON (`application/x-ndjson`): one JSON value per line,
 progress lines first and one final `result` or `error` line. schemathesis has no
@@ -8,8 +10,11 @@ members `progress`, `result` and `error`, with only progress lines before the la
 the last line is what the documented schema (`StreamLine`) is then checked against.
 """
 import json
+import os
+import re
 
 import schemathesis
+from schemathesis.specs.openapi.checks import positive_data_acceptance
 
 
 @schemathesis.deserializer("application/x-ndjson")
@@ -27,3 +32,143 @@ def ndjson(ctx, response):
         if members not in allowed:
             raise ValueError(f"line {k + 1} of {len(lines)} has members {members}, expected one of {allowed}")
     return lines[-1]
+
+
+# -- Schema-valid requests the API refuses, by a rule the contract documents -----------
+#
+# `positive_data_acceptance` (ST202) fails any refusal of a request that fits the
+# schema. A few refusals are documented answers to such requests whose rule no JSON
+# Schema keyword can state, so the schema cannot exclude those requests. run.sh
+# replaces the built-in check with the one below, which accepts exactly these
+# refusals, recognised by their error code (and, for `invalid_input`, by what every
+# field error says), and hands every other answer to the built-in check unchanged.
+# Each one accepted is appended to $GRIPMAP_WAIVED (one JSON object a line), which
+# run.sh counts by category, so what is let through is always printed.
+
+# (category, operations, error code): a whole answer of that code is documented.
+# - `too_many_solves`: the solve budget is a server option (`--max-solves`), not a
+#   property of the request;
+# - `beyond_limit`: whether the primary branch reaches a target at a speed (say
+#   u = 5e-324 m/s) is what `/v1/solve` computes; no schema can know it.
+DOCUMENTED_CODES = [
+    ("solve budget", {"POST /v1/map", "POST /v1/map/stream", "POST /v1/compare",
+                      "POST /v1/compare/stream"}, "too_many_solves"),
+    ("beyond the limit", {"POST /v1/solve"}, "beyond_limit"),
+]
+
+# `invalid_input` answers are documented when every field error is one of these,
+# each a rule that relates a value to another value or to a text, which JSON Schema
+# cannot do (it compares a value with constants only). The category of each field
+# error is recorded. `PATCH` is matched first: a merged set-up's error may be of any
+# rule, and the patch is `type: object` in the schema (what the merged set-up must be
+# depends on the preset it patches).
+PATCH = ("a preset's patch (the merged set-up's rules)",
+         re.compile(r" \(in preset `[\w-]+` with the patch applied\)$"))
+# (category, operations or None for any, path, message)
+FIELD_RULES = [
+    # model.md section 2 and the grid: one member bounded by another
+    ("a member bounded by another", None, r"(^|\.)steer_deg\.to$", r"^must be greater than steer_deg\.from \("),
+    ("a member bounded by another", None, r"(^|\.)speeds\.to$", r"^must be ≥ from = .*: a range is from:to:step$"),
+    ("a member bounded by another", None, r"(^|\.)speeds\[\d+\]$", r"^must be greater than the previous speed .*: speeds must increase"),
+    ("a member bounded by another", None, r"(^|\.)roll_center_height$", r"^must not exceed cg_height \("),
+    # a λ override named twice in two cases (names are case-insensitive)
+    ("a member bounded by another", None, r"(^|\.)tire\.scaling\.\w+$", r"^\w+ is given twice \(names are case-insensitive\)$"),
+    # model.md section 10: one value per sample in every column, time increasing
+    ("telemetry columns of unequal length or time not increasing", {"POST /v1/kinematics"},
+     r"^(t|u|beta_hat_deg|r|ax|ay|delta_deg|r_dot|t\[\d+\])$",
+     r"^column `\w+` has \d+ values but `t` has \d+: sample index \d+ is missing from one of them$"
+     r"|^column `t` at sample index \d+ \(CSV data row \d+\)(: .* comes before .*| repeats the time .*)"
+     r": times must be strictly increasing$"),
+    # model.md section 12: the force points' columns as long as `fz`
+    ("tyre force points of unequal length", {"POST /v1/tires/forces"},
+     r"^points\.(kappa|alpha_deg|gamma_deg|pressure)$", r"^must have as many values as points\.fz \(\d+\), got \d+$"),
+    # model.md section 12: a tyre body's pressures within the range of the file it
+    # names (the document states a built-in's range on the tyre object only)
+    ("a pressure outside its tyre file's range", {"POST /v1/tires/forces", "POST /v1/tires/curves"},
+     r"^(pressure|points\.pressure\[\d+\])$", r"\(got .*\)$"),
+]
+FIELD_RULES = [(c, ops, re.compile(p), re.compile(m)) for c, ops, p, m in FIELD_RULES]
+POSTED_FILE = "a posted .tir file's own rules (its text, hash, pressure range)"
+# A CSV telemetry upload is a string to the schema: every rule of its text (the header
+# names the columns, each cell a number, the section 10 rules on the samples) is one
+# the schema cannot state. Its query parameters are in the schema and stay checked.
+CSV = "a CSV upload's text"
+CSV_QUERY = {"mass", "yaw_inertia", "r_dot_window_s"}
+
+
+def _posted_tyre_object(body, path):
+    """The tyre object holding the member at `path` (`setup.front.tire.tir`,
+    `entries[1].setup.rear.tire.pressure`, `tire.tir`) when it is a posted file's
+    (has a `tir` text), else None."""
+    parts = [p for p in re.split(r"\.|\[(\d+)\]", path) if p]
+    if len(parts) < 2 or parts[-2] != "tire":
+        return None
+    node = body
+    for part in parts[:-1]:
+        if isinstance(node, list) and part.isdigit() and int(part) < len(node):
+            node = node[int(part)]
+        elif isinstance(node, dict) and part in node:
+            node = node[part]
+        else:
+            return None
+    return node if isinstance(node, dict) and isinstance(node.get("tir"), str) else None
+
+
+def _field_category(label, body, error, csv):
+    path, message = error.get("path", ""), error.get("message", "")
+    if PATCH[1].search(message):
+        return PATCH[0]
+    if csv:
+        return CSV if path not in CSV_QUERY else None
+    for category, operations, p, m in FIELD_RULES:
+        if (operations is None or label in operations) and p.search(path) and m.search(message):
+            return category
+    member = path.rsplit(".", 1)[-1]
+    if member in {"tir", "tir_sha256", "pressure"} and _posted_tyre_object(body, path) is not None:
+        return POSTED_FILE
+    return None
+
+
+def documented_refusal(case, response):
+    """The categories of the documented refusal `response` is (a non-empty set), or
+    None."""
+    if response.status_code not in (400, 422):
+        return None
+    try:
+        error = response.json()["error"]
+    except (ValueError, KeyError, TypeError):
+        return None
+    label = f"{case.method.upper()} {case.path}"
+    code = error.get("code")
+    csv = label == "POST /v1/kinematics" and (case.media_type or "").startswith("text/csv")
+    if csv and code == "malformed_csv":
+        return {CSV}
+    if response.status_code != 422:
+        return None
+    for category, operations, documented in DOCUMENTED_CODES:
+        if label in operations and code == documented:
+            return {category}
+    # With `more_fields`, the 20 listed errors stand for the rest (a 10 000-speed list
+    # of equal values lists 20 of its 9 999 "must increase" errors).
+    fields = error.get("fields") or []
+    if code != "invalid_input" or not fields:
+        return None
+    body = case.body if isinstance(case.body, (dict, list)) else {}
+    categories = {_field_category(label, body, e, csv) for e in fields}
+    return None if None in categories else categories
+
+
+@schemathesis.check
+def positive_data_acceptance_but_documented_refusals(ctx, response, case):
+    """ST202 (schema-valid request refused), except the documented refusals above."""
+    meta = case.meta
+    if meta is not None and meta.generation.mode.is_positive:
+        categories = documented_refusal(case, response)
+        if categories is not None:
+            waived = os.environ.get("GRIPMAP_WAIVED")
+            if waived:
+                with open(waived, "a") as f:
+                    f.write(json.dumps({"category": " + ".join(sorted(categories)), "operation": f"{case.method.upper()} {case.path}",
+                                        "error": response.json()["error"]}) + "\n")
+            return True
+    return positive_data_acceptance(ctx, response, case)

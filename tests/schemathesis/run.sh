@@ -52,21 +52,33 @@ status=0
 
 echo "-- schema-valid requests: $examples examples per operation"
 first=$(wc -l <"$log")
-(cd "$out" && timeout 900 "$venv/bin/schemathesis" run "$base/openapi.json" "${common[@]}" --mode positive \
+waived=$out/waived.ndjson
+: >"$waived"
+(cd "$out" && GRIPMAP_WAIVED=$waived timeout 900 "$venv/bin/schemathesis" run "$base/openapi.json" "${common[@]}" --mode positive \
   --max-examples "$examples" --checks all \
-  --exclude-checks ignored_auth,use_after_free,ensure_resource_availability \
+  --exclude-checks ignored_auth,use_after_free,ensure_resource_availability,positive_data_acceptance \
   --report junit --report-junit-path "$out/positive.xml") | tee "$out/positive.txt" || true
 last=$(wc -l <"$log")
-# Every failure kind fails the run except ST202 (a schema-valid request refused):
-# those left are rules no JSON Schema states (a solve budget, a steady state beyond
-# the limit, equal-length columns, a non-zero camber arm…); they are counted and
-# listed, not gated, until the schema or the answers carry them.
-failures=$(sed -n '/^Failures:/,/^$/p' "$out/positive.txt" | grep '❌' || true)
-if grep -q '^Failures:' "$out/positive.txt" && grep -qv 'ST202' <<<"$failures"; then
+# Every failure fails the run, ST202 (a schema-valid request refused) included. The
+# built-in ST202 check is replaced by hooks.py's, which accepts only the refusals the
+# contract documents for rules no JSON Schema states (the solve budget, a target beyond
+# the limit, telemetry columns of unequal length, a preset's patch); each accepted one
+# is in $waived and counted here.
+# The summary line is "No issues found in …" or, with warnings only, "1 warning in …".
+if grep -q '^Failures:' "$out/positive.txt" || ! grep -Eq '^=+ (No issues found|[0-9]+ warnings?) in ' "$out/positive.txt"; then
   status=1
 fi
-grep -q 'No issues found\|^Failures:' "$out/positive.txt" || status=1
-echo "schema-valid requests refused (not gated): $(grep -o 'ST202 Schema-valid request rejected: [0-9]*' <<<"$failures" || echo none)"
+echo "schema-valid requests refused as documented (accepted by hooks.py, in $waived):"
+"$venv/bin/python" - "$waived" <<'PY'
+import collections, json, sys
+counts = collections.Counter()
+for line in open(sys.argv[1]):
+    w = json.loads(line)
+    counts[(w["category"], w["operation"])] += 1
+for (category, operation), n in sorted(counts.items()):
+    print(f"  {n:5}  {category:38} {operation}")
+print(f"  {sum(counts.values()):5}  in all")
+PY
 
 echo "-- schema-invalid requests: $negative_examples examples per operation"
 (cd "$out" && timeout 600 "$venv/bin/schemathesis" run "$base/openapi.json" "${common[@]}" --mode negative \
