@@ -2,10 +2,12 @@
 //! the same typed request bodies the service deserialises, so both validate and
 //! compute alike.
 
+use crate::model::tyre::curves::Curves;
 use crate::request::analyze::AnalyzeBody;
 use crate::request::body::{SpeedRange, Speeds, SteerRange};
 use crate::request::map::MapBody;
-use crate::setup::SetUp;
+use crate::request::tyres::CurvesBody;
+use crate::setup::{MagicFormulaFields, MagicFormulaTag, SetUp, TyreModel};
 
 /// The car of a command: a preset id, or a set-up read from a file.
 #[derive(Clone, Debug, PartialEq)]
@@ -129,6 +131,71 @@ pub fn analyze_body(
         lateral_acceleration,
         lateral_force,
     }
+}
+
+/// The Magic Formula tyre of a `.tir` file's text, at the file's pressure: its
+/// problems each on a line, `file: line N: …` (`file` names the file).
+pub fn tir_tyre(file: &str, text: String) -> Result<TyreModel, String> {
+    let fields = MagicFormulaFields {
+        model: MagicFormulaTag::MagicFormula,
+        tir: Some(text),
+        tir_id: None,
+        pressure: None,
+        alpha_star: false,
+        scaling: std::collections::BTreeMap::new(),
+        tir_sha256: None,
+    };
+    crate::request::tyre::read_magic_formula(fields)
+        .map(|mf| TyreModel::MagicFormula(Box::new(mf)))
+        .map_err(|errors| {
+            let lines: Vec<String> = errors
+                .iter()
+                .map(|e| match e.path.as_str() {
+                    "tir" | "" => format!("{file}: {}", e.message),
+                    path => format!("{file}: {path}: {}", e.message),
+                })
+                .collect();
+            lines.join("\n")
+        })
+}
+
+/// The `/v1/tires/curves` body of a tyre, `--fz` loads (N) and `--pressure` (Pa).
+pub fn curves_body(tyre: TyreModel, fz: Option<Vec<f64>>, pressure: Option<f64>) -> CurvesBody {
+    CurvesBody {
+        tire: tyre,
+        fz,
+        pressure,
+    }
+}
+
+/// The curves as CSV: one row per point, `curve,fz,x,y` with `curve` one of
+/// `fy_alpha` (x α in deg, y F_y in N), `fx_kappa` (x κ, y F_x in N), `ellipse` (x F_x,
+/// y F_y in N) and `mu_y_load` (x F_z in N, y μ_y; `fz` empty); `fz` is the curve's
+/// load, N.
+pub fn curves_csv(curves: &Curves) -> String {
+    let mut out = String::from("curve,fz,x,y\n");
+    let mut rows = |curve: &str, fz: Option<f64>, x: &[f64], y: &[f64]| {
+        let fz = fz.map_or_else(String::new, |f| f.to_string());
+        for (x, y) in x.iter().zip(y) {
+            out.push_str(&format!("{curve},{fz},{x},{y}\n"));
+        }
+    };
+    for c in &curves.fy_alpha {
+        rows("fy_alpha", Some(c.fz), &c.alpha_deg, &c.fy);
+    }
+    for c in &curves.fx_kappa {
+        rows("fx_kappa", Some(c.fz), &c.kappa, &c.fx);
+    }
+    for c in &curves.ellipse {
+        rows("ellipse", Some(c.fz), &c.fx, &c.fy);
+    }
+    rows(
+        "mu_y_load",
+        None,
+        &curves.mu_y_load.fz,
+        &curves.mu_y_load.mu_y,
+    );
+    out
 }
 
 #[cfg(test)]

@@ -174,6 +174,44 @@ enum Command {
     /// Telemetry math channels of a CSV log, written as CSV (as `POST /v1/kinematics`
     /// with `Accept: text/csv`).
     Kinematics(KinematicsArgs),
+    /// Tyre files.
+    #[command(subcommand)]
+    Tire(TireCommand),
+}
+
+#[derive(Debug, Subcommand)]
+enum TireCommand {
+    /// The curves of a `.tir` file: the same JSON as `POST /v1/tires/curves` with the
+    /// file's text under `tire.tir`, or CSV.
+    Curves(CurvesArgs),
+}
+
+/// Options of `gripmap tire curves`.
+#[derive(Debug, clap::Args)]
+struct CurvesArgs {
+    /// The `.tir` file (Magic Formula 6.1 / 6.2).
+    file: std::path::PathBuf,
+    /// Loads of the curves, N, comma-separated; default 0.5, 1 and 1.5 × FNOMIN.
+    #[arg(long, value_delimiter = ',')]
+    fz: Option<Vec<f64>>,
+    /// Inflation pressure, Pa; default the file's INFLPRES.
+    #[arg(long)]
+    pressure: Option<f64>,
+    /// `json` (as the service answers) or `csv` (rows `curve,fz,x,y`).
+    #[arg(long, value_enum, default_value_t = Format::Json)]
+    format: Format,
+    /// Where to write; standard output when omitted.
+    #[arg(long)]
+    out: Option<std::path::PathBuf>,
+}
+
+/// Output format of `gripmap tire curves`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum Format {
+    /// The JSON of `POST /v1/tires/curves`.
+    Json,
+    /// One row per point: `curve,fz,x,y`.
+    Csv,
 }
 
 /// Options of `gripmap analyze`.
@@ -256,6 +294,7 @@ fn main() -> ExitCode {
         Command::Map(args) => report("map", map(&args, cli.max_solves)),
         Command::Analyze(args) => report("analyze", analyze(&args)),
         Command::Kinematics(args) => report("kinematics", kinematics(&args)),
+        Command::Tire(TireCommand::Curves(args)) => report("tire curves", tire_curves(&args)),
         Command::Openapi => {
             print!("{}", gripmap::api::openapi::yaml());
             ExitCode::SUCCESS
@@ -374,6 +413,25 @@ fn kinematics(args: &KinematicsArgs) -> Result<(), String> {
     };
     let channels = channels(&samples, &options).map_err(|e| e.to_string())?;
     write_out(&args.out, to_csv(&channels).as_bytes())
+}
+
+/// `gripmap tire curves`: the curves body of the file's tyre, evaluated as the service
+/// would.
+fn tire_curves(args: &CurvesArgs) -> Result<(), String> {
+    let text =
+        std::fs::read_to_string(&args.file).map_err(|e| format!("{}: {e}", args.file.display()))?;
+    let tyre = gripmap::cli::tir_tyre(&args.file.display().to_string(), text)?;
+    let body = gripmap::cli::curves_body(tyre, args.fz.clone(), args.pressure);
+    let curves = body.curves().map_err(|e| describe(&e))?;
+    let bytes = match args.format {
+        Format::Json => {
+            let mut json = serde_json::to_vec(&curves).map_err(|e| e.to_string())?;
+            json.push(b'\n');
+            json
+        }
+        Format::Csv => gripmap::cli::curves_csv(&curves).into_bytes(),
+    };
+    write_out(&args.out, &bytes)
 }
 
 /// An error with every field it names, one per line.

@@ -191,3 +191,101 @@ fn kinematics_writes_the_channels_as_csv() {
     let bad = gripmap(&["kinematics", "/nonexistent/log.csv"]);
     assert_eq!(bad.status.code(), Some(2));
 }
+
+/// `gripmap tire curves FILE.tir` writes what the server answers to the curves body
+/// with the file's text (loads and pressure as given), and the same points as CSV.
+#[tokio::test(flavor = "multi_thread")]
+async fn tire_curves_write_what_the_server_answers() {
+    let file = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tyres/MagicFormula61_Parameters.tir"
+    );
+    let text = std::fs::read_to_string(file).expect("the sample file");
+    let run = gripmap(&[
+        "tire",
+        "curves",
+        file,
+        "--fz",
+        "3000,6000",
+        "--pressure",
+        "250000",
+    ]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let printed: Value = serde_json::from_slice(&run.stdout).expect("JSON");
+    let body = json!({"tire": {"model": "magic_formula", "tir": text}, "fz": [3000, 6000],
+                      "pressure": 250000});
+    let answer = served("/v1/tires/curves", &body).await;
+    assert_eq!(printed, answer);
+    assert_eq!(printed["fy_alpha"].as_array().map(Vec::len), Some(2));
+
+    // Without options: the defaults of the service.
+    let run = gripmap(&["tire", "curves", file]);
+    assert!(run.status.success());
+    let printed: Value = serde_json::from_slice(&run.stdout).expect("JSON");
+    let answer = served(
+        "/v1/tires/curves",
+        &json!({"tire": {"model": "magic_formula", "tir": text}}),
+    )
+    .await;
+    assert_eq!(printed, answer);
+
+    // CSV: the same points, row by row.
+    let run = gripmap(&["tire", "curves", file, "--format", "csv"]);
+    assert!(run.status.success());
+    let csv = String::from_utf8(run.stdout).expect("UTF-8");
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some("curve,fz,x,y"));
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let fy = &answer["fy_alpha"][1];
+    let first: Vec<&Vec<&str>> = rows
+        .iter()
+        .filter(|r| r[0] == "fy_alpha" && r[1].parse::<f64>().ok() == fy["fz"].as_f64())
+        .collect();
+    let alphas = fy["alpha_deg"].as_array().expect("alpha");
+    assert_eq!(first.len(), alphas.len());
+    for (row, (alpha, force)) in first
+        .iter()
+        .zip(alphas.iter().zip(fy["fy"].as_array().expect("fy")))
+    {
+        assert_eq!(row[2].parse::<f64>().ok(), alpha.as_f64());
+        assert_eq!(row[3].parse::<f64>().ok(), force.as_f64());
+    }
+    let mu = rows.iter().filter(|r| r[0] == "mu_y_load").count();
+    assert_eq!(Some(mu), answer["mu_y_load"]["fz"].as_array().map(Vec::len));
+}
+
+/// A bad `.tir` file is reported with the file's name and the line, exit code 2.
+#[test]
+fn a_bad_tir_file_names_the_file_and_the_line() {
+    let sample = include_str!("../tyres/MagicFormula61_Parameters.tir");
+    let line = sample
+        .lines()
+        .position(|l| l.starts_with("PKY1"))
+        .expect("PKY1")
+        + 1;
+    let text: Vec<&str> = sample
+        .lines()
+        .map(|l| {
+            if l.starts_with("PKY1") {
+                "PKY1 = fast"
+            } else {
+                l
+            }
+        })
+        .collect();
+    let path = std::env::temp_dir().join(format!("gripmap-bad-{}.tir", std::process::id()));
+    std::fs::write(&path, text.join("\n")).expect("written");
+    let name = path.to_str().expect("utf-8 path");
+    let run = gripmap(&["tire", "curves", name]);
+    std::fs::remove_file(&path).ok();
+    assert_eq!(run.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(
+        stderr.contains(&format!("{name}: line {line}: PKY1 is not a number")),
+        "{stderr}"
+    );
+}

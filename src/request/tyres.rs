@@ -367,7 +367,21 @@ pub fn forces(body: Value) -> Result<ForcesAnswer, RequestError> {
 
 /// A `/v1/tires/curves` body read, validated and evaluated.
 pub fn curves_of(body: Value) -> Result<Curves, RequestError> {
-    let body: CurvesBody = parse_with_tyre(body)?;
+    parse_with_tyre::<CurvesBody>(body)?.curves()
+}
+
+impl CurvesBody {
+    /// The curves this body asks for, after its rules (the CLI builds the body).
+    ///
+    /// # Errors
+    /// Every range error of the loads, the pressure and a theoretical-slip tyre.
+    pub fn curves(self) -> Result<Curves, RequestError> {
+        curves_of_body(self)
+    }
+}
+
+/// The curves of a read body.
+fn curves_of_body(body: CurvesBody) -> Result<Curves, RequestError> {
     let mut report = Report::default();
     let tyre = match body.pressure {
         None => Some(body.tire.build()),

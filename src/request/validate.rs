@@ -311,9 +311,7 @@ impl Report {
                     join(prefix, name),
                     format!("must be finite and {allowed} (got {})", num(x)),
                 ),
-                Some(0.0) => {
-                    self.push(join(prefix, name), format!("must be {allowed} (got 0)"))
-                }
+                Some(0.0) => self.push(join(prefix, name), format!("must be {allowed} (got 0)")),
                 _ => {}
             }
         }
