@@ -159,6 +159,39 @@ pub fn tir_tyre(file: &str, text: String) -> Result<TyreModel, String> {
         })
 }
 
+/// Puts `tyre` on all four wheels of a MAP body's car (`gripmap map --tir`): on a
+/// set-up's axles, or for a preset as the merge patch a client would send
+/// (`{"front": {"tire": …}, "rear": {"tire": …}}`, the preset's pressure, λ overrides
+/// and α* removed, so the file's own pressure applies).
+///
+/// # Errors
+/// A tyre that does not serialise (not expected), or a body without a car.
+pub fn put_on_all_wheels(body: &mut MapBody, tyre: TyreModel) -> Result<(), String> {
+    use serde_json::{Map, Value};
+    if let Some(setup) = body.setup.as_mut() {
+        setup.front.tyre = tyre.clone();
+        setup.rear.tyre = tyre;
+        return Ok(());
+    }
+    if body.preset.is_none() {
+        return Err("give --preset or --setup".to_owned());
+    }
+    let mut object = serde_json::to_value(&tyre).map_err(|e| format!("the tyre: {e}"))?;
+    if let Value::Object(members) = &mut object {
+        for member in ["pressure", "scaling", "alpha_star"] {
+            members.entry(member).or_insert(Value::Null);
+        }
+    }
+    let mut patch = Map::new();
+    for axle in ["front", "rear"] {
+        let mut members = Map::new();
+        members.insert("tire".to_owned(), object.clone());
+        patch.insert(axle.to_owned(), Value::Object(members));
+    }
+    body.patch = Some(crate::request::body::SetUpPatch(patch));
+    Ok(())
+}
+
 /// The `/v1/tires/curves` body of a tyre, `--fz` loads (N) and `--pressure` (Pa).
 pub fn curves_body(tyre: TyreModel, fz: Option<Vec<f64>>, pressure: Option<f64>) -> CurvesBody {
     CurvesBody {

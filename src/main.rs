@@ -283,6 +283,10 @@ struct MapArgs {
     /// Include per-wheel data.
     #[arg(long)]
     wheels: bool,
+    /// A `.tir` file (Magic Formula 6.1 / 6.2) to put on all four wheels, at the
+    /// file's pressure.
+    #[arg(long)]
+    tir: Option<std::path::PathBuf>,
     /// Where to write the JSON; standard output when omitted.
     #[arg(long)]
     out: Option<std::path::PathBuf>,
@@ -326,7 +330,12 @@ fn map(args: &MapArgs, max_solves: u64) -> Result<(), String> {
         longitudinal_acceleration: args.longitudinal_acceleration,
         wheels: args.wheels,
     };
-    let body = gripmap::cli::map_body(car(&args.preset, &args.setup)?, &grid)?;
+    let mut body = gripmap::cli::map_body(car(&args.preset, &args.setup)?, &grid)?;
+    if let Some(path) = &args.tir {
+        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let tyre = gripmap::cli::tir_tyre(&path.display().to_string(), text)?;
+        gripmap::cli::put_on_all_wheels(&mut body, tyre)?;
+    }
     let parsed = body.validate(max_solves).map_err(|e| describe(&e))?;
     // Hidden when standard error is not a terminal.
     let bar = indicatif::ProgressBar::new(0).with_message("speed lines");

@@ -289,3 +289,61 @@ fn a_bad_tir_file_names_the_file_and_the_line() {
         "{stderr}"
     );
 }
+
+/// `gripmap map --tir FILE` puts the file's tyre on all four wheels at the file's
+/// pressure: the same answer as the server's for the preset's set-up with that tyre
+/// object on both axles, for a preset on the section 4 tyre and for one whose tyres are
+/// a built-in Magic Formula file (gp2-mf: its `tir_id` must go, or the patched tyre
+/// would name two files).
+#[tokio::test(flavor = "multi_thread")]
+async fn map_with_a_tir_file_writes_what_the_server_answers() {
+    let file = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tyres/MagicFormula61_Parameters.tir"
+    );
+    let text = std::fs::read_to_string(file).expect("the sample file");
+    for preset in ["gp2", "gp2-mf"] {
+        let run = gripmap(&[
+            "map",
+            "--preset",
+            preset,
+            "--tir",
+            file,
+            "--speeds",
+            "30,50",
+            "--steer-deg",
+            "0:6:0.5",
+            "--steer-lines-deg",
+            "2,4",
+            "--ay-levels",
+            "5,10",
+        ]);
+        assert!(
+            run.status.success(),
+            "{}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+        let printed: Value = serde_json::from_slice(&run.stdout).expect("JSON");
+        let mut setup =
+            serde_json::to_value(&gripmap::setup::preset(preset).expect("a preset").setup)
+                .expect("serialises");
+        for axle in ["front", "rear"] {
+            setup[axle]["tire"] = json!({"model": "magic_formula", "tir": text});
+        }
+        let body = json!({"setup": setup, "speeds": [30, 50],
+                          "steer_deg": {"from": 0, "to": 6, "step": 0.5},
+                          "steer_lines_deg": [2, 4], "ay_levels": [5, 10]});
+        let answer = served("/v1/map", &body).await;
+        assert_eq!(
+            without_time(printed.clone()),
+            without_time(answer),
+            "{preset}"
+        );
+        let tyre = &printed["provenance"]["setup"]["rear"]["tire"];
+        assert_eq!(tyre["model"], "magic_formula");
+        assert!(
+            tyre.get("pressure").is_none() && tyre.get("tir_id").is_none(),
+            "{preset}: {tyre}"
+        );
+    }
+}
