@@ -215,3 +215,77 @@ fn tire_outside_range_is_reported_on_every_point() {
         "{inside} inside, {outside} outside"
     );
 }
+
+/// The tyre object of built-in `id` at `pressure` (a fraction in [0, 1] of the file's
+/// allowed range) with λ overrides.
+fn mf_tyre(id: &str, pressure: f64, scaling: &[(&str, f64)]) -> gripmap::setup::TyreModel {
+    let builtin = gripmap::model::tyre::library::get(id).expect("a built-in tyre");
+    let file = builtin.file().expect("reads");
+    let range = gripmap::request::tyre::pressure_range(&file).expect("the file has NOMPRES");
+    let (lo, hi) = (
+        range.lo.value().0.expect("a minimum"),
+        range.hi.value().0.expect("a maximum"),
+    );
+    let scaling: serde_json::Map<String, serde_json::Value> = scaling
+        .iter()
+        .map(|&(n, v)| (n.to_owned(), json!(v)))
+        .collect();
+    gripmap::request::tyre::read(json!({"model": "magic_formula", "tir_id": id,
+        "pressure": lo + pressure * (hi - lo), "scaling": scaling}))
+    .expect("a valid tyre object")
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig { cases: 24, ..Default::default() })]
+
+    /// MAPs of the Magic Formula presets over random pressures (anywhere in each file's
+    /// range, front and rear apart), λ scalings of grip and stiffness, and loads (mass
+    /// and downforce scaled): no panic, nothing non-finite, every point a verified
+    /// solution re-evaluated without the solver.
+    #[test]
+    fn random_pressures_scalings_and_loads_give_verified_maps(
+        preset in proptest::sample::select(vec!["formula-mf", "gp2-mf", "fsae-mf"]),
+        front_pressure in 0.0..=1.0_f64,
+        rear_pressure in 0.0..=1.0_f64,
+        lmuy in 0.5..1.5_f64,
+        lmux in 0.5..1.5_f64,
+        lky in 0.5..2.0_f64,
+        lfzo in 0.7..1.3_f64,
+        mass_factor in 0.8..1.25_f64,
+        downforce_factor in 0.0..1.5_f64,
+        ax in -0.5..0.5_f64,
+    ) {
+        let mut s = setup(preset);
+        let id = |t: &gripmap::setup::TyreModel| {
+            t.magic_formula().and_then(|m| m.fields().tir_id.clone()).expect("a built-in")
+        };
+        let scaling = [("LMUY", lmuy), ("lmux", lmux), ("LKY", lky), ("LFZO", lfzo)];
+        s.front.tyre = mf_tyre(&id(&s.front.tyre), front_pressure, &scaling);
+        s.rear.tyre = mf_tyre(&id(&s.rear.tyre), rear_pressure, &scaling[..2]);
+        s.mass *= mass_factor;
+        s.aero.front_downforce_area *= downforce_factor;
+        s.aero.rear_downforce_area *= downforce_factor;
+        proptest::prop_assert_eq!(gripmap::request::validate(&s), Ok(()));
+        let grid = gripmap::setup::Grid {
+            speeds: vec![15.0, 35.0, 55.0],
+            steer_deg: gripmap::setup::StepRange { from: 0.0, to: 8.0, step: 0.5 },
+            steer_lines_deg: vec![1.0, 3.0],
+            ay_levels: vec![4.0, 12.0],
+        };
+        let m = map(&s, &grid, ax);
+        let points = all_points(&m);
+        proptest::prop_assert!(!points.is_empty());
+        for p in points {
+            let r = reevaluate(&s, ax, p);
+            proptest::prop_assert!(r <= 1e-9, "{}: residual {} at u {} δ {}", preset, r, p.u, p.delta_deg);
+            let numbers = [p.r, p.v, p.beta_deg, p.ay, p.ax, p.omega_h, p.delta_omega, p.n_x,
+                p.alpha1_deg, p.alpha2_deg, p.drive_force];
+            proptest::prop_assert!(numbers.iter().all(|x| x.is_finite()), "{}: {:?}", preset, numbers);
+            for w in [p.wheels.fl, p.wheels.fr, p.wheels.rl, p.wheels.rr] {
+                proptest::prop_assert!([w.z, w.fx, w.fy, w.sigma_x, w.sigma_y].iter().all(|x| x.is_finite()));
+            }
+        }
+        let surface = &m.handling_surface;
+        proptest::prop_assert!(surface.x.iter().chain(&surface.y).chain(&surface.z).all(|x| x.is_finite()));
+    }
+}
