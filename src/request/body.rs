@@ -47,12 +47,14 @@ fn reject_positional(body: &Value) -> Result<(), RequestError> {
             format!("the request body must be a JSON object, got {}", kind(body)),
         )));
     };
-    check_object_members(members, "").map_err(invalid)?;
+    check_object_members(members, "").map_err(RequestError::Invalid)?;
     if let Some(Value::Array(entries)) = members.get("entries") {
         for (k, entry) in entries.iter().enumerate() {
             let path = format!("entries[{k}]");
             match entry {
-                Value::Object(entry) => check_object_members(entry, &path).map_err(invalid)?,
+                Value::Object(entry) => {
+                    check_object_members(entry, &path).map_err(RequestError::Invalid)?;
+                }
                 // serde reports other kinds itself ("expected struct CompareEntry").
                 Value::Array(_) => {
                     return Err(invalid(FieldError::new(
@@ -69,9 +71,15 @@ fn reject_positional(body: &Value) -> Result<(), RequestError> {
 
 /// The `setup` member of one object, if given (a steer range refuses an array in its
 /// own `Deserialize`).
-fn check_object_members(members: &Map<String, Value>, prefix: &str) -> Result<(), FieldError> {
+fn check_object_members(members: &Map<String, Value>, prefix: &str) -> Result<(), Vec<FieldError>> {
     if let Some(setup) = members.get("setup") {
-        precheck_setup(setup).map_err(|e| e.within(&super::rules::join(prefix, "setup")))?;
+        let at = super::rules::join(prefix, "setup");
+        precheck_setup(setup).map_err(|errors| {
+            errors
+                .into_iter()
+                .map(|e| e.within(&at))
+                .collect::<Vec<_>>()
+        })?;
     }
     Ok(())
 }

@@ -75,25 +75,24 @@ pub fn from_value(value: serde_json::Value) -> Result<SetUp, SetUpError> {
 }
 
 /// What serde's derived types would let through in a set-up (an array anywhere, taken
-/// by position, and keys of a differential without parameters), and the first problem
-/// of its tyre objects at its own path (`front.tire.tir: line 206: …`), which serde
-/// would report at the tyre object. Paths are relative to the set-up.
+/// by position, and keys of a differential without parameters), and the problems of
+/// its tyre objects at their own paths (`front.tire.tir: line 206: …`), which serde
+/// would report as one error at the tyre object: a tyre object's first shape error, or
+/// every problem of both tyres' files and options. Paths are relative to the set-up.
 ///
-/// The tyre objects are read here and again when the set-up is deserialised: a file is
-/// read twice per request (tens of µs), never per solve.
-pub(crate) fn precheck_setup(value: &serde_json::Value) -> Result<(), FieldError> {
+/// The tyre objects are read here and again when the set-up is deserialised; the
+/// second read finds the parsed file in [`super::tyre`]'s cache, so each file is
+/// parsed once.
+pub(crate) fn precheck_setup(value: &serde_json::Value) -> Result<(), Vec<FieldError>> {
     let structure = |e| match e {
-        SetUpError::Structure(e) => e,
-        other => FieldError::new("", other.to_string()),
+        SetUpError::Structure(e) => vec![e],
+        SetUpError::Invalid(errors) => errors,
+        other => vec![FieldError::new("", other.to_string())],
     };
     precheck_shape(value).map_err(structure)?;
     let tyres =
         ["front", "rear"].map(|axle| (axle, value.get(axle).and_then(|a| a.get("tire")).cloned()));
-    match tyre_problems(tyres) {
-        Some(SetUpError::Invalid(errors)) => errors.into_iter().next().map_or(Ok(()), Err),
-        Some(other) => Err(structure(other)),
-        None => Ok(()),
-    }
+    tyre_problems(tyres).map_or(Ok(()), |e| Err(structure(e)))
 }
 
 /// An array anywhere, or keys of a differential without parameters.

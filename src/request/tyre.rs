@@ -3,7 +3,7 @@
 //! relative to the tyre object (`tir`, `pressure`, `scaling.LMUY`); the set-up reader
 //! prefixes it (`front.tire.tir: line 212: PKY1 is not a number`).
 
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 
 use serde_json::Value;
 use sha2::{Digest, Sha256};
@@ -132,14 +132,14 @@ pub fn read_magic_formula(
     let Some((text, at)) = text else {
         return Err(errors);
     };
-    let file = match TirFile::parse(text) {
+    let sha256 = sha256_hex(text);
+    let file = match parse_cached(text, &sha256) {
         Ok(file) => file,
         Err(e) => {
             errors.push(FieldError::new(at, e.to_string()));
             return Err(errors);
         }
     };
-    let sha256 = sha256_hex(text);
     if let Some(given) = &fields.tir_sha256
         && !given.eq_ignore_ascii_case(&sha256)
     {
@@ -178,7 +178,37 @@ pub fn read_magic_formula(
     let tyre = MagicFormula6::new(&file, &options)
         .map_err(|e| vec![FieldError::new("", e.to_string())])?;
     fields.tir_sha256 = Some(sha256);
-    Ok(MagicFormulaTyre::checked(fields, Arc::new(file), tyre))
+    Ok(MagicFormulaTyre::checked(fields, file, tyre))
+}
+
+/// Files parsed lately, at most [`CACHED_FILES`], by the SHA-256 of their text: a
+/// request reads its tyre objects twice (the set-up's precheck, which reports every
+/// problem at its path, then deserialisation), and a client often posts the same file
+/// again; each text is parsed once.
+static PARSED: Mutex<Vec<(String, Arc<TirFile>)>> = Mutex::new(Vec::new());
+
+/// How many parsed files [`PARSED`] keeps (each bounded by the body size limit).
+const CACHED_FILES: usize = 8;
+
+/// The parsed file of `text`, whose SHA-256 is `sha256`: from the cache, or parsed
+/// and cached. A poisoned cache is bypassed, never a panic.
+fn parse_cached(
+    text: &str,
+    sha256: &str,
+) -> Result<Arc<TirFile>, crate::model::tyre::tir::TirError> {
+    if let Ok(cache) = PARSED.lock()
+        && let Some((_, file)) = cache.iter().find(|(hash, _)| hash == sha256)
+    {
+        return Ok(Arc::clone(file));
+    }
+    let file = Arc::new(TirFile::parse(text)?);
+    if let Ok(mut cache) = PARSED.lock() {
+        if cache.len() >= CACHED_FILES {
+            cache.remove(0);
+        }
+        cache.push((sha256.to_owned(), Arc::clone(&file)));
+    }
+    Ok(file)
 }
 
 /// The λ overrides, upper case; their problems recorded in `errors`.
@@ -440,6 +470,33 @@ mod tests {
                 .build()
                 .forces(WheelSide::Left, 5000.0, 0.02, -0.05, 0.08),
             direct.forces(WheelSide::Left, 5000.0, 0.02, -0.05, 0.08)
+        );
+    }
+
+    #[test]
+    fn a_file_is_parsed_once_for_reads_of_the_same_text() {
+        // A text of its own, so that other tests' reads do not evict it in between.
+        let text = MF61.replace("$---", "$--- parsed once\n$---");
+        let object = json!({"model": "magic_formula", "tir": text});
+        let first = read(object.clone()).expect("reads");
+        let second = read(object).expect("reads");
+        let file = |t: &TyreModel| std::ptr::from_ref(t.magic_formula().expect("MF").file());
+        assert_eq!(
+            file(&first),
+            file(&second),
+            "the second read reuses the parsed file"
+        );
+        // Another text is another file.
+        let other =
+            read(json!({"model": "magic_formula", "tir": format!("{text}\n")})).expect("reads");
+        assert_ne!(file(&first), file(&other));
+        assert_eq!(
+            first
+                .build()
+                .forces(WheelSide::Left, 4000.0, 0.01, 0.05, 0.0),
+            other
+                .build()
+                .forces(WheelSide::Left, 4000.0, 0.01, 0.05, 0.0)
         );
     }
 

@@ -102,6 +102,38 @@ async fn tyre_problems_are_422s_at_their_paths() {
                                    "pressure": 5e5});
     let errors = field_errors(&base, &json!({ "setup": setup })).await;
     assert_eq!(errors[0].0, "setup.rear.tire.pressure");
+    // Every problem of both tyres, each at its path (the map body and a comparison
+    // entry alike).
+    let mut setup = gp2.clone();
+    setup["front"]["tire"] = json!({"model": "magic_formula",
+                                    "tir": MF61.replace("-28.3155", "fast"),
+                                    "scaling": {"LMUY": 0}});
+    setup["rear"]["tire"] = json!({"model": "magic_formula", "tir_id": "mf62_sample",
+                                   "pressure": 5e5, "tir_sha256": "00"});
+    let expected = [
+        "setup.front.tire.scaling.LMUY",
+        "setup.front.tire.tir",
+        "setup.rear.tire.tir_sha256",
+        "setup.rear.tire.pressure",
+    ];
+    let errors = field_errors(&base, &json!({ "setup": setup.clone() })).await;
+    let paths: Vec<&str> = errors.iter().map(|(p, _)| p.as_str()).collect();
+    assert_eq!(paths, expected, "{errors:?}");
+    let (status, answer) = post(
+        &base,
+        "/v1/compare",
+        &json!({"entries": [{"preset": "gp2"}, {"setup": setup}]}),
+    )
+    .await;
+    assert_eq!(status, 422);
+    let paths: Vec<String> = answer["error"]["fields"]
+        .as_array()
+        .expect("fields")
+        .iter()
+        .map(|e| e["path"].as_str().expect("a path").to_owned())
+        .collect();
+    let in_entry: Vec<String> = expected.iter().map(|p| format!("entries[1].{p}")).collect();
+    assert_eq!(paths, in_entry, "{answer}");
     // An unknown built-in, through a preset's patch.
     let patch = json!({"rear": {"tire": {"model": "magic_formula", "tir_id": "soft"}}});
     let errors = field_errors(&base, &json!({"preset": "gp2", "patch": patch})).await;
