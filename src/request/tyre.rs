@@ -3,7 +3,7 @@
 //! relative to the tyre object (`tir`, `pressure`, `scaling.LMUY`); the set-up reader
 //! prefixes it (`front.tire.tir: line 212: PKY1 is not a number`).
 
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 
 use serde_json::Value;
 use sha2::{Digest, Sha256};
@@ -46,7 +46,12 @@ impl TyreObjectError {
 /// # Errors
 /// A shape error, or every problem of the file and options.
 pub fn read(value: Value) -> Result<TyreModel, TyreObjectError> {
-    match value.get("model").map(Value::as_str) {
+    // `null` for an optional member means absent, as everywhere in a body.
+    match value
+        .get("model")
+        .filter(|m| !m.is_null())
+        .map(Value::as_str)
+    {
         None | Some(Some("theoretical_slip")) => {
             deserialize::<TyreParams>(value).map(TyreModel::TheoreticalSlip)
         }
@@ -127,14 +132,14 @@ pub fn read_magic_formula(
     let Some((text, at)) = text else {
         return Err(errors);
     };
-    let file = match TirFile::parse(text) {
+    let sha256 = sha256_hex(text);
+    let file = match parse_cached(text, &sha256) {
         Ok(file) => file,
         Err(e) => {
             errors.push(FieldError::new(at, e.to_string()));
             return Err(errors);
         }
     };
-    let sha256 = sha256_hex(text);
     if let Some(given) = &fields.tir_sha256
         && !given.eq_ignore_ascii_case(&sha256)
     {
@@ -173,7 +178,37 @@ pub fn read_magic_formula(
     let tyre = MagicFormula6::new(&file, &options)
         .map_err(|e| vec![FieldError::new("", e.to_string())])?;
     fields.tir_sha256 = Some(sha256);
-    Ok(MagicFormulaTyre::checked(fields, Arc::new(file), tyre))
+    Ok(MagicFormulaTyre::checked(fields, file, tyre))
+}
+
+/// Files parsed lately, at most [`CACHED_FILES`], by the SHA-256 of their text: a
+/// request reads its tyre objects twice (the set-up's precheck, which reports every
+/// problem at its path, then deserialisation), and a client often posts the same file
+/// again; each text is parsed once.
+static PARSED: Mutex<Vec<(String, Arc<TirFile>)>> = Mutex::new(Vec::new());
+
+/// How many parsed files [`PARSED`] keeps (each bounded by the body size limit).
+const CACHED_FILES: usize = 8;
+
+/// The parsed file of `text`, whose SHA-256 is `sha256`: from the cache, or parsed
+/// and cached. A poisoned cache is bypassed, never a panic.
+fn parse_cached(
+    text: &str,
+    sha256: &str,
+) -> Result<Arc<TirFile>, crate::model::tyre::tir::TirError> {
+    if let Ok(cache) = PARSED.lock()
+        && let Some((_, file)) = cache.iter().find(|(hash, _)| hash == sha256)
+    {
+        return Ok(Arc::clone(file));
+    }
+    let file = Arc::new(TirFile::parse(text)?);
+    if let Ok(mut cache) = PARSED.lock() {
+        if cache.len() >= CACHED_FILES {
+            cache.remove(0);
+        }
+        cache.push((sha256.to_owned(), Arc::clone(&file)));
+    }
+    Ok(file)
 }
 
 /// The λ overrides, upper case; their problems recorded in `errors`.
@@ -216,6 +251,116 @@ pub fn pressure_range(file: &TirFile) -> Option<Range> {
         hi: Bound::Inclusive(hi),
         unit: "Pa",
     })
+}
+
+/// Writes the Magic Formula tyre object's rules into its component schema
+/// (`MagicFormulaTire`), from the same tables and files the reader checks against:
+/// - exactly one of `tir` and `tir_id` (`allOf` the object and `oneOf` a posted text
+///   or one branch per built-in tyre);
+/// - a built-in tyre's branch: its id, its pressure range ([`pressure_range`]) and its
+///   `tir_sha256` (any case), so that every rule of a built-in is in the document; a
+///   posted file's pressure range and hash depend on its text, which no schema states;
+/// - each λ override's name (case-insensitive, among [`SCALING_NAMES`]) and range
+///   ([`SCALING`]).
+pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
+    use utoipa::openapi::RefOr;
+    use utoipa::openapi::schema::{
+        AdditionalProperties, AllOfBuilder, ObjectBuilder, OneOfBuilder, Schema, Type,
+    };
+    let Some(components) = doc.components.as_mut() else {
+        return;
+    };
+    let Some(RefOr::T(Schema::Object(object))) = components.schemas.get("MagicFormulaTire") else {
+        return;
+    };
+    let mut object = object.clone();
+    if let Some(RefOr::T(Schema::Object(scaling))) = object.properties.get_mut("scaling") {
+        let mut value = ObjectBuilder::new()
+            .schema_type(Type::Number)
+            .format(Some(utoipa::openapi::schema::SchemaFormat::KnownFormat(
+                utoipa::openapi::schema::KnownFormat::Double,
+            )))
+            .build();
+        super::setup_rules::set_bounds(&mut value, &SCALING);
+        scaling.additional_properties = Some(Box::new(AdditionalProperties::RefOr(RefOr::T(
+            Schema::Object(value),
+        ))));
+        let names: Vec<String> = SCALING_NAMES.iter().map(|n| any_case(n)).collect();
+        scaling.property_names = Some(Box::new(Schema::Object(
+            ObjectBuilder::new()
+                .schema_type(Type::String)
+                .pattern(Some(format!("^(?:{})$", names.join("|"))))
+                .build(),
+        )));
+    }
+    let null = || ObjectBuilder::new().schema_type(Type::Null);
+    let string = || ObjectBuilder::new().schema_type(Type::String);
+    let mut choice = OneOfBuilder::new().item(
+        ObjectBuilder::new()
+            .title(Some("a posted file"))
+            .required("tir")
+            .property("tir", string())
+            .property("tir_id", null()),
+    );
+    for builtin in library::BUILTIN {
+        let mut branch = ObjectBuilder::new()
+            .title(Some(format!("built-in `{}`", builtin.id)))
+            .required("tir_id")
+            .property("tir_id", string().enum_values(Some([builtin.id])))
+            .property("tir", null())
+            .property(
+                "tir_sha256",
+                ObjectBuilder::new()
+                    .schema_type(utoipa::openapi::schema::SchemaType::from_iter([
+                        Type::String,
+                        Type::Null,
+                    ]))
+                    .pattern(Some(format!("^{}$", any_case(&sha256_hex(builtin.tir))))),
+            );
+        // Every built-in reads (the library's `every_builtin_reads` test); a file that
+        // did not would leave its pressure unstated rather than fail the document.
+        if let Ok(file) = builtin.file() {
+            let mut pressure = ObjectBuilder::new()
+                .schema_type(Type::Number)
+                .format(Some(utoipa::openapi::schema::SchemaFormat::KnownFormat(
+                    utoipa::openapi::schema::KnownFormat::Double,
+                )))
+                .build();
+            match pressure_range(&file) {
+                Some(range) => {
+                    super::setup_rules::set_bounds(&mut pressure, &range);
+                    branch = branch
+                        .property("pressure", OneOfBuilder::new().item(pressure).item(null()));
+                }
+                None => branch = branch.property("pressure", null()),
+            }
+        }
+        choice = choice.item(branch);
+    }
+    let description = object.description.take();
+    let schema = AllOfBuilder::new()
+        .item(object)
+        .item(choice)
+        .description(description)
+        .build();
+    components.schemas.insert(
+        "MagicFormulaTire".to_owned(),
+        RefOr::T(Schema::AllOf(schema)),
+    );
+}
+
+/// A regular expression matching `text` in any case (`LMUY` → `[Ll][Mm][Uu][Yy]`):
+/// JSON Schema's patterns have no case-insensitive flag.
+fn any_case(text: &str) -> String {
+    text.chars()
+        .map(|c| {
+            if c.is_ascii_alphabetic() {
+                format!("[{}{}]", c.to_ascii_uppercase(), c.to_ascii_lowercase())
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
 }
 
 /// SHA-256 of a text, lower-case hex.
@@ -280,6 +425,15 @@ mod tests {
     }
 
     #[test]
+    fn a_null_model_is_absent() {
+        // The schema says `model` is nullable (schemathesis posted `"model": null`).
+        let members = json!({"nominal_load": 3000.0, "friction": 1.6, "slip_stiffness": 9e4});
+        let mut null = members.clone();
+        null["model"] = Value::Null;
+        assert_eq!(read(null).expect("reads"), read(members).expect("reads"));
+    }
+
+    #[test]
     fn an_unknown_model_is_a_shape_error_at_model() {
         for model in [json!("pacejka"), json!(61)] {
             let Err(TyreObjectError::Shape(e)) = read(json!({"model": model})) else {
@@ -316,6 +470,33 @@ mod tests {
                 .build()
                 .forces(WheelSide::Left, 5000.0, 0.02, -0.05, 0.08),
             direct.forces(WheelSide::Left, 5000.0, 0.02, -0.05, 0.08)
+        );
+    }
+
+    #[test]
+    fn a_file_is_parsed_once_for_reads_of_the_same_text() {
+        // A text of its own, so that other tests' reads do not evict it in between.
+        let text = MF61.replace("$---", "$--- parsed once\n$---");
+        let object = json!({"model": "magic_formula", "tir": text});
+        let first = read(object.clone()).expect("reads");
+        let second = read(object).expect("reads");
+        let file = |t: &TyreModel| std::ptr::from_ref(t.magic_formula().expect("MF").file());
+        assert_eq!(
+            file(&first),
+            file(&second),
+            "the second read reuses the parsed file"
+        );
+        // Another text is another file.
+        let other =
+            read(json!({"model": "magic_formula", "tir": format!("{text}\n")})).expect("reads");
+        assert_ne!(file(&first), file(&other));
+        assert_eq!(
+            first
+                .build()
+                .forces(WheelSide::Left, 4000.0, 0.01, 0.05, 0.0),
+            other
+                .build()
+                .forces(WheelSide::Left, 4000.0, 0.01, 0.05, 0.0)
         );
     }
 
