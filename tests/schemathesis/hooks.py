@@ -86,6 +86,15 @@ FIELD_RULES = [
     # names (the document states a built-in's range on the tyre object only)
     ("a pressure outside its tyre file's range", {"POST /v1/tires/forces", "POST /v1/tires/curves"},
      r"^(pressure|points\.pressure\[\d+\])$", r"\(got .*\)$"),
+    # issue 11: a swept path must name a number of the set-up given with it (which
+    # members a set-up has depends on its tyre model and differential), the two paths
+    # must differ, and the count of combinations × speeds is a product of two lists'
+    # lengths
+    ("a sweep's paths and counts", {"POST /v1/sweep", "POST /v1/sweep/stream"},
+     r"^fields\[\d+\]\.path$",
+     r"^(the set-up has no field `|`.*` is not a number of the set-up$|sweep two different fields$)"),
+    ("a sweep's paths and counts", {"POST /v1/sweep", "POST /v1/sweep/stream"},
+     r"^(fields|speeds)$", r"^at most \d+ (combinations of values|lines of combinations × speeds) \(got "),
 ]
 FIELD_RULES = [(c, ops, re.compile(p), re.compile(m)) for c, ops, p, m in FIELD_RULES]
 POSTED_FILE = "a posted .tir file's own rules (its text, hash, pressure range)"
