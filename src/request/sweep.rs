@@ -12,6 +12,7 @@ use super::map::{LONGITUDINAL_ACCELERATION, MAX_SPEEDS, default_grid};
 use super::setup_rules::{FieldRule, ListRule, Ruled};
 use super::validate::Report;
 use super::{FieldError, Range, RequestError, SetUpError, from_value, validate_grid};
+use crate::model::tyre::SCALING_NAMES;
 use crate::setup::{Grid, SetUp, StepRange};
 
 /// Fields a sweep may vary at once.
@@ -191,11 +192,21 @@ impl SweepBody {
             ),
             None => None,
         };
-        if let Some(base) = &base {
-            for (k, field) in self.fields.iter().enumerate() {
-                if let Err(message) = slot(base, &field.path) {
-                    report.push(format!("fields[{k}].path"), message);
-                }
+        let sweepable = sweepable_paths();
+        for (k, field) in self.fields.iter().enumerate() {
+            let path = format!("fields[{k}].path");
+            if !sweepable.contains(&field.path) {
+                report.push(
+                    path,
+                    format!(
+                        "`{}` is not a number of any set-up (dot-separated JSON names, like `rear.roll_stiffness`; the document lists them)",
+                        field.path
+                    ),
+                );
+            } else if let Some(base) = &base
+                && let Err(message) = slot(base, &field.path)
+            {
+                report.push(path, message);
             }
         }
         report.finish().map_err(RequestError::Invalid)?;
@@ -236,15 +247,51 @@ fn value_combinations(fields: &[SweepField]) -> Vec<Vec<f64>> {
     })
 }
 
-/// Checks that `path` names a number (or a null member) of the set-up `base`.
+/// Checks that `path` names a number (or a null member) of the set-up `base`, or an
+/// option its Magic Formula tyre leaves out (`front.tire.pressure`,
+/// `rear.tire.scaling.LMUY`).
 fn slot(base: &Value, path: &str) -> Result<(), String> {
-    let pointer = pointer(path);
-    match base.pointer(&pointer) {
+    match base.pointer(&pointer(path)) {
         Some(Value::Number(_) | Value::Null) => Ok(()),
         Some(_) => Err(format!("`{path}` is not a number of the set-up")),
+        None if magic_formula_option(base, path) => Ok(()),
         None => Err(format!(
-            "the set-up has no field `{path}` (dot-separated JSON names, like `rear.roll_stiffness`)"
+            "the set-up has no field `{path}` (its tyre model or differential has other members)"
         )),
+    }
+}
+
+/// `path` is `<axle>.tire.pressure` or `<axle>.tire.scaling.<name>` of an axle whose
+/// tyre is a Magic Formula one.
+fn magic_formula_option(base: &Value, path: &str) -> bool {
+    let segments: Vec<&str> = path.split('.').collect();
+    let option = matches!(
+        segments.as_slice(),
+        [_, "tire", "pressure"] | [_, "tire", "scaling", _]
+    );
+    option
+        && base
+            .pointer(&format!("/{}/tire/model", segments[0]))
+            .and_then(Value::as_str)
+            == Some("magic_formula")
+}
+
+/// Puts `value` at `path` in `target`, making the objects on the way (a tyre's
+/// `scaling` that the set-up left out).
+fn put(target: &mut Value, path: &str, value: f64) {
+    let mut node = target;
+    let mut segments = path.split('.').peekable();
+    while let Some(segment) = segments.next() {
+        let Value::Object(members) = node else {
+            return;
+        };
+        if segments.peek().is_none() {
+            members.insert(segment.to_owned(), Value::from(value));
+            return;
+        }
+        node = members
+            .entry(segment.to_owned())
+            .or_insert_with(|| Value::Object(serde_json::Map::new()));
     }
 }
 
@@ -262,9 +309,7 @@ fn pointer(path: &str) -> String {
 fn with_values(base: &Value, paths: &[String], values: &[f64]) -> Result<SetUp, Vec<FieldError>> {
     let mut merged = base.clone();
     for (path, &value) in paths.iter().zip(values) {
-        if let Some(slot) = merged.pointer_mut(&pointer(path)) {
-            *slot = Value::from(value);
-        }
+        put(&mut merged, path, value);
     }
     let note = paths
         .iter()
@@ -287,18 +332,60 @@ fn with_values(base: &Value, paths: &[String], values: &[f64]) -> Result<SetUp, 
     }
 }
 
-/// `fields` as `minItems`/`maxItems` in the document.
+/// Every path a sweep may name in some set-up: the numbers (and null members) of the
+/// presets' set-ups, which between them hold every tyre model and differential. Which
+/// of them a given set-up has depends on its tyre model and differential.
+pub fn sweepable_paths() -> Vec<String> {
+    fn walk(value: &Value, prefix: &str, out: &mut std::collections::BTreeSet<String>) {
+        match value {
+            Value::Object(members) => {
+                for (name, member) in members {
+                    walk(member, &super::rules::join(prefix, name), out);
+                }
+            }
+            Value::Number(_) | Value::Null => {
+                out.insert(prefix.to_owned());
+            }
+            _ => {}
+        }
+    }
+    let mut paths = std::collections::BTreeSet::new();
+    for preset in crate::setup::presets() {
+        if let Ok(value) = serde_json::to_value(&preset.setup) {
+            walk(&value, "", &mut paths);
+        }
+    }
+    // A Magic Formula tyre's options that a set-up may leave out (its file's pressure,
+    // the file's λ).
+    for axle in ["front", "rear"] {
+        paths.insert(format!("{axle}.tire.pressure"));
+        for name in SCALING_NAMES {
+            paths.insert(format!("{axle}.tire.scaling.{name}"));
+        }
+    }
+    paths.into_iter().collect()
+}
+
+/// `fields` as `minItems`/`maxItems` and each path as one of [`sweepable_paths`] in
+/// the document.
 pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
     use utoipa::openapi::RefOr;
     use utoipa::openapi::schema::Schema;
     super::setup_rules::apply::<SweepBody>(doc);
     super::setup_rules::apply::<SweepField>(doc);
-    if let Some(components) = doc.components.as_mut()
-        && let Some(RefOr::T(Schema::Object(body))) = components.schemas.get_mut("SweepBody")
+    let Some(components) = doc.components.as_mut() else {
+        return;
+    };
+    if let Some(RefOr::T(Schema::Object(body))) = components.schemas.get_mut("SweepBody")
         && let Some(RefOr::T(Schema::Array(fields))) = body.properties.get_mut("fields")
     {
         fields.min_items = Some(*FIELDS.start());
         fields.max_items = Some(*FIELDS.end());
+    }
+    if let Some(RefOr::T(Schema::Object(field))) = components.schemas.get_mut("SweepField")
+        && let Some(RefOr::T(Schema::Object(path))) = field.properties.get_mut("path")
+    {
+        path.enum_values = Some(sweepable_paths().into_iter().map(Value::from).collect());
     }
 }
 
@@ -344,6 +431,33 @@ mod tests {
             "{errors:?}"
         );
         assert_eq!(s.line_count(), 2);
+    }
+
+    /// A Magic Formula tyre's pressure and λ may be swept though the preset leaves
+    /// them out; on a section 4 tyre they are refused.
+    #[test]
+    fn magic_formula_options_left_out_can_be_swept() {
+        let s = parse_sweep(json!({
+            "preset": "gp2-mf",
+            "fields": [{"path": "rear.tire.pressure", "values": [150000, 180000]},
+                       {"path": "front.tire.scaling.LMUY", "values": [0.9]}],
+            "speeds": [40]
+        }))
+        .expect("valid");
+        let setup = s.combinations[1].setup.as_ref().expect("a valid set-up");
+        let rear = serde_json::to_value(&setup.rear).expect("JSON");
+        assert_eq!(rear["tire"]["pressure"], 180000.0);
+        let front = serde_json::to_value(&setup.front).expect("JSON");
+        assert_eq!(front["tire"]["scaling"]["LMUY"], 0.9);
+        let e = parse_sweep(json!({
+            "preset": "gp2",
+            "fields": [{"path": "rear.tire.pressure", "values": [150000]}]
+        }))
+        .expect_err("a section 4 tyre has no pressure");
+        assert!(
+            matches!(&e, RequestError::Invalid(f) if f[0].path == "fields[0].path"),
+            "{e:?}"
+        );
     }
 
     #[test]

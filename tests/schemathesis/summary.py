@@ -8,7 +8,8 @@ import collections
 import json
 import sys
 
-COMPUTE = ["/v1/map", "/v1/map/stream", "/v1/compare", "/v1/solve", "/v1/setup/analyze", "/v1/kinematics"]
+COMPUTE = ["/v1/map", "/v1/map/stream", "/v1/compare", "/v1/solve", "/v1/setup/analyze", "/v1/kinematics",
+           "/v1/sweep", "/v1/sweep/stream"]
 
 log, first, goal = sys.argv[1], int(sys.argv[2]), float(sys.argv[3])
 counts = collections.defaultdict(collections.Counter)
