@@ -204,6 +204,8 @@ export class View {
         const parts = [`<b>${esc(e.label)}</b>${c.startsWith(e.label) ? '' : ` ${c}`}`];
         if (nd) parts.push(`physical grip <b>${U.fmt(nd.ay_g, 3)} g</b> (no downforce, ${this.units.fmtSpeed(nd.u)}${nd.is_bound ? ', at least' : ''})`);
         if (all) parts.push(`every speed reaches <b>${this.units.fmtAcc(all.ay)}</b>${all.is_bound ? ' (at least)' : ''}`);
+        const lost = e.map.lines.constant_speed.filter((l) => l.stability_loss);
+        parts.push(lost.length ? `stability lost on ${lost.length} of ${e.map.lines.constant_speed.length} speed lines (from ${this.units.fmtSpeed(Math.min(...lost.map((l) => l.u)))})` : 'stable along every speed line');
         const s = e.map.stats;
         if (s) parts.push(`${s.solves} solves${s.failures ? `, ${s.failures} failed` : ''}, ${Math.round(s.time_ms)} ms`);
         return `<span>${parts.join(' · ')}</span>`;
@@ -223,6 +225,8 @@ export class View {
       `${line(t.steerLine, 1.5)} constant steer δ`,
       `${line(t.ayLine, 1.5)} constant ã<sub>y</sub> (level in ${this.units.accLabel()})`,
       '● limit ○ lower bound',
+      `<span class="unstable-key">${line(t.fg, 1.5, '6 4')}</span> unstable (dashed): the car cannot hold these turns`,
+      '◇ stability lost',
     ];
     if (this.result.entries.length > 1) {
       items.push(...this.result.entries.map((e, k) => `${line(t.fg, 1.5, ENTRY_DASHARRAY[k % ENTRY_DASHARRAY.length])} ${esc(e.label)}`));

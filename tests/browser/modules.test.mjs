@@ -11,6 +11,7 @@ import { distribute } from '../../static/js/errors.js';
 import { channelsCsv, linesCsv, sampleLogCsv } from '../../static/js/export.js';
 import { Units, fmt } from '../../static/js/units.js';
 import { RESOLUTION, thin } from '../../static/js/figures/common.js';
+import { hasUnstable, lossPlace, splitStable, valueAt, withChanges } from '../../static/js/figures/stability.js';
 import { fieldMessage, shortPath } from '../../static/js/field-words.js';
 import { differences } from '../../static/js/entries.js';
 import { applyLimits, limits, roomFor } from '../../static/js/limits.js';
@@ -56,6 +57,42 @@ test('lines are thinned to screen resolution, keeping their ends, gaps and shape
   assert.deepEqual(thin(gx, [0, 0, 0, 0, 0], 1, 1), [0, 1, 2, 3, 4]);
   // Short lines are left alone.
   assert.deepEqual(thin([0, 1], [0, 1], 1, 1), [0, 1]);
+});
+
+test('a line splits into its stable and unstable parts, the loss point shared by both', () => {
+  const stable = [true, true, true, false, false, true, true];
+  const delta = [0, 1, 2, 3, 4, 5, 6];
+  assert.ok(hasUnstable(stable) && !hasUnstable([true, null, true]) && !hasUnstable(undefined));
+  // Thinned to its ends, the line keeps both points either side of each change.
+  assert.deepEqual(withChanges([0, 6], stable), [0, 2, 3, 4, 5, 6]);
+  // Lost at δ = 2.25 (between points 2 and 3): the stable part ends there, the unstable
+  // part starts there; the way back to stable (4 → 5) is drawn unstable.
+  const loss = { delta_deg: 2.25, ay: 9 };
+  const parts = splitStable([0, 6], stable, delta, loss.delta_deg);
+  const at = { a: 2, b: 3, t: 0.25 };
+  assert.deepEqual(parts.stable, [0, 2, at, null, 5, 6]);
+  assert.deepEqual(parts.unstable, [at, 3, 4, 5]);
+  // The loss place: interpolated in δ, except δ and ã_y, which the loss carries.
+  const points = { delta_deg: delta, ay: [0, 2, 4, 6, 8, 10, 12], rho: [0, 10, 20, 30, 40, 50, 60] };
+  assert.equal(valueAt(points, 'rho', parts.stable[2], loss), 22.5);
+  assert.equal(valueAt(points, 'ay', parts.stable[2], loss), 9);
+  assert.equal(valueAt(points, 'delta_deg', parts.stable[2], loss), 2.25);
+  assert.equal(valueAt(points, 'rho', 4, loss), 40);
+  assert.equal(valueAt(points, 'rho', null, loss), null);
+  // Lost at the fold (the last point, unstable there): the place is that point, in the
+  // segment from the last stable point, not the one before it.
+  const fold = [true, true, false];
+  assert.deepEqual(lossPlace([0, 1, 2], 2, fold), { a: 1, b: 2, t: 1 });
+  assert.deepEqual(lossPlace([0, 1, 2], 1, [true, true, false]), { a: 1, b: 2, t: 0 });
+  assert.equal(lossPlace([0, 1, 2], 3, fold), null);
+  const end = splitStable([0, 1, 2], fold, [0, 1, 2], 2);
+  assert.deepEqual(end.stable, [0, 1, { a: 1, b: 2, t: 1 }]);
+  assert.deepEqual(end.unstable, [{ a: 1, b: 2, t: 1 }, 2]);
+  // No loss located (a steer line): the changing segment is drawn unstable; null
+  // (unknown) counts as stable; every point stable leaves the unstable part empty.
+  assert.deepEqual(splitStable([0, 3], [true, false, null, null], [0, 1, 2, 3]), { stable: [2, 3], unstable: [0, 1, 2] });
+  assert.deepEqual(splitStable([0, 2], [true, true, true], [0, 1, 2]), { stable: [0, 2], unstable: [] });
+  assert.deepEqual(splitStable([0], [false], [0]), { stable: [], unstable: [0] });
 });
 
 test('field errors in the form\'s words and units', () => {

@@ -6,6 +6,7 @@ import * as U from '../units.js';
 import { Units } from '../units.js';
 import { plotly2d } from './plotly.js';
 import { colorBars } from './colorbar.js';
+import { hasUnstable, lossPlace, splitStable, valueAt } from './stability.js';
 
 /** Plotly config of a figure; `name` names its PNG export. */
 export function config(name) {
@@ -252,6 +253,66 @@ export function lineXY(entry, points, x, y) {
 
 const drawn = new WeakMap();
 
+/**
+ * The drawn parts of a line with unstable points (see lineXY): `stable` and
+ * `unstable`, each `{x, y, customdata}` with null between pieces; the segment where
+ * the line loses stability (`loss`, its stability_loss, or null) is split at the loss.
+ * The same arrays each time.
+ */
+export function lineParts(entry, points, x, y, loss = null) {
+  let byKey = drawn.get(points);
+  if (!byKey) drawn.set(points, (byKey = new Map()));
+  const key = `${x}|${y}|${entry.index}|parts`;
+  if (!byKey.has(key)) {
+    const [sx, sy] = spanOf(entry, x, y);
+    const keep = thin(points[x], points[y], sx, sy);
+    const split = splitStable(keep, points.stable, points.delta_deg, loss?.delta_deg ?? null);
+    const datum = (item) => {
+      if (item == null) return null;
+      if (typeof item === 'number') return pointDatum(points.u[item], points.delta_deg[item], entry.index, points.ay[item]);
+      return pointDatum(points.u[item.a], valueAt(points, 'delta_deg', item, loss), entry.index, valueAt(points, 'ay', item, loss));
+    };
+    const part = (items) => ({
+      x: items.map((it) => valueAt(points, x, it, loss)),
+      y: items.map((it) => valueAt(points, y, it, loss)),
+      customdata: items.map(datum),
+    });
+    byKey.set(key, { stable: part(split.stable), unstable: part(split.unstable) });
+  }
+  return byKey.get(key);
+}
+
+/** How the unstable parts of a line are drawn: dashed and lighter. */
+export const UNSTABLE = Object.freeze({ dash: 'dash', opacity: 0.5 });
+
+/** Hover words of a point on an unstable part. */
+const UNSTABLE_WORDS = '<b>unstable</b>: the car cannot hold this turn';
+
+/**
+ * A line as traces: one as before when every point is stable (or unknown); else its
+ * stable part and its unstable part (dashed, lighter, role `unstable`), so only the
+ * lines with unstable points cost a second trace.
+ */
+function lineTraces(entry, points, x, y, loss, base, hover, meta) {
+  if (!hasUnstable(points.stable)) {
+    return [{ ...base, ...lineXY(entry, points, x, y), hovertemplate: hover(''), meta }];
+  }
+  const parts = lineParts(entry, points, x, y, loss);
+  return [
+    { ...base, ...parts.stable, connectgaps: false, hovertemplate: hover(''), meta },
+    {
+      ...base,
+      name: `${base.name} unstable`,
+      ...parts.unstable,
+      connectgaps: false,
+      line: { ...base.line, dash: UNSTABLE.dash },
+      opacity: UNSTABLE.opacity,
+      hovertemplate: hover(`${UNSTABLE_WORDS}<br>`),
+      meta: { ...meta, role: 'unstable', of: meta.role },
+    },
+  ];
+}
+
 /** The line style of an entry (dash per entry) with a colour and width. */
 export function lineStyle(entryIndex, color, width) {
   return { color, width, dash: entryDash(entryIndex) };
@@ -296,15 +357,59 @@ export function onPointClick(el, onClick) {
 // ---------- trace builders shared by several figures ----------
 
 export function speedLines(entry, scale, x, y, hoverExtra, units) {
-  return entry.map.lines.constant_speed.map((line) => ({
+  return entry.map.lines.constant_speed.flatMap((line) => lineTraces(
+    entry, line.points, x, y, line.stability_loss,
+    {
+      type: 'scatter',
+      mode: 'lines',
+      name: `u = ${line.u} m/s`, // the same in every unit (a new name redraws the trace)
+      line: lineStyle(entry.index, scale.color(line.u), 1.6),
+    },
+    (words) => hoverPoint(entry.label, `${words}${hoverExtra}`, units),
+    { role: 'constant_speed', entry: entry.index, u: line.u },
+  ));
+}
+
+const lossData = new WeakMap();
+
+/**
+ * Markers where the constant-speed lines of an entry lose stability (their
+ * stability_loss, on the line between its last stable and first unstable point); null
+ * when no line does.
+ */
+export function lossMarkers(entry, scale, x, y, units) {
+  let byKey = lossData.get(entry.map);
+  if (!byKey) lossData.set(entry.map, (byKey = new Map()));
+  const key = `${x}|${y}|${entry.index}`;
+  if (!byKey.has(key)) {
+    const d = { x: [], y: [], customdata: [], colors: [] };
+    for (const line of entry.map.lines.constant_speed) {
+      const loss = line.stability_loss;
+      const place = loss && lossPlace(line.points.delta_deg, loss.delta_deg, line.points.stable || []);
+      if (!place) continue;
+      d.x.push(valueAt(line.points, x, place, loss));
+      d.y.push(valueAt(line.points, y, place, loss));
+      const kind = loss.kind === 'oscillatory' ? 'oscillatory (a growing oscillation)' : 'real (the car drifts off, no oscillation)';
+      d.customdata.push([...pointDatum(line.u, loss.delta_deg, entry.index, loss.ay), kind]);
+      d.colors.push(scale.color(line.u));
+    }
+    byKey.set(key, d.x.length ? d : null);
+  }
+  const d = byKey.get(key);
+  if (!d) return null;
+  const sp = `%{customdata[${CD_SPEED(units)}]:.${units.speedDigits()}f} ${units.speedLabel()}`;
+  const ay = `%{customdata[${CD_ACC(units)}]:.${units.accDigits()}f} ${units.accLabel()}`;
+  return {
     type: 'scatter',
-    mode: 'lines',
-    name: `u = ${line.u} m/s`, // the same in every unit (a new name redraws the trace)
-    ...lineXY(entry, line.points, x, y),
-    line: lineStyle(entry.index, scale.color(line.u), 1.6),
-    hovertemplate: hoverPoint(entry.label, hoverExtra, units),
-    meta: { role: 'constant_speed', entry: entry.index, u: line.u },
-  }));
+    mode: 'markers',
+    name: `stability lost ${entry.label}`,
+    x: d.x,
+    y: d.y,
+    customdata: d.customdata,
+    marker: { size: 11, symbol: 'diamond-open', color: d.colors, line: { width: 1.8, color: d.colors } },
+    hovertemplate: `stability lost at δ = %{customdata[1]:.3f}°, ã<sub>y</sub> = ${ay}<br>u = ${sp}, %{customdata[6]}<extra>${entry.label}</extra>`,
+    meta: { role: 'stability_loss', entry: entry.index },
+  };
 }
 
 const merged = new WeakMap();
@@ -426,15 +531,17 @@ export function steerLines(entry, x, y, hoverExtra, units) {
   const deltas = lines.map((l) => l.delta_deg);
   const lo = Math.min(...deltas);
   const hi = Math.max(...deltas);
-  return lines.map((line) => ({
-    type: 'scatter',
-    mode: 'lines',
-    name: `δ = ${line.delta_deg}°`,
-    ...lineXY(entry, line.points, x, y),
-    line: lineStyle(entry.index, steerColor(line.delta_deg, lo, hi), 1),
-    hovertemplate: hoverPoint(entry.label, `constant δ = ${line.delta_deg}°<br>${hoverExtra}`, units),
-    meta: { role: 'constant_steer', entry: entry.index, delta_deg: line.delta_deg },
-  }));
+  return lines.flatMap((line) => lineTraces(
+    entry, line.points, x, y, null,
+    {
+      type: 'scatter',
+      mode: 'lines',
+      name: `δ = ${line.delta_deg}°`,
+      line: lineStyle(entry.index, steerColor(line.delta_deg, lo, hi), 1),
+    },
+    (words) => hoverPoint(entry.label, `${words}constant δ = ${line.delta_deg}°<br>${hoverExtra}`, units),
+    { role: 'constant_steer', entry: entry.index, delta_deg: line.delta_deg },
+  ));
 }
 
 /** Moves a trace onto the second subplot. */

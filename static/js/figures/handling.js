@@ -1,7 +1,8 @@
 // Handling curves (figure 7.40): δ − lρ versus ã_y, from constant-speed tests (left)
 // and from constant-steer tests (right); the two are sections of one surface.
+// Unstable parts dashed and lighter, stability-loss points open diamonds.
 
-import { axis, draw, drawOrder, layout, markTrace, right, speedColorbar, speedLines, steerColorbar, steerLines, unitTicks } from './common.js';
+import { axis, draw, drawOrder, layout, lossMarkers, markTrace, right, speedColorbar, speedLines, steerColorbar, steerLines, unitTicks } from './common.js';
 
 export function render(el, { entries, scale, mark, units }) {
   const traces = [];
@@ -9,6 +10,8 @@ export function render(el, { entries, scale, mark, units }) {
   for (const e of drawOrder(entries)) {
     traces.push(...speedLines(e, scale, 'ay', 'handling_deg', hover, units));
     traces.push(...steerLines(e, 'ay', 'handling_deg', hover, units).map(right));
+    const loss = lossMarkers(e, scale, 'ay', 'handling_deg', units);
+    if (loss) traces.push(loss);
   }
   if (mark) traces.push(markTrace(mark.ay, mark.handling_deg), markTrace(mark.ay, mark.handling_deg, { xaxis: 'x2', yaxis: 'y2' }));
   // ã_y in m/s² (the ticks say the display unit): a change of units leaves the data as it is.

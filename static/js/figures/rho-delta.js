@@ -1,8 +1,9 @@
 // ρ–δ MAP (figures 7.42–7.45): curvature versus steer, lines at constant speed
 // (coloured by speed) and at constant ã_y (grey, labelled with their level), limits
-// marked (open marker: the limit is a lower bound).
+// marked (open marker: the limit is a lower bound); unstable parts dashed and lighter,
+// the point where a line loses stability an open diamond.
 
-import { axis, ayLabels, ayLines, draw, drawOrder, layout, limitMarkers, markTrace, speedColorbar, speedLines } from './common.js';
+import { axis, ayLabels, ayLines, draw, drawOrder, layout, limitMarkers, lossMarkers, markTrace, speedColorbar, speedLines } from './common.js';
 
 export function render(el, { entries, scale, mark, units }) {
   const traces = [];
@@ -11,6 +12,8 @@ export function render(el, { entries, scale, mark, units }) {
     traces.push(...ayLines(e, 'delta_deg', 'rho', hover, units));
     traces.push(...speedLines(e, scale, 'delta_deg', 'rho', hover, units));
     traces.push(limitMarkers(e, scale, 'delta_deg', 'rho', units));
+    const loss = lossMarkers(e, scale, 'delta_deg', 'rho', units);
+    if (loss) traces.push(loss);
   }
   traces.push(ayLabels(entries[0], 'delta_deg', 'rho', units));
   if (mark) traces.push(markTrace(mark.delta_deg, mark.rho));

@@ -1,8 +1,9 @@
 // The handling surface (figure 7.41): δ − lρ over (ã_y, lρ) as a 3-D mesh, with the
-// constant-speed and constant-steer handling curves drawn on it.
+// constant-speed and constant-steer handling curves drawn on it (unstable parts dashed).
 
 import { isDark, steerColor, theme } from '../colors.js';
-import { config, layout } from './common.js';
+import { UNSTABLE, config, layout } from './common.js';
+import { hasUnstable, splitStable, valueAt } from './stability.js';
 import { plotly3d } from './plotly.js';
 
 function axis3d(title) {
@@ -17,8 +18,8 @@ function axis3d(title) {
   };
 }
 
-function curve(points, color, width, name, role, extra, units) {
-  return {
+function curve(points, color, width, name, role, extra, units, loss = null) {
+  const base = {
     type: 'scatter3d',
     mode: 'lines',
     name,
@@ -29,6 +30,26 @@ function curve(points, color, width, name, role, extra, units) {
     hovertemplate: `${extra}<br>ã<sub>y</sub> = %{x:.${units.accDigits()}f} ${units.accLabel()}<br>lρ = %{y:.4f}<br>δ − lρ = %{z:.3f}°<extra></extra>`,
     meta: { role },
   };
+  if (!hasUnstable(points.stable)) return [base];
+  // Its stable part as before, its unstable part dashed and lighter (as on the 2-D figures).
+  const parts = splitStable(points.u.map((_, k) => k), points.stable, points.delta_deg, loss?.delta_deg ?? null);
+  const xyz = (items) => ({
+    x: items.map((it) => units.acc(valueAt(points, 'ay', it, loss))),
+    y: items.map((it) => valueAt(points, 'l_over_r', it, loss)),
+    z: items.map((it) => valueAt(points, 'handling_deg', it, loss)),
+  });
+  return [
+    { ...base, ...xyz(parts.stable) },
+    {
+      ...base,
+      ...xyz(parts.unstable),
+      name: `${name} unstable`,
+      line: { color, width, dash: UNSTABLE.dash },
+      opacity: UNSTABLE.opacity,
+      hovertemplate: `<b>unstable</b><br>${base.hovertemplate}`,
+      meta: { role: 'unstable', of: role },
+    },
+  ];
 }
 
 export async function render(el, { entries, scale, surfaceEntry = 0, units }) {
@@ -56,13 +77,13 @@ export async function render(el, { entries, scale, surfaceEntry = 0, units }) {
     },
   ];
   for (const line of e.map.lines.constant_speed) {
-    traces.push(curve(line.points, scale.color(line.u), 3, `u = ${units.fmtSpeed(line.u)}`, 'constant_speed', `constant u = ${units.fmtSpeed(line.u)}`, units));
+    traces.push(...curve(line.points, scale.color(line.u), 3, `u = ${units.fmtSpeed(line.u)}`, 'constant_speed', `constant u = ${units.fmtSpeed(line.u)}`, units, line.stability_loss));
   }
   const steer = e.map.lines.constant_steer;
   const deltas = steer.map((l) => l.delta_deg);
   for (const line of steer) {
     const c = steerColor(line.delta_deg, Math.min(...deltas), Math.max(...deltas));
-    traces.push(curve(line.points, c, 2, `δ = ${line.delta_deg}°`, 'constant_steer', `constant δ = ${line.delta_deg}°`, units));
+    traces.push(...curve(line.points, c, 2, `δ = ${line.delta_deg}°`, 'constant_steer', `constant δ = ${line.delta_deg}°`, units));
   }
   const lay = layout({
     margin: { l: 0, r: 0, t: 0, b: 0 },

@@ -1,7 +1,8 @@
 // Yaw moment of the differential N_d (figures 7.24–7.33) per speed: versus ã_y
 // (left) and versus steer δ (right). Zero throughout with an open differential.
+// Unstable parts dashed and lighter, stability-loss points open diamonds.
 
-import { axis, draw, drawOrder, layout, markTrace, right, speedColorbar, speedLines, unitTicks } from './common.js';
+import { axis, draw, drawOrder, layout, lossMarkers, markTrace, right, speedColorbar, speedLines, unitTicks } from './common.js';
 
 export function render(el, { entries, scale, mark, units }) {
   const traces = [];
@@ -9,6 +10,9 @@ export function render(el, { entries, scale, mark, units }) {
   for (const e of drawOrder(entries)) {
     traces.push(...speedLines(e, scale, 'ay', 'n_d', hover, units));
     traces.push(...speedLines(e, scale, 'delta_deg', 'n_d', hover, units).map(right));
+    const lossAy = lossMarkers(e, scale, 'ay', 'n_d', units);
+    const lossDelta = lossMarkers(e, scale, 'delta_deg', 'n_d', units);
+    if (lossAy) traces.push(lossAy, right(lossDelta));
   }
   if (mark && Number.isFinite(mark.n_d)) traces.push(markTrace(mark.ay, mark.n_d), markTrace(mark.delta_deg, mark.n_d, { xaxis: 'x2', yaxis: 'y2' }));
   const open = entries.every((e) => (e.map.provenance?.setup?.driveline?.differential?.type ?? 'open') === 'open');
