@@ -89,6 +89,8 @@ export class Panel {
       <div class="sub">u = ${esc(this.units.fmtSpeed(p.u))} · δ = ${U.fmt(p.delta_deg, 2)}° (steering wheel ${U.fmt(p.steering_wheel_deg, 1)}°) · ${condition}</div>
       ${p.wheel_lift ? '<p class="warn">A wheel has lifted off (Z &lt; 0).</p>' : ''}
       <dl>${dl}</dl>
+      ${stabilityHtml(p)}
+      ${gradientsHtml(p, this.units)}
       ${carSvg(p, setup)}
       <table class="wheels">
         <thead><tr><th></th>${WHEELS.map(([k, n]) => `<th title="${n}">${k.toUpperCase()}</th>`).join('')}</tr></thead>
@@ -104,6 +106,94 @@ export class Panel {
       </table>
       <div class="sub">Forces in each wheel's frame; the top view draws their sum per wheel, in the car's frame. Residual ${Number(p.residual ?? 0).toExponential(1)}.</div>`;
   }
+}
+
+const DEG = 180 / Math.PI;
+
+/** An eigenvalue [re, im] (1/s, rad/s) as text: a pair's upper member as `−18.495 ± 6.290j`, a real one as `−8.227`. */
+function eigenText([re, im]) {
+  return im === 0 ? U.fmt(re, 3) : `${U.fmt(re, 3)} ± ${U.fmt(Math.abs(im), 3)}j`;
+}
+
+/**
+ * The eigenvalues of one stability object (model.md section 13) as rows: a complex
+ * pair once (±), with its frequency and damping ratio, a real one with its time
+ * constant (1/|λ|: the time to grow or decay by e).
+ */
+function eigenRows(modes) {
+  const rows = [];
+  for (const [re, im] of modes.eigenvalues) {
+    if (im < 0) continue; // the lower member of a pair, shown with its upper one
+    const f = Math.hypot(re, im) / (2 * Math.PI);
+    const what = im > 0
+      ? `${U.fmt(f, 2)} Hz, damping ratio ${U.fmt(-re / Math.hypot(re, im), 3)}`
+      : `${re < 0 ? 'decays' : 'grows'} with time constant ${U.fmt(1 / Math.abs(re), 3)} s`;
+    const cls = re >= 0 ? ' class="warn"' : '';
+    rows.push(`<tr><td${cls}>${esc(eigenText([re, im]))}</td><td>${esc(what)}</td></tr>`);
+  }
+  return rows.join('');
+}
+
+/** Whether the car holds the turn, and its eigenvalues at constant speed and with the housing speed held. */
+function stabilityHtml(p) {
+  const s = p.stability;
+  if (!s || !s.constant_speed) return '';
+  const cs = s.constant_speed;
+  const hs = s.housing_speed;
+  const verdict = cs.stable
+    ? '<p class="verdict ok"><b>Stable</b>: the car holds this turn at constant speed (both eigenvalues have negative real parts).</p>'
+    : '<p class="verdict warn"><b>Unstable</b>: at constant speed the car cannot hold this turn (an eigenvalue has a real part ≥ 0).</p>';
+  const housing = hs
+    ? `<tr><th colspan="2">housing speed held (ω<sub>h</sub> fixed): ${hs.stable ? 'stable' : '<span class="warn">unstable</span>'}</th></tr>${eigenRows(hs)}`
+    : '';
+  return `
+    <section class="stability" aria-label="Stability">
+      <h3>Stability</h3>
+      ${verdict}
+      <table class="eigen">
+        <thead><tr><th>eigenvalue λ (1/s)</th><th>mode</th></tr></thead>
+        <tbody>
+          <tr><th colspan="2">constant speed (u held): ${cs.stable ? 'stable' : '<span class="warn">unstable</span>'}</th></tr>
+          ${eigenRows(cs)}
+          ${housing}
+        </tbody>
+      </table>
+      <details class="how"><summary>How to read this</summary><p>Disturb the car a little from this steady turn, with the steer held: each <b>eigenvalue</b> λ of the linearised motion is one way it moves back or away, as e<sup>λt</sup>. A negative real part decays (the car returns to the turn), a positive one grows (it leaves it): the turn is <b>stable</b> when every real part is negative. A complex pair is an oscillation of the yaw and side-slip: its frequency |λ|/2π and damping ratio −Re λ/|λ| (1 is critically damped, near 0 a lightly damped wobble). A real eigenvalue reaching 0 is where the line folds (the limit). <i>Constant speed</i>: the driver holds u (two modes, as the MAP lines); <i>housing speed held</i>: the drive holds the differential housing speed instead, so the speed can change too (three modes). Model §13.</p></details>
+    </section>`;
+}
+
+/** The six gradients of section 14, each with its unit and meaning. */
+function gradientsHtml(p, units) {
+  if (!('rho_ay' in p)) return '';
+  const g = units.accUnit === 'g';
+  const perAcc = (v) => (v == null ? null : g ? v * U.G : v);
+  const accUnit = g ? 'g' : 'm/s²';
+  // Four significant digits, in exponent form for the small and the large.
+  const sci = (v) => {
+    if (v == null || !Number.isFinite(v)) return '–';
+    const a = Math.abs(v);
+    return a === 0 || (a >= 1e-3 && a < 1e4) ? String(Number(v.toPrecision(4))) : v.toExponential(3);
+  };
+  const degPerG = (v) => (v == null ? '' : ` = ${U.fmt(v * DEG * U.G, 3)} deg/g`);
+  const rows = [
+    ['∂ρ/∂ã<sub>y</sub>', sci(perAcc(p.rho_ay)), `1/m per ${accUnit}`, 'curvature gained per unit of ã<sub>y</sub> at fixed steer (negative: the path opens as the car goes faster)'],
+    ['∂ρ/∂δ<sub>v</sub>', sci(p.rho_delta_v), '1/m per rad of steering wheel', 'curvature per steering-wheel angle at fixed ã<sub>y</sub>: how readily the car answers the wheel'],
+    ['∂β/∂ã<sub>y</sub>', sci(perAcc(p.beta_ay)), `rad per ${accUnit}${degPerG(p.beta_ay)}`, 'side-slip gained per unit of ã<sub>y</sub> at fixed steer'],
+    ['∂β/∂δ<sub>v</sub>', sci(p.beta_delta_v), 'rad per rad', 'side-slip per steering-wheel angle at fixed ã<sub>y</sub>'],
+    ['∂(δ − lρ)/∂ã<sub>y</sub>', sci(perAcc(p.handling_ay)), `rad per ${accUnit}${degPerG(p.handling_ay)}`, '<b>understeer gradient</b>: positive understeers, negative oversteers'],
+    ['∂(δ − lρ)/∂(lρ)', sci(p.handling_lrho), '–', 'extra steer per unit of kinematic steer lρ at fixed ã<sub>y</sub>'],
+  ];
+  const undefinedHere = p.rho_ay == null;
+  return `
+    <section class="gradients" aria-label="Gradients">
+      <h3>Gradients</h3>
+      ${undefinedHere ? '<p class="sub">Undefined at δ = 0 and at a fold (the change of variables is singular there).</p>' : ''}
+      <table class="grad">
+        <thead><tr><th>gradient</th><th>value</th><th>unit</th></tr></thead>
+        <tbody>${rows.map(([name, value, unit, meaning]) => `<tr title="${meaning.replace(/<[^>]+>/g, '')}"><td>${name}</td><td>${esc(value)}</td><td class="unit">${unit}</td></tr>`).join('')}</tbody>
+      </table>
+      <details class="how"><summary>How to read this</summary><p>How this steady state moves when you change one input and hold the other (exact, from the model's derivatives; model §14). <b>∂ρ/∂ã<sub>y</sub></b>: at a fixed steering wheel, the change of curvature per unit of lateral acceleration (as speed rises); <b>∂ρ/∂δ<sub>v</sub></b>: at fixed ã<sub>y</sub>, the curvature per radian of steering-wheel angle (the steering's gain). <b>∂β/∂…</b>: the same for the vehicle slip angle β. <b>∂(δ − lρ)/∂ã<sub>y</sub></b> is the <b>understeer gradient</b> engineers quote in deg/g: the steer beyond the kinematic lρ the car needs per unit of ã<sub>y</sub>, at fixed curvature; positive is understeer, negative oversteer. <b>∂(δ − lρ)/∂(lρ)</b>: the same per unit of kinematic steer at fixed ã<sub>y</sub>. Hover a row for its meaning.</p></details>
+    </section>`;
 }
 
 /** Top view of the car (forward up, left to the left) with each tyre's force. */
