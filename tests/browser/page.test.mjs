@@ -969,6 +969,125 @@ await step('tyres: a built-in tyre\'s curves, an uploaded .tir on the rear axle,
   await page.click('.tabs button[data-tab="map"]');
 });
 
+await step('stability: gp2\'s unstable parts dashed, its loss points marked, the panel\'s eigenvalues and gradients', async () => {
+  const ctx = await newContext({ viewport: { width: 1600, height: 1000 } });
+  const p = await ctx.newPage();
+  p.setDefaultTimeout(STEP_TIMEOUT);
+  p.on('console', (m) => m.type() === 'error' && problems.push(`console error (stability): ${m.text()}`));
+  p.on('pageerror', (e) => problems.push(`page error (stability): ${e.message}`));
+  await p.goto(`${BASE}/`);
+  await p.waitForFunction(() => document.body.dataset.status === 'ready');
+  await p.selectOption('#preset', 'gp2');
+  await p.evaluate(() => { document.body.dataset.status = 'clicked'; });
+  await p.click('#compute');
+  await p.waitForFunction(() => ['ready', 'error'].includes(document.body.dataset.status));
+  await p.evaluate(() => window.gripmap.view.drawAll());
+  const lines = await p.evaluate(() => window.gripmap.result.entries[0].map.lines.constant_speed.map((l) => ({ u: l.u, loss: l.stability_loss, unstable: l.points.stable.includes(false), delta: l.points.delta_deg, stable: l.points.stable })));
+  const withLoss = lines.filter((l) => l.loss);
+  const unstable = lines.filter((l) => l.unstable);
+  check(withLoss.length > 0 && unstable.length > 0, `gp2 has no line that loses stability: the test needs one (${withLoss.length}, ${unstable.length})`);
+  const figs = await p.evaluate(() => Object.fromEntries(['fig-rho-delta', 'fig-beta-rho', 'fig-handling', 'fig-yaw'].map((id) => [id, (document.getElementById(id).data || []).map((t) => ({
+    role: t.meta?.role, of: t.meta?.of, u: t.meta?.u, dash: t.line?.dash, opacity: t.opacity, x: Array.from(t.x || []), y: Array.from(t.y || []),
+    kinds: (t.customdata || []).map((c) => (c ? c[6] : null)), hover: t.hovertemplate || '',
+  }))])));
+  for (const [id, traces] of Object.entries(figs)) {
+    const dashed = traces.filter((t) => t.role === 'unstable' && t.of === 'constant_speed');
+    const per = id === 'fig-yaw' ? 2 : 1; // N_d against ã_y and against δ
+    check(dashed.length === per * unstable.length, `${id}: ${dashed.length} unstable speed traces for ${unstable.length} lines with unstable points`);
+    check(dashed.every((t) => t.dash === 'dash' && t.opacity < 1 && t.x.some(Number.isFinite) && /unstable/.test(t.hover)), `${id}: an unstable trace is not dashed, lighter and real`);
+    const marks = traces.filter((t) => t.role === 'stability_loss');
+    check(marks.length === per && marks.every((t) => t.x.length === withLoss.length && /stability lost/.test(t.hover)), `${id}: loss markers ${JSON.stringify(marks.map((t) => t.x.length))} for ${withLoss.length} losses`);
+  }
+  // On the ρ–δ MAP (x = δ): each loss marker at its line's loss δ, the kind in its hover;
+  // a line's stable part ends at its loss and its dashed part starts there.
+  const rd = figs['fig-rho-delta'];
+  const marks = rd.find((t) => t.role === 'stability_loss');
+  withLoss.forEach((l, k) => {
+    check(Math.abs(marks.x[k] - l.loss.delta_deg) < 1e-9, `loss marker of ${l.u} m/s at δ ${marks.x[k]}, its loss at ${l.loss.delta_deg}`);
+    check(marks.kinds[k].startsWith(l.loss.kind), `loss marker of ${l.u} m/s says ${marks.kinds[k]}, the loss is ${l.loss.kind}`);
+  });
+  check(withLoss.some((l) => l.loss.kind === 'oscillatory') && withLoss.some((l) => l.loss.kind === 'real'), 'gp2 should lose stability both ways');
+  for (const l of unstable) {
+    const solid = rd.find((t) => t.role === 'constant_speed' && t.u === l.u);
+    const dashed = rd.find((t) => t.role === 'unstable' && t.u === l.u);
+    const from = Math.min(...dashed.x.filter(Number.isFinite));
+    if (l.loss) check(Math.abs(from - l.loss.delta_deg) < 1e-9, `${l.u} m/s: the dashed part starts at δ ${from}, the loss is at ${l.loss.delta_deg}`);
+    // No solid segment reaches or crosses an unstable point of the line (a line may
+    // become stable again: gp2 at 40 m/s does, solid again beyond 7°), except the loss
+    // itself where it is a point of the line (a loss at the fold, the last point).
+    const bad = l.delta.filter((d, k) => l.stable[k] === false);
+    const atLoss = (d) => l.loss && Math.abs(d - l.loss.delta_deg) < 1e-9;
+    for (let k = 1; k < solid.x.length; k++) {
+      const [a, b] = [solid.x[k - 1], solid.x[k]];
+      if (a == null || b == null) continue;
+      const hit = bad.find((d) => !atLoss(d) && d >= Math.min(a, b) - 1e-12 && d <= Math.max(a, b) + 1e-12);
+      check(hit === undefined, `${l.u} m/s: a solid segment δ ${a}–${b} holds the unstable point at δ ${hit}`);
+    }
+    // And every unstable point is on the dashed part (on one of its segments: the
+    // drawn points are thinned to screen resolution).
+    const onDashed = (d) => dashed.x.some((a, k) => k > 0 && a != null && dashed.x[k - 1] != null && d >= Math.min(a, dashed.x[k - 1]) - 1e-12 && d <= Math.max(a, dashed.x[k - 1]) + 1e-12);
+    check(bad.every(onDashed), `${l.u} m/s: an unstable point is not on the dashed part`);
+  }
+  const key = await p.textContent('#key');
+  check(/unstable \(dashed\)/.test(key) && /stability lost/.test(key), `the key says ${key}`);
+  check(/stability lost on \d+ of \d+ speed lines/.test(await p.textContent('#summary')), 'the summary does not say where stability is lost');
+  await p.screenshot({ path: join(ARTIFACTS, '14-stability-gp2-1600x1000.png') });
+
+  // A click on the dashed part of the slowest line that loses stability: the panel says
+  // unstable, with /v1/solve's eigenvalues, frequency, damping and the six gradients.
+  const target = await p.evaluate((u) => {
+    const el = document.getElementById('fig-rho-delta');
+    const t = el.data.find((d) => d.meta?.role === 'unstable' && d.meta.u === u);
+    const ks = t.x.map((v, k) => k).filter((k) => Number.isFinite(t.x[k]));
+    const j = ks[Math.floor(ks.length / 2)];
+    const fl = el._fullLayout;
+    const box = el.querySelector('.nsewdrag').getBoundingClientRect();
+    return { x: box.left + fl.xaxis.l2p(t.x[j]), y: box.top + fl.yaxis.l2p(t.y[j]) };
+  }, withLoss[0].u);
+  await p.mouse.move(target.x - 3, target.y - 3);
+  await p.mouse.move(target.x, target.y);
+  await p.mouse.click(target.x, target.y);
+  await p.waitForSelector('#panel:not([hidden]) table.eigen');
+  const shown = await p.evaluate(() => ({ mark: window.gripmap.view.mark, setup: window.gripmap.result.entries[0].map.provenance.setup }));
+  const solved = await p.evaluate(([setup, u, d]) => fetch('/v1/solve', { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ setup, u, delta_deg: d }) }).then((r) => r.json()), [shown.setup, shown.mark.u, shown.mark.delta_deg]);
+  const panel = await p.evaluate(() => ({
+    verdict: document.querySelector('#panel .verdict').textContent,
+    eigen: [...document.querySelectorAll('#panel table.eigen tbody tr')].map((r) => r.textContent),
+    grads: [...document.querySelectorAll('#panel table.grad tbody tr')].map((r) => [...r.cells].map((c) => c.textContent)),
+    how: [...document.querySelectorAll('#panel details.how p')].map((x) => x.textContent),
+  }));
+  const cs = solved.stability.constant_speed;
+  check(cs.stable === false && /^Unstable/.test(panel.verdict), `a point on the dashed part: solve says stable ${cs.stable}, the panel ${panel.verdict}`);
+  const fmt = (x, d) => x.toFixed(d).replace(/^-(0\.0*)$/, '$1');
+  for (const [re, im] of [...cs.eigenvalues, ...solved.stability.housing_speed.eigenvalues].filter(([, im]) => im >= 0)) {
+    check(panel.eigen.some((row) => row.includes(fmt(re, 3)) && (im === 0 || row.includes(`± ${fmt(im, 3)}j`))), `eigenvalue ${re} ± ${im}j not in the panel: ${JSON.stringify(panel.eigen)}`);
+  }
+  const pair = cs.eigenvalues.find(([, im]) => im > 0);
+  if (pair) check(panel.eigen.some((row) => row.includes(`${fmt(cs.natural_frequency_hz, 2)} Hz`) && row.includes(`damping ratio ${fmt(cs.damping_ratio, 3)}`)), `frequency and damping not shown: ${JSON.stringify(panel.eigen)}`);
+  check(panel.grads.length === 6 && panel.grads.every((r) => r[1] !== '–' && Number.isFinite(Number(r[1])) && r[2].length > 0), `gradients ${JSON.stringify(panel.grads)}`);
+  const values = ['rho_ay', 'rho_delta_v', 'beta_ay', 'beta_delta_v', 'handling_ay', 'handling_lrho'].map((k) => solved[k]);
+  panel.grads.forEach((r, k) => check(Math.abs(Number(r[1]) - values[k]) <= 1e-3 * Math.abs(values[k]), `gradient ${k} shown ${r[1]}, solved ${values[k]}`));
+  const degPerG = fmt((solved.handling_ay * 180) / Math.PI * 9.81, 3);
+  check(panel.grads[4][2].includes(`${degPerG} deg/g`) && /understeer/i.test(panel.how.join(' ')), `the understeer gradient in deg/g: ${panel.grads[4][2]} (expected ${degPerG})`);
+  check(panel.how.length >= 2 && panel.how.every((t) => t.length > 200), 'no How to read this in the panel');
+
+  // The three sizes, the panel open at its stability section: LOOK at them.
+  for (const [width, height] of [[1600, 1000], [1024, 768], [390, 844]]) {
+    await p.setViewportSize({ width, height });
+    await p.waitForTimeout(400);
+    // Scrolled to the stability section, clear of the panel's sticky header.
+    await p.evaluate(() => {
+      const panel = document.getElementById('panel');
+      const section = panel.querySelector('.stability');
+      panel.scrollTop += section.getBoundingClientRect().top - panel.querySelector('header').getBoundingClientRect().bottom - 4;
+    });
+    const sideways = await p.evaluate(() => document.documentElement.scrollWidth > document.documentElement.clientWidth);
+    check(!sideways, `${width}×${height}: the page scrolls sideways with the panel open`);
+    await p.screenshot({ path: join(ARTIFACTS, `14-stability-panel-${width}x${height}.png`) });
+  }
+  await ctx.close();
+});
+
 await step('no console errors, page errors or failed requests', async () => {
   check(problems.length === 0, problems.join('\n'));
 });
