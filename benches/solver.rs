@@ -92,7 +92,7 @@ fn solves<T: Tyre>(c: &mut Criterion, vehicle: &Vehicle<T>, suffix: &str) {
     });
     // What every reported point adds: its modes and gradients (model.md 13, 14).
     let (x, delta) = problem.si(&y);
-    c.bench_function(&format!("linearise_dual8{suffix}"), |b| {
+    c.bench_function(&format!("linearise{suffix}"), |b| {
         b.iter(|| linearise(vehicle, 40.0, 0.0, black_box(x), delta))
     });
 }

@@ -1,15 +1,17 @@
 //! The linearisation of a steady state that every reported point carries: its
 //! constant-speed modes (model.md section 13) and the gradients of its maps (section
 //! 14), both from one Jacobian of the scaled transient residuals with respect to
-//! (v, r, ω_h, Δω, N_X, v̇, u, δ) at zero rates (one dual evaluation instead of two).
-//! The ṙ column is not differentiated: J_z ṙ enters the residuals only beside N_X (see
-//! [`yaw_acceleration_column`]). The point's own values come from its f64
+//! (v, r, ω_h, Δω, N_X, v̇, u, δ) at zero rates: a 7-wide dual pass for all but u and
+//! a single dual for u (a dual u makes every product with it a dual product: the two
+//! passes cost about half of one 8-wide pass, 3.1 against 5.7 µs in
+//! `cargo bench --bench solver -- linearise`). The ṙ column is not differentiated:
+//! J_z ṙ enters the residuals only beside N_X (see [`yaw_acceleration_column`]). The point's own values come from its f64
 //! evaluation, not from this one's real part: num-dual divides by multiplying with
 //! the reciprocal, which rounds differently, and the reported steady state must not
 //! change by a bit.
 
 use nalgebra::{SMatrix, SVector};
-use num_dual::DualSVec64;
+use num_dual::{Dual64, DualSVec64};
 
 use super::gradients::{self, Gradients};
 use super::stability::{self, ConstantSpeedModes, StabilityError};
@@ -25,9 +27,13 @@ pub struct Linearisation {
     pub gradients: Option<Gradients>,
 }
 
-/// Width of the dual number: the five unknowns, v̇, u and δ.
+/// Width of the Jacobian: the five unknowns, v̇, u and δ (u's column from a pass of
+/// its own).
 const WIDTH: usize = 8;
-type D = DualSVec64<WIDTH>;
+/// The dual number of the main pass: the five unknowns, v̇ and δ.
+type D = DualSVec64<7>;
+/// δ's place in the main pass.
+const STEER_SEED: usize = 6;
 /// Columns of the Jacobian after the five unknowns.
 const V_DOT: usize = 5;
 const SPEED: usize = 6;
@@ -54,18 +60,33 @@ pub fn linearise<T: Tyre>(
         v_dot: seed(0.0, V_DOT),
         r_dot: D::from_re(0.0),
     };
+    // u as a constant here: a dual u makes every product with it a dual product, so
+    // its column costs less as a pass of its own (a single dual number) below.
     let eq = vehicle.transient(
-        seed(u, SPEED),
+        D::from_re(u),
         ax_pseudo,
         [0, 1, 2, 3, 4].map(|k| seed(x[k], k)),
-        seed(delta, STEER),
+        seed(delta, STEER_SEED),
         rates,
     );
     let scale = vehicle.residual_scale();
     let mut jac = SMatrix::<f64, 5, WIDTH>::zeros();
     for (k, r) in eq.residual.iter().enumerate() {
-        let row = r.eps.unwrap_generic(nalgebra::Const::<WIDTH>, nalgebra::U1);
-        jac.set_row(k, &(row.transpose() / scale[k]));
+        let row = r.eps.unwrap_generic(nalgebra::Const::<7>, nalgebra::U1) / scale[k];
+        for c in 0..=V_DOT {
+            jac[(k, c)] = row[c];
+        }
+        jac[(k, STEER)] = row[STEER_SEED];
+    }
+    let by_u = vehicle.transient(
+        Dual64::from_re(u).derivative(),
+        ax_pseudo,
+        x.map(Dual64::from_re),
+        Dual64::from_re(delta),
+        Rates::zero(),
+    );
+    for (k, r) in by_u.residual.iter().enumerate() {
+        jac[(k, SPEED)] = r.eps / scale[k];
     }
     let n_x = jac.column(N_X).into_owned();
     let r_dot = yaw_acceleration_column(vehicle.yaw_inertia, &scale, &n_x);
