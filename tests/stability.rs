@@ -338,3 +338,26 @@ fn line_stability_losses_agree_with_their_points() {
         "the default MAPs lose stability somewhere ({losses})"
     );
 }
+
+/// A steer line's point at a grid δ is that speed line's grid point (the line reuses
+/// it instead of solving again): the same numbers, to the bit.
+#[test]
+fn steer_line_points_on_the_grid_are_the_grid_points() {
+    let m = common::map(&common::setup("gp2"), &common::default_grid("gp2"), 0.0);
+    let mut compared = 0;
+    for steer in &m.lines.constant_steer {
+        for p in &steer.points {
+            let line = m
+                .lines
+                .constant_speed
+                .iter()
+                .find(|l| l.u == p.u)
+                .expect("its speed line");
+            if let Some(g) = line.points.iter().find(|g| g.delta_deg == steer.delta_deg) {
+                assert_eq!(p, g, "{} m/s at {}°", p.u, steer.delta_deg);
+                compared += 1;
+            }
+        }
+    }
+    assert!(compared > 100, "{compared} points compared");
+}

@@ -148,7 +148,15 @@ pub fn speed_line<T: Tyre>(
     let mut steer = Vec::with_capacity(request.steer_lines_deg.len());
     for (k, &delta) in request.steer_lines_deg.iter().enumerate() {
         poll(k, cancelled)?;
-        steer.push(solver.at_delta(delta, reach));
+        // A steer line on a grid δ (every whole degree of the default grids) is that
+        // grid point: the same solve from the same branch, so not solved again.
+        let on_grid = request
+            .grid_deg
+            .iter()
+            .position(|&g| g == delta)
+            .and_then(|j| line.grid[j])
+            .map(|i| line.points[i].clone());
+        steer.push(on_grid.or_else(|| solver.at_delta(delta, reach)));
     }
     let mut ay = Vec::with_capacity(request.ay_levels.len());
     for (k, &level) in request.ay_levels.iter().enumerate() {
