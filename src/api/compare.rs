@@ -1,10 +1,8 @@
 //! `POST /v1/compare`: several set-ups (or one car in several conditions) on one
 //! grid, each a full MAP, with per-speed differences to the first entry.
 
-use axum::Extension;
 use axum::extract::State;
-use axum::http::header;
-use axum::response::{IntoResponse, Response};
+use axum::response::Response;
 use serde::Serialize;
 
 use super::body::JsonBody;
@@ -12,7 +10,7 @@ use super::error::AppError;
 use super::error::MapErrors;
 use super::map::{MapResponse, map_body};
 use super::openapi::StreamLine;
-use super::{AppState, JobContext, Solves, compute, stream};
+use super::{AppState, JobContext, Solves, compute_json, stream};
 use crate::map::compare::Entry;
 use crate::map::{self, Difference, Map, Stats, line_count};
 use crate::request::compare::CompareBody;
@@ -118,19 +116,13 @@ pub async fn post_compare(
     body: JsonBody,
 ) -> Result<Response, AppError> {
     let max_solves = state.config.max_solves;
-    let (solves, bytes) = compute(&state, move |job| {
+    compute_json(&state, move |job| {
         let parsed = parse_compare(body.value()?, max_solves)?;
         let solves = Solves(planned_solves(&parsed));
         let maps = compute_all(&parsed, job, &|_, _| {})?;
         Ok((solves, render(&parsed, &maps)?))
     })
-    .await?;
-    Ok((
-        [(header::CONTENT_TYPE, "application/json")],
-        Extension(solves),
-        bytes,
-    )
-        .into_response())
+    .await
 }
 
 /// The comparison as NDJSON: progress over all entries' lines, then `{"result": …}`

@@ -1,16 +1,14 @@
 //! `POST /v1/map`: a whole MAP for a set-up or a preset.
 
-use axum::Extension;
 use axum::extract::State;
-use axum::http::header;
-use axum::response::{IntoResponse, Response};
+use axum::response::Response;
 use serde::Serialize;
 
 use super::body::JsonBody;
 use super::error::AppError;
 use super::error::MapErrors;
 use super::openapi::StreamLine;
-use super::{AppState, Solves, compute, stream};
+use super::{AppState, Solves, compute_json, stream};
 use crate::map::{self, Columns, Map, MapRequest};
 use crate::request::map::MapBody;
 use crate::request::map::parse_map;
@@ -82,20 +80,14 @@ pub(crate) fn map_body<'a>(request: &'a MapRequest, map: &'a Map, wheels: bool) 
 ))]
 pub async fn post_map(State(state): State<AppState>, body: JsonBody) -> Result<Response, AppError> {
     let max_solves = state.config.max_solves;
-    let (solves, bytes) = compute(&state, move |job| {
+    compute_json(&state, move |job| {
         let parsed = parse_map(body.value()?, max_solves)?;
         let solves = Solves(parsed.request.grid.solve_count(false));
         let map = map::compute(&parsed.request, &|_, _| {}, &|| job.cancelled())
             .map_err(|_| job.stop_reason())?;
         Ok((solves, render(&parsed.request, &map, parsed.wheels)?))
     })
-    .await?;
-    Ok((
-        [(header::CONTENT_TYPE, "application/json")],
-        Extension(solves),
-        bytes,
-    )
-        .into_response())
+    .await
 }
 
 /// The MAP as NDJSON: `{"progress": {"done", "total"}}` lines as speed lines finish,

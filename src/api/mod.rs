@@ -281,6 +281,21 @@ pub(crate) async fn compute<T: Send + 'static>(
     state.pool.spawn(slot, work).result().await?
 }
 
+/// [`compute`] for a job that answers JSON bytes and the solves it made: the answer
+/// with its content type, and the solves for the request log.
+pub(crate) async fn compute_json(
+    state: &AppState,
+    work: impl FnOnce(&JobContext) -> Result<(Solves, Vec<u8>), AppError> + Send + 'static,
+) -> Result<axum::response::Response, AppError> {
+    let (solves, bytes) = compute(state, work).await?;
+    Ok((
+        [(header::CONTENT_TYPE, "application/json")],
+        axum::Extension(solves),
+        bytes,
+    )
+        .into_response())
+}
+
 /// Status, version and the compute pool's counters. Never touches the pool, so it
 /// answers at once however busy the solvers are.
 #[utoipa::path(get, path = "/healthz", tag = "service", responses(

@@ -4,16 +4,14 @@
 
 use std::time::Instant;
 
-use axum::Extension;
 use axum::extract::State;
-use axum::http::header;
-use axum::response::{IntoResponse, Response};
+use axum::response::Response;
 use serde::Serialize;
 
 use super::body::JsonBody;
 use super::error::{AppError, MapErrors};
 use super::openapi::StreamLine;
-use super::{AppState, JobContext, Solves, compute, stream};
+use super::{AppState, JobContext, Solves, compute_json, stream};
 use crate::map::line::{LimitKind, LineLimit};
 use crate::map::sweep::{SweepLines, limits};
 use crate::request::FieldError;
@@ -163,7 +161,7 @@ pub async fn post_sweep(
     State(state): State<AppState>,
     body: JsonBody,
 ) -> Result<Response, AppError> {
-    let (solves, bytes) = compute(&state, move |job| {
+    compute_json(&state, move |job| {
         let parsed = parse_sweep(body.value()?)?;
         let (lines, time_ms) = compute_sweep(&parsed, job, &|_, _| {})?;
         let answer = answer(&parsed, &lines, time_ms);
@@ -172,13 +170,7 @@ pub async fn post_sweep(
             .map_err(|e| AppError::internal(format!("serialising the sweep: {e}")))?;
         Ok((solves, bytes))
     })
-    .await?;
-    Ok((
-        [(header::CONTENT_TYPE, "application/json")],
-        Extension(solves),
-        bytes,
-    )
-        .into_response())
+    .await
 }
 
 /// The sweep as NDJSON: progress over its lines, then `{"result": …}` (the body of
