@@ -215,7 +215,7 @@ fn car_choice(
     component: &str,
     presets: &[serde_json::Value],
 ) {
-    use utoipa::openapi::schema::{AllOfBuilder, ObjectBuilder, OneOfBuilder, Schema, Type};
+    use utoipa::openapi::schema::{ObjectBuilder, OneOfBuilder, Schema, Type};
     use utoipa::openapi::{Ref, RefOr};
     let Some(RefOr::T(Schema::Object(object))) = schemas.get(component) else {
         return;
@@ -237,12 +237,9 @@ fn car_choice(
                 .enum_values(Some(presets.to_vec())),
         )
         .property("setup", null());
-    let mut object = object.clone();
-    let description = object.description.take();
-    let schema = AllOfBuilder::new()
-        .item(object)
-        .item(OneOfBuilder::new().item(with_setup).item(with_preset))
-        .description(description)
-        .build();
-    schemas.insert(component.to_owned(), RefOr::T(Schema::AllOf(schema)));
+    let schema = setup_rules::with_choice(
+        object.clone(),
+        OneOfBuilder::new().item(with_setup).item(with_preset),
+    );
+    schemas.insert(component.to_owned(), RefOr::T(schema));
 }

@@ -406,6 +406,22 @@ fn objects_mut(schema: &mut Schema) -> Vec<&mut Object> {
     }
 }
 
+/// A component's object schema with a choice among its members: `allOf` the object
+/// and `choice` (a `oneOf`), the object's description moved onto the whole.
+pub fn with_choice(
+    mut object: Object,
+    choice: impl Into<utoipa::openapi::RefOr<Schema>>,
+) -> Schema {
+    let description = object.description.take();
+    Schema::AllOf(
+        utoipa::openapi::schema::AllOfBuilder::new()
+            .item(object)
+            .item(choice)
+            .description(description)
+            .build(),
+    )
+}
+
 /// `minimum`/`exclusiveMinimum` and `maximum`/`exclusiveMaximum` of `range`.
 pub fn set_bounds(property: &mut Object, range: &Range) {
     match range.lo {

@@ -265,7 +265,7 @@ pub fn pressure_range(file: &TirFile) -> Option<Range> {
 pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
     use utoipa::openapi::RefOr;
     use utoipa::openapi::schema::{
-        AdditionalProperties, AllOfBuilder, ObjectBuilder, OneOfBuilder, Schema, Type,
+        AdditionalProperties, ObjectBuilder, OneOfBuilder, Schema, Type,
     };
     let Some(components) = doc.components.as_mut() else {
         return;
@@ -337,15 +337,9 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
         }
         choice = choice.item(branch);
     }
-    let description = object.description.take();
-    let schema = AllOfBuilder::new()
-        .item(object)
-        .item(choice)
-        .description(description)
-        .build();
     components.schemas.insert(
         "MagicFormulaTire".to_owned(),
-        RefOr::T(Schema::AllOf(schema)),
+        RefOr::T(super::setup_rules::with_choice(object, choice)),
     );
 }
 

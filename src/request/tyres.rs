@@ -132,7 +132,7 @@ impl Ruled for CurvesBody {
 /// file's, see [`super::tyre::apply_bounds`]).
 pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
     use super::setup_rules::apply;
-    use utoipa::openapi::schema::{AllOfBuilder, ObjectBuilder, OneOfBuilder, Schema, Type};
+    use utoipa::openapi::schema::{ObjectBuilder, OneOfBuilder, Schema, Type};
     use utoipa::openapi::{Ref, RefOr};
     apply::<ForcePoints>(doc);
     apply::<CurvesBody>(doc);
@@ -170,16 +170,10 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
         let Some(RefOr::T(Schema::Object(object))) = components.schemas.get(component) else {
             continue;
         };
-        let mut object = object.clone();
-        let description = object.description.take();
-        let schema = AllOfBuilder::new()
-            .item(object)
-            .item(choice)
-            .description(description)
-            .build();
+        let schema = super::setup_rules::with_choice(object.clone(), choice);
         components
             .schemas
-            .insert(component.to_owned(), RefOr::T(Schema::AllOf(schema)));
+            .insert(component.to_owned(), RefOr::T(schema));
     }
 }
 
