@@ -332,10 +332,17 @@ fn with_values(base: &Value, paths: &[String], values: &[f64]) -> Result<SetUp, 
     }
 }
 
-/// Every path a sweep may name in some set-up: the numbers (and null members) of the
-/// presets' set-ups, which between them hold every tyre model and differential. Which
-/// of them a given set-up has depends on its tyre model and differential.
-pub fn sweepable_paths() -> Vec<String> {
+/// Every path a sweep may name in some set-up, computed once: the numbers (and null
+/// members) of the presets' set-ups, which between them hold every tyre model and
+/// differential. Which of them a given set-up has depends on its tyre model and
+/// differential.
+pub fn sweepable_paths() -> &'static [String] {
+    static PATHS: std::sync::LazyLock<Vec<String>> = std::sync::LazyLock::new(presets_paths);
+    &PATHS
+}
+
+/// [`sweepable_paths`], computed: the presets serialised and walked.
+fn presets_paths() -> Vec<String> {
     fn walk(value: &Value, prefix: &str, out: &mut std::collections::BTreeSet<String>) {
         match value {
             Value::Object(members) => {
@@ -385,7 +392,12 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
     if let Some(RefOr::T(Schema::Object(field))) = components.schemas.get_mut("SweepField")
         && let Some(RefOr::T(Schema::Object(path))) = field.properties.get_mut("path")
     {
-        path.enum_values = Some(sweepable_paths().into_iter().map(Value::from).collect());
+        path.enum_values = Some(
+            sweepable_paths()
+                .iter()
+                .map(|p| Value::from(p.as_str()))
+                .collect(),
+        );
     }
 }
 
