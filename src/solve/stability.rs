@@ -316,35 +316,50 @@ pub fn stability_loss<T: Tyre>(problem: &Problem<'_, T>, branch: &Branch) -> Opt
         let (x, delta) = problem.si(y);
         constant_speed(problem.vehicle, problem.u, problem.ax_pseudo, x, delta).ok()
     };
-    let stable_at = |y: &Y| modes_at(y).is_some_and(|m| m.stable());
     let loss = |y: &Y, kind| StabilityLoss {
         delta: y[DELTA],
         ay: problem.ay(y),
         kind,
     };
+    let kind = |m: Option<ConstantSpeedModes>| {
+        if m.is_some_and(|m| m.oscillatory()) {
+            LossKind::Oscillatory
+        } else {
+            LossKind::Real
+        }
+    };
+    // The largest real part (the eigenvalues are sorted by it): negative when stable.
+    let growth = |m: Option<ConstantSpeedModes>| m.map(|m| m.eigenvalues[0].re);
     let points = &branch.points;
-    let first_unstable = points.iter().position(|p| !stable_at(&p.y));
-    let Some(k) = first_unstable else {
+    // The first unstable branch point with its modes, and the modes of the point
+    // before it (each point's modes computed once).
+    let mut last_stable = None;
+    let first_unstable = points.iter().enumerate().find_map(|(k, p)| {
+        let m = modes_at(&p.y);
+        if m.is_some_and(|m| m.stable()) {
+            last_stable = m;
+            None
+        } else {
+            Some((k, m))
+        }
+    });
+    let Some((k, modes_k)) = first_unstable else {
         return match (branch.end, points.last()) {
             (End::Fold, Some(fold)) => Some(loss(&fold.y, LossKind::Real)),
             _ => None,
         };
     };
-    let kind = |y: &Y| match modes_at(y) {
-        Some(m) if m.oscillatory() => LossKind::Oscillatory,
-        _ => LossKind::Real,
-    };
     if k == 0 || points[k].role == PointRole::Fold {
         // Unstable from straight running on, or only at the fold itself.
-        return Some(loss(&points[k].y, kind(&points[k].y)));
+        return Some(loss(&points[k].y, kind(modes_k)));
     }
     // Locate the crossing in (stable, unstable] with true solutions at fixed δ:
     // regula falsi on the largest real part, Illinois-style (an end kept twice in a
     // row has its value halved, so both ends converge), bisecting where the modes are
     // not defined or two steps did not halve the bracket.
-    let growth = |y: &Y| modes_at(y).map(|m| m.eigenvalues[0].re);
     let (mut lo, mut hi) = (points[k - 1].y, points[k].y);
-    let (mut g_lo, mut g_hi) = (growth(&lo), growth(&hi));
+    let (mut g_lo, mut g_hi) = (growth(last_stable), growth(modes_k));
+    let mut modes_hi = modes_k;
     // Which end the last step kept (lo: −1, hi: +1), and the widths of two steps.
     let mut kept = 0_i8;
     let mut widths = [f64::INFINITY; 2];
@@ -365,7 +380,8 @@ pub fn stability_loss<T: Tyre>(problem: &Problem<'_, T>, branch: &Branch) -> Opt
         let Ok(s) = refine::at_delta(problem, branch, a + fraction * (b - a)) else {
             break;
         };
-        let g = growth(&s.y);
+        let m = modes_at(&s.y);
+        let g = growth(m);
         if g.is_some_and(|g| g < 0.0) {
             (lo, g_lo) = (s.y, g);
             if kept == 1 {
@@ -373,12 +389,12 @@ pub fn stability_loss<T: Tyre>(problem: &Problem<'_, T>, branch: &Branch) -> Opt
             }
             kept = 1;
         } else {
-            (hi, g_hi) = (s.y, g);
+            (hi, g_hi, modes_hi) = (s.y, g, m);
             if kept == -1 {
                 g_lo = g_lo.map(|v| 0.5 * v);
             }
             kept = -1;
         }
     }
-    Some(loss(&hi, kind(&hi)))
+    Some(loss(&hi, kind(modes_hi)))
 }
