@@ -1753,6 +1753,12 @@ components:
       - limit_ay_diff
       - curvature_gain
       - curvature_gain_diff
+      - stability_loss_delta_deg
+      - stability_loss_delta_deg_diff
+      - stability_loss_ay
+      - stability_loss_ay_diff
+      - understeer_gradient
+      - understeer_gradient_diff
       properties:
         baseline:
           type: string
@@ -1792,12 +1798,70 @@ components:
             - 'null'
             format: double
           description: Its limit ã_y minus the baseline's, m/s².
+        stability_loss_ay:
+          type: array
+          items:
+            type:
+            - number
+            - 'null'
+            format: double
+          description: The lateral acceleration ã_y where each speed line stops being stable, m/s².
+        stability_loss_ay_diff:
+          type: array
+          items:
+            type:
+            - number
+            - 'null'
+            format: double
+          description: Its stability-loss ã_y minus the baseline's, m/s².
+        stability_loss_delta_deg:
+          type: array
+          items:
+            type:
+            - number
+            - 'null'
+            format: double
+          description: |-
+            The steer where each speed line stops being stable (its `stability_loss`),
+            deg; null where the whole line is stable.
+        stability_loss_delta_deg_diff:
+          type: array
+          items:
+            type:
+            - number
+            - 'null'
+            format: double
+          description: Its stability-loss steer minus the baseline's, deg.
         u:
           type: array
           items:
             type: number
             format: double
           description: Speeds, m/s.
+        understeer_gradient:
+          type: array
+          items:
+            type: array
+            items:
+              type:
+              - number
+              - 'null'
+              format: double
+          description: |-
+            The understeer gradient `handling_ay` (rad per m/s²; positive understeers) at
+            each of the grid's ã_y levels (outer, in the order of `ay_levels`) and speed
+            (inner), read off the solved constant-ã_y points; null where the speed's line
+            does not reach the level.
+        understeer_gradient_diff:
+          type: array
+          items:
+            type: array
+            items:
+              type:
+              - number
+              - 'null'
+              format: double
+          description: Its understeer gradient minus the baseline's, as `understeer_gradient`.
     Differential:
       oneOf:
       - type: object
@@ -2837,6 +2901,7 @@ components:
       - lines
       - handling_surface
       - physical_grip
+      - understeer
       - stats
       - provenance
       properties:
@@ -2855,6 +2920,11 @@ components:
         stats:
           $ref: '#/components/schemas/MapStats'
           description: Counts of the computation.
+        understeer:
+          $ref: '#/components/schemas/UndersteerSummary'
+          description: |-
+            The small-steer behaviour over speed: the exact curvature gain at δ = 0 and
+            the characteristic (understeer) or critical (oversteer) speed.
     MapStats:
       type: object
       description: Counts of the computation (of one MAP, or summed over a comparison's).
@@ -4561,6 +4631,57 @@ components:
         side:
           type: string
           description: 'TYRESIDE: `left`, `right` or `symmetric`.'
+    UndersteerSummary:
+      type: object
+      description: The small-steer behaviour over speed.
+      required:
+      - search
+      - wheelbase
+      - curvature_gain
+      properties:
+        characteristic_speed:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: |-
+            Lowest speed where the curvature gain dρ/dδ at δ = 0 has fallen to half its
+            kinematic value 1/l (an understeering car: above it, the same steer gives less
+            than half the curvature it gives when parking), m/s; null when it does not
+            within `search_to`.
+        critical_speed:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: |-
+            Lowest speed where that gain becomes infinite (an oversteering car: straight
+            running is unstable above it), m/s; null when it does not within `search_to`.
+        curvature_gain:
+          type: array
+          items:
+            type:
+            - number
+            - 'null'
+            format: double
+          description: |-
+            dρ/dδ at δ = 0 at each requested speed (exact, implicit-function theorem),
+            1/(m rad) of road-wheel steer; null where straight running does not solve or
+            the gain is infinite. It is the derivative at δ = 0: with a limited-slip
+            differential of large `sharpness` χ it holds only while χ Δω ≪ 1 (steers of
+            hundredths of a degree for χ = 1000 s).
+        search:
+          type: array
+          items:
+            type: number
+            format: double
+          description: |-
+            The speeds searched, from and to, m/s (the model has no power limit, so a
+            speed above the car's top speed is still the model's answer).
+        wheelbase:
+          type: number
+          format: double
+          description: The wheelbase l, m (the kinematic gain is 1/l).
     Wheel:
       type: object
       description: One wheel of a solved point.

@@ -359,3 +359,46 @@ fn limit_of_a_line_that_turns_away_is_straight_running() {
         Some(0.0)
     );
 }
+
+#[test]
+fn the_understeer_summary_agrees_with_the_lines_near_straight_running() {
+    // A steer grid of small steps: ρ/δ of the first points tends to the exact gain. Not
+    // for the limited-slip cars (gp2, fsae): their law is smooth but steep, ζ =
+    // atan(χ Δω)/(π/2) with χ = 1000 s, so it leaves its linear range at steers of
+    // about 0.01° (the unit tests of `solve::understeer` check every preset at 1e-5 rad).
+    for id in ["formula", "road"] {
+        let mut grid = default_grid(id);
+        grid.steer_deg.to = 0.2;
+        grid.steer_deg.step = 0.1;
+        grid.steer_lines_deg.clear();
+        grid.ay_levels.clear();
+        let m = map(&setup(id), &grid, 0.0);
+        let summary = &m.understeer;
+        assert_eq!(summary.curvature_gain.len(), grid.speeds.len());
+        for (line, gain) in m.lines.constant_speed.iter().zip(&summary.curvature_gain) {
+            let gain = gain.expect("straight running solves on every preset's grid");
+            let secant = |j: usize| {
+                let p = &line.points[line.grid[j].expect("the small steers solve")];
+                p.rho / p.delta_deg.to_radians()
+            };
+            // ρ/δ = K (1 + c δ²) + O(δ⁴): Richardson on δ = 0.1° and 0.2° leaves O(δ⁴)
+            // (1e-6 relative for the formula car at 74 m/s, c ≈ 340), and a MAP point is
+            // accurate to its residual (≤ 1e-9 scaled), a few 1e-6 of ρ at these steers.
+            let extrapolated = (4.0 * secant(1) - secant(2)) / 3.0;
+            assert!(
+                (extrapolated - gain).abs() < 2e-5 * gain.abs(),
+                "{id} at {} m/s: ρ/δ extrapolated {extrapolated} gain {gain}",
+                line.u
+            );
+        }
+        // A critical speed is one of an oversteering car: above it (or its search's
+        // end) the gain is negative, below it positive.
+        if let Some(c) = summary.critical_speed {
+            for (u, gain) in grid.speeds.iter().zip(&summary.curvature_gain) {
+                if let Some(g) = gain {
+                    assert_eq!(*g > 0.0, *u < c, "{id} at {u} m/s, critical {c}");
+                }
+            }
+        }
+    }
+}

@@ -25,6 +25,9 @@ pub(crate) struct MapResponse<'a> {
     handling_surface: &'a map::HandlingSurface,
     /// The physical-grip read-off (model.md section 8).
     physical_grip: &'a map::PhysicalGrip,
+    /// The small-steer behaviour over speed: the exact curvature gain at δ = 0 and
+    /// the characteristic (understeer) or critical (oversteer) speed.
+    understeer: &'a map::UndersteerSummary,
     /// Counts of the computation.
     stats: &'a map::Stats,
     /// What the MAP was computed from.
@@ -61,6 +64,7 @@ pub(crate) fn map_body<'a>(request: &'a MapRequest, map: &'a Map, wheels: bool) 
         lines: map.lines.columns(wheels),
         handling_surface: &map.handling_surface,
         physical_grip: &map.physical_grip,
+        understeer: &map.understeer,
         stats: &map.stats,
         provenance: Provenance {
             setup: &request.setup,

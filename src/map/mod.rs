@@ -17,6 +17,7 @@ pub mod point;
 pub mod single;
 pub mod surface;
 pub mod sweep;
+pub mod understeer;
 
 pub use compare::Difference;
 pub use grip::PhysicalGrip;
@@ -24,6 +25,7 @@ pub use line::SpeedLine;
 pub use point::{Columns, Point, PointColumns};
 pub use single::{SinglePointError, Target, solve_point};
 pub use surface::HandlingSurface;
+pub use understeer::UndersteerSummary;
 
 use crate::model::Vehicle;
 use crate::setup::{Grid, SetUp};
@@ -147,6 +149,8 @@ pub struct Map {
     pub handling_surface: HandlingSurface,
     /// The physical-grip read-off.
     pub physical_grip: PhysicalGrip,
+    /// The small-steer behaviour over speed.
+    pub understeer: UndersteerSummary,
     /// Counts.
     pub stats: Stats,
 }
@@ -181,16 +185,21 @@ pub fn compute(
     let done = AtomicUsize::new(0);
     let finished = || progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
 
-    let (speeds, grip_line) = rayon::join(
+    let ((speeds, understeer), grip_line) = rayon::join(
         || {
-            grid.speeds
-                .par_iter()
-                .map(|&u| {
-                    let r = speed_line(&vehicle, u, ax, line_request, cancelled);
-                    finished();
-                    r
-                })
-                .collect::<Result<Vec<SpeedResult>, Cancelled>>()
+            rayon::join(
+                || {
+                    grid.speeds
+                        .par_iter()
+                        .map(|&u| {
+                            let r = speed_line(&vehicle, u, ax, line_request, cancelled);
+                            finished();
+                            r
+                        })
+                        .collect::<Result<Vec<SpeedResult>, Cancelled>>()
+                },
+                || UndersteerSummary::new(&vehicle, &grid.speeds, ax),
+            )
         },
         || {
             let mut no_downforce = request.setup.clone();
@@ -209,13 +218,14 @@ pub fn compute(
     );
     let speeds = speeds?;
     let grip_line = grip_line?;
-    Ok(assemble(request, speeds, grip_line, started))
+    Ok(assemble(request, speeds, grip_line, understeer, started))
 }
 
 fn assemble(
     request: &MapRequest,
     speeds: Vec<SpeedResult>,
     grip_line: SpeedResult,
+    understeer: UndersteerSummary,
     started: Instant,
 ) -> Map {
     let grid = &request.grid;
@@ -250,6 +260,7 @@ fn assemble(
         },
         handling_surface,
         physical_grip,
+        understeer,
         stats: Stats {
             solves,
             failures,

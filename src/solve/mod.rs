@@ -11,6 +11,7 @@ pub mod newton;
 pub mod problem;
 pub mod refine;
 pub mod stability;
+pub mod understeer;
 
 pub use newton::{ACCEPT, Constraint, NewtonError, Solution};
 pub use problem::Problem;

@@ -183,6 +183,58 @@ async fn compare_gives_per_speed_differences_to_the_baseline() {
             .iter()
             .any(|d| d.as_f64().is_some_and(|d| d.abs() > 0.01))
     );
+    // The stability-loss steer and ã_y of each speed line, and the understeer gradient
+    // at each ã_y level, are the entry's own MAP's, the differences the baseline's.
+    for (d, entry) in [(same, 1), (on, 2)] {
+        let lines = &r["entries"][entry]["map"]["lines"];
+        let base_lines = &r["entries"][0]["map"]["lines"];
+        for k in 0..3 {
+            let loss = &lines["constant_speed"][k]["stability_loss"];
+            let base_loss = &base_lines["constant_speed"][k]["stability_loss"];
+            assert_eq!(d["stability_loss_delta_deg"][k], loss["delta_deg"]);
+            assert_eq!(d["stability_loss_ay"][k], loss["ay"]);
+            match (loss["ay"].as_f64(), base_loss["ay"].as_f64()) {
+                (Some(a), Some(b)) => {
+                    let diff = d["stability_loss_ay_diff"][k].as_f64().expect("diff");
+                    assert!((diff - (a - b)).abs() < 1e-12);
+                }
+                _ => assert!(d["stability_loss_ay_diff"][k].is_null()),
+            }
+        }
+        let levels = lines["constant_ay"].as_array().expect("levels");
+        assert!(!levels.is_empty());
+        assert_eq!(
+            d["understeer_gradient"].as_array().map(Vec::len),
+            Some(levels.len())
+        );
+        for (j, level) in levels.iter().enumerate() {
+            let us = level["points"]["u"].as_array().expect("u");
+            for (k, speed) in [9.0, 30.0, 54.0].iter().enumerate() {
+                let at = us.iter().position(|u| u.as_f64() == Some(*speed));
+                let expected =
+                    at.map_or(Value::Null, |i| level["points"]["handling_ay"][i].clone());
+                assert_eq!(
+                    d["understeer_gradient"][j][k], expected,
+                    "level {j} speed {speed}"
+                );
+            }
+        }
+    }
+    assert!(
+        same["understeer_gradient_diff"]
+            .as_array()
+            .expect("array")
+            .iter()
+            .flat_map(|l| l.as_array().expect("array"))
+            .all(|d| d.is_null() || d == 0.0)
+    );
+    assert!(
+        on["understeer_gradient_diff"][0]
+            .as_array()
+            .expect("array")
+            .iter()
+            .any(|d| d.as_f64().is_some_and(|d| d != 0.0))
+    );
 }
 
 #[tokio::test]
