@@ -8,9 +8,11 @@
 import { esc } from './html.js';
 
 /** The baseline's value: an entry's value less its difference, from any entry that has both. */
-function baseOf(differences, i, value, diff) {
+function baseOf(differences, i, q) {
   for (const d of differences) {
-    if (d[value]?.[i] != null && d[diff]?.[i] != null) return d[value][i] - d[diff][i];
+    const value = q.get(d)?.[i];
+    const diff = q.getDiff(d)?.[i];
+    if (value != null && diff != null) return value - diff;
   }
   return null;
 }
@@ -21,17 +23,44 @@ function baseLimit(entry, u) {
   return line && line.limit ? line.limit.ay : null;
 }
 
+/** The baseline's stability loss (`{delta_deg, ay}` or null) at speed u, from its own MAP. */
+function baseLoss(entry, u) {
+  const line = entry.map.lines.constant_speed.find((l) => Math.abs(l.u - u) < 1e-9);
+  return line ? line.stability_loss : null;
+}
+
+/** One quantity read from a difference's member `name` (one value per speed). */
+const member = (name) => ({ get: (d) => d[name], getDiff: (d) => d[`${name}_diff`], key: name });
+
 /**
- * The quantities of the table: the difference's fields (value, difference), the
- * name and unit shown, the value in the display units, digits. A quantity whose
- * field the answer lacks is left out.
+ * The quantities of the table: how to read the value and the difference per speed
+ * from a difference, the name and unit shown, the value in the display units,
+ * digits. A quantity whose member the answer lacks is left out. The understeer
+ * gradient (rad per m/s² in the answer) is one row group per ã_y level of the grid,
+ * in degrees per display unit of ã_y (deg/g: the engineer's understeer gradient).
  */
-export function quantities(units) {
+export function quantities(units, entries = []) {
+  const levels = entries[0]?.map?.lines?.constant_ay?.map((l) => l.ay) ?? [];
+  const perAcc = (x) => (x == null ? null : (x * 180) / Math.PI / units.acc(1));
   return [
-    { value: 'limit_ay', diff: 'limit_ay_diff', name: 'limit ã<sub>y</sub>', unit: units.accLabel(), show: (x) => units.acc(x), digits: units.accDigits(), base: baseLimit },
-    { value: 'curvature_gain', diff: 'curvature_gain_diff', name: 'curvature gain ρ/δ', unit: '1/(m·rad)', show: (x) => x, digits: 3 },
-    { value: 'stability_loss_steer_deg', diff: 'stability_loss_steer_deg_diff', name: 'stability-loss steer δ', unit: 'deg', show: (x) => x, digits: 2 },
-    { value: 'understeer_gradient', diff: 'understeer_gradient_diff', name: 'understeer gradient', unit: 'deg/(m/s²)', show: (x) => x, digits: 3 },
+    { ...member('limit_ay'), name: 'limit ã<sub>y</sub>', unit: units.accLabel(), show: (x) => units.acc(x), digits: units.accDigits(), base: baseLimit },
+    { ...member('curvature_gain'), name: 'curvature gain ρ/δ', unit: '1/(m·rad)', show: (x) => x, digits: 3 },
+    { ...member('stability_loss_delta_deg'), name: 'stability-loss steer δ', unit: 'deg', show: (x) => x, digits: 3, base: (e, u) => baseLoss(e, u)?.delta_deg ?? null },
+    { ...member('stability_loss_ay'), name: 'stability-loss ã<sub>y</sub>', unit: units.accLabel(), show: (x) => units.acc(x), digits: units.accDigits(), base: (e, u) => baseLoss(e, u)?.ay ?? null },
+    ...levels.map((ay, j) => ({
+      get: (d) => d.understeer_gradient?.[j],
+      getDiff: (d) => d.understeer_gradient_diff?.[j],
+      key: `understeer_gradient_${j}`,
+      name: `understeer gradient at ã<sub>y</sub> ${esc(units.fmtAcc(ay))}`,
+      unit: `deg/${units.accLabel()}`,
+      show: perAcc,
+      digits: 3,
+      base: (e, u) => {
+        const points = e.map.lines.constant_ay[j]?.points;
+        const i = points?.u?.findIndex((x) => Math.abs(x - u) < 1e-9) ?? -1;
+        return i >= 0 ? points.handling_ay?.[i] ?? null : null;
+      },
+    })),
   ];
 }
 
@@ -56,18 +85,18 @@ export function renderDifferences(container, entries, differences, scale, units)
   const u = differences[0].u;
   const base = entries[0].label;
   const head = u.map((speed) => `<th scope="col"><span class="swatch" style="background:${scale.color(speed)}"></span>${num(units.speed(speed), units.speedDigits())}</th>`).join('');
-  const groups = quantities(units)
-    .filter((q) => differences.some((d) => Array.isArray(d[q.value])))
+  const groups = quantities(units, entries)
+    .filter((q) => differences.some((d) => Array.isArray(q.get(d))))
     .map((q) => {
       const rows = [];
-      const baseValues = u.map((speed, i) => (q.base ? q.base(entries[0], speed) : null) ?? baseOf(differences, i, q.value, q.diff));
+      const baseValues = u.map((speed, i) => (q.base ? q.base(entries[0], speed) : null) ?? baseOf(differences, i, q));
       const title = `<th scope="rowgroup" class="quantity" rowspan="${1 + 2 * differences.length}">${q.name} <span class="unit">${esc(q.unit)}</span></th>`;
       rows.push(`<tr class="first">${title}<th scope="row" class="who">${esc(base)}</th>${baseValues.map((x) => cell(q.show(x), q.digits)).join('')}</tr>`);
       for (const d of differences) {
-        rows.push(`<tr><th scope="row" class="who">${esc(d.label)}</th>${u.map((_, i) => cell(q.show(d[q.value][i]), q.digits)).join('')}</tr>`);
-        rows.push(`<tr class="delta"><th scope="row" class="who">Δ ${esc(d.label)}−${esc(base)}</th>${u.map((_, i) => cell(q.show(d[q.diff]?.[i]), q.digits, true)).join('')}</tr>`);
+        rows.push(`<tr><th scope="row" class="who">${esc(d.label)}</th>${u.map((_, i) => cell(q.show(q.get(d)?.[i]), q.digits)).join('')}</tr>`);
+        rows.push(`<tr class="delta"><th scope="row" class="who">Δ ${esc(d.label)}−${esc(base)}</th>${u.map((_, i) => cell(q.show(q.getDiff(d)?.[i]), q.digits, true)).join('')}</tr>`);
       }
-      return `<tbody data-quantity="${q.value}">${rows.join('')}</tbody>`;
+      return `<tbody data-quantity="${q.key}">${rows.join('')}</tbody>`;
     });
   container.innerHTML =
     `<table class="diff"><thead><tr><th class="quantity" scope="col">quantity</th><th class="who" scope="col">u (${esc(units.speedLabel())})</th>${head}</tr></thead>${groups.join('')}</table>`;

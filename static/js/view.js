@@ -15,6 +15,7 @@ import * as surface from './figures/surface.js';
 import * as handling from './figures/handling.js';
 import * as yaw from './figures/yaw.js';
 import * as limits from './figures/limits.js';
+import * as understeer from './figures/understeer.js';
 import { esc } from './html.js';
 
 /** The figures: element id, module, whether clicking a point opens the panel. */
@@ -24,6 +25,7 @@ export const FIGURES = [
   ['fig-surface', surface, false],
   ['fig-limits', limits, true],
   ['fig-handling', handling, true],
+  ['fig-understeer', understeer, true],
   ['fig-yaw', yaw, true],
 ];
 
@@ -206,6 +208,8 @@ export class View {
         if (all) parts.push(`every speed reaches <b>${this.units.fmtAcc(all.ay)}</b>${all.is_bound ? ' (at least)' : ''}`);
         const lost = e.map.lines.constant_speed.filter((l) => l.stability_loss);
         parts.push(lost.length ? `stability lost on ${lost.length} of ${e.map.lines.constant_speed.length} speed lines (from ${this.units.fmtSpeed(Math.min(...lost.map((l) => l.u)))})` : 'stable along every speed line');
+        const linear = understeer.summaryWords(e, this.units);
+        if (linear) parts.push(linear);
         const s = e.map.stats;
         if (s) parts.push(`${s.solves} solves${s.failures ? `, ${s.failures} failed` : ''}, ${Math.round(s.time_ms)} ms`);
         return `<span>${parts.join(' · ')}</span>`;

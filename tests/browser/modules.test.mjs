@@ -222,20 +222,29 @@ test('index.html preloads every module of the page (they then load at once, not 
 
 test('the difference table: a row group per quantity the answer has, a row per set-up and difference', () => {
   const box = { innerHTML: '', replaceChildren() { this.innerHTML = ''; } };
-  const line = (u, ay) => ({ u, limit: { ay } });
-  const entries = [{ label: 'A', map: { lines: { constant_speed: [line(20, 10), line(40, 20)] } } }, { label: 'B' }, { label: 'C' }];
+  const line = (u, ay) => ({ u, limit: { ay }, stability_loss: { delta_deg: 2 + u / 10, ay: ay / 2, kind: 'real' } });
+  const level = { ay: 5, points: { u: [20, 40], handling_ay: [0.001, 0.002] } };
+  const entries = [{ label: 'A', map: { lines: { constant_speed: [line(20, 10), line(40, 20)], constant_ay: [level] } } }, { label: 'B' }, { label: 'C' }];
   const d = (label, k) => ({
     label, u: [20, 40], limit_ay: [10 + k, 20 + k], limit_ay_diff: [k, k], curvature_gain: [1, 2], curvature_gain_diff: [0, 0],
-    stability_loss_steer_deg: [3, 4], stability_loss_steer_deg_diff: [0.5, -0.5], understeer_gradient: [0.1, 0.2], understeer_gradient_diff: [0, 0.01],
+    stability_loss_delta_deg: [3, 4], stability_loss_delta_deg_diff: [0.5, -0.5], stability_loss_ay: [5, 10], stability_loss_ay_diff: [0, 0],
+    understeer_gradient: [[0.001 + k * 1e-4, null]], understeer_gradient_diff: [[k * 1e-4, null]],
   });
   renderDifferences(box, entries, [d('B', 1), d('C', -1)], { color: () => 'red' }, new Units());
   const groups = box.innerHTML.match(/<tbody data-quantity="(\w+)">/g).map((g) => g.split('"')[1]);
-  assert.deepEqual(groups, ['limit_ay', 'curvature_gain', 'stability_loss_steer_deg', 'understeer_gradient']);
-  // 4 quantities × (A, then B, Δ B, C, Δ C).
-  assert.equal(box.innerHTML.match(/<tr/g).length - 1, 20);
-  assert.match(box.innerHTML, /<td class="neg">-0\.50<\/td>/);
+  assert.deepEqual(groups, ['limit_ay', 'curvature_gain', 'stability_loss_delta_deg', 'stability_loss_ay', 'understeer_gradient_0']);
+  // 5 quantities × (A, then B, Δ B, C, Δ C).
+  assert.equal(box.innerHTML.match(/<tr/g).length - 1, 25);
+  assert.match(box.innerHTML, /<td class="neg">-0\.500<\/td>/);
+  // The baseline's stability loss from its own MAP (2 + 20/10 = 4.000 deg at 20 m/s).
+  assert.match(box.innerHTML, /<th scope="row" class="who">A<\/th><td>4\.000<\/td><td>6\.000<\/td>/);
+  // The understeer gradient in deg per m/s²: 0.001 rad/(m/s²) is 0.057 deg/(m/s²); a speed
+  // whose line does not reach the level shows a dash.
+  assert.match(box.innerHTML, /understeer gradient at ã<sub>y<\/sub> 5\.00 m\/s²/);
+  assert.match(box.innerHTML, /<th scope="row" class="who">A<\/th><td>0\.057<\/td><td>0\.115<\/td>/);
+  assert.match(box.innerHTML, /<th scope="row" class="who">B<\/th><td>0\.063<\/td><td class="none">–<\/td>/);
   // Without the stability fields: two groups; in g, the limits converted.
-  renderDifferences(box, entries, [{ label: 'B', u: [20], limit_ay: [9.81], limit_ay_diff: [0.981], curvature_gain: [1], curvature_gain_diff: [0] }], { color: () => 'red' }, new Units({ acc: 'g' }));
+  renderDifferences(box, [{ label: 'A', map: { lines: { constant_speed: [line(20, 9.81)] } } }], [{ label: 'B', u: [20], limit_ay: [9.81], limit_ay_diff: [0.981], curvature_gain: [1], curvature_gain_diff: [0] }], { color: () => 'red' }, new Units({ acc: 'g' }));
   assert.equal(box.innerHTML.match(/<tbody/g).length, 2);
   assert.match(box.innerHTML, /<td>1\.000<\/td>/);
   assert.match(box.innerHTML, /<td class="pos">\+0\.100<\/td>/);

@@ -125,7 +125,7 @@ async function compute() {
 async function figureSummary() {
   await drawAll();
   return page.evaluate(() => {
-    const ids = ['fig-rho-delta', 'fig-beta-rho', 'fig-surface', 'fig-limits', 'fig-handling', 'fig-yaw'];
+    const ids = ['fig-rho-delta', 'fig-beta-rho', 'fig-surface', 'fig-limits', 'fig-handling', 'fig-understeer', 'fig-yaw'];
     const out = {};
     for (const id of ids) {
       const el = document.getElementById(id);
@@ -241,6 +241,20 @@ await step('every figure has traces with real data', async () => {
   check(figs['fig-handling'].roles.constant_speed === nSpeed && figs['fig-handling'].roles.constant_steer > 0, 'handling curves');
   check(figs['fig-yaw'].roles.constant_speed === 2 * nSpeed, 'yaw moment: n_d vs ã_y and vs δ per speed');
   check(figs['fig-limits'].roles.limits === 1 && figs['fig-limits'].roles.physical_grip === 1, `limits ${JSON.stringify(figs['fig-limits'].roles)}`);
+  // Understeer: one line per speed (left) and the ã_y levels against speed (right); the
+  // drawn values are the points' handling_ay in deg/g.
+  const us = figs['fig-understeer'].roles;
+  check(us.constant_speed >= nSpeed && us.constant_ay === 1, `understeer roles ${JSON.stringify(us)}`);
+  const gradient = await page.evaluate(() => {
+    const line = window.gripmap.result.entries[0].map.lines.constant_speed.find((l) => l.points.u.length > 10 && !l.points.stable.includes(false));
+    const t = document.getElementById('fig-understeer').data.find((d) => d.meta?.role === 'constant_speed' && d.meta.u === line.u);
+    return t.x.map((x, k) => {
+      const i = line.points.ay.indexOf(x);
+      return i < 0 ? null : [t.y[k], line.points.handling_ay[i]];
+    });
+  });
+  check(gradient.length > 3 && gradient.every((g) => g && (g[1] == null ? g[0] == null : Math.abs(g[0] - (g[1] * 180 / Math.PI) * 9.81) <= 1e-9 * Math.max(1, Math.abs(g[0])))), `understeer gradient drawn ${JSON.stringify(gradient.slice(0, 4))}`);
+  check(/characteristic|critical/.test(await page.textContent('#summary')), `the summary names no characteristic or critical speed: ${await page.textContent('#summary')}`);
   for (const [id, f] of Object.entries(figs)) {
     check(f.withData > 0, `${id} has no trace with data`);
     if (id !== 'fig-surface') check(/\(.+\)/.test(f.xTitle) && /\(.+\)/.test(f.yTitle), `${id} axis titles lack units: ${f.xTitle} / ${f.yTitle}`);
