@@ -7,6 +7,7 @@ COPY .cargo ./.cargo
 COPY src ./src
 COPY benches ./benches
 COPY presets ./presets
+COPY migrations ./migrations
 COPY tyres ./tyres
 COPY static ./static
 COPY openapi.yaml ./

@@ -589,6 +589,952 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+  /v1/setups:
+    get:
+      tags:
+      - library
+      summary: |-
+        The saved set-ups (not the deleted ones), by name regardless of case, filtered by
+        tag and name prefix, a page at a time (role `read`).
+      operationId: list
+      parameters:
+      - name: tag
+        in: query
+        description: Only set-ups with this tag.
+        required: false
+        schema:
+          type: string
+      - name: prefix
+        in: query
+        description: Only names starting with this, regardless of case.
+        required: false
+        schema:
+          type: string
+      - name: limit
+        in: query
+        description: Set-ups per page, 1–100; default 100.
+        required: false
+        schema:
+          type: integer
+          format: int32
+          minimum: 0
+      - name: cursor
+        in: query
+        description: The `next_cursor` of the previous page.
+        required: false
+        schema:
+          type: string
+      responses:
+        '200':
+          description: One page of set-ups
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/SetupList'
+        '400':
+          description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read; `invalid_path`: a path segment could not be decoded'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: '`unauthorized`: the library needs `Authorization: Bearer <token>` with a live token'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`); `insufficient_role`: the token''s role is too low for this request; `library_locked`: the library has no token and the server is not on a loopback address (the message says how to add one)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: '`setup_not_found`: no saved set-up has this name; `version_not_found`: the set-up has no such version'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '410':
+          description: '`setup_gone`: the set-up was deleted (an admin can restore it)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '413':
+          description: '`body_too_large`: the body is over the size limit (`GET /v1/limits`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '429':
+          description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `library_unavailable`: the library''s database is not available'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+  /v1/setups/diff:
+    post:
+      tags:
+      - library
+      summary: |-
+        The fields that differ between two set-ups (role `read`), each a saved version
+        (`"name@3"`, `"name"` for the latest) or a set-up object: by JSON path, both values
+        and the field's unit.
+      operationId: post_diff
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/DiffBody'
+        required: true
+      responses:
+        '200':
+          description: The differing fields
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/SetupDiff'
+        '400':
+          description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read; `invalid_path`: a path segment could not be decoded'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: '`unauthorized`: the library needs `Authorization: Bearer <token>` with a live token'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`); `insufficient_role`: the token''s role is too low for this request; `library_locked`: the library has no token and the server is not on a loopback address (the message says how to add one)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: '`setup_not_found`: no saved set-up has this name; `version_not_found`: the set-up has no such version'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '410':
+          description: '`setup_gone`: the set-up was deleted (an admin can restore it)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '413':
+          description: '`body_too_large`: the body is over the size limit (`GET /v1/limits`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '429':
+          description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `library_unavailable`: the library''s database is not available'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+  /v1/setups/{name}:
+    get:
+      tags:
+      - library
+      summary: The latest version of a set-up, with its `ETag` (role `read`); 410 once deleted.
+      operationId: get
+      parameters:
+      - name: name
+        in: path
+        description: The set-up's name (any case)
+        required: true
+        schema:
+          type: string
+      responses:
+        '200':
+          description: The latest version
+          headers:
+            ETag:
+              schema:
+                type: string
+              description: The version's strong ETag
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/SetupVersion'
+        '400':
+          description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read; `invalid_path`: a path segment could not be decoded'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: '`unauthorized`: the library needs `Authorization: Bearer <token>` with a live token'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`); `insufficient_role`: the token''s role is too low for this request; `library_locked`: the library has no token and the server is not on a loopback address (the message says how to add one)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: '`setup_not_found`: no saved set-up has this name; `version_not_found`: the set-up has no such version'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '410':
+          description: '`setup_gone`: the set-up was deleted (an admin can restore it)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '413':
+          description: '`body_too_large`: the body is over the size limit (`GET /v1/limits`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '429':
+          description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `library_unavailable`: the library''s database is not available'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+    put:
+      tags:
+      - library
+      summary: |-
+        Saves a new version (role `write`): 201 with its `ETag`. Without `If-Match` it
+        creates the name (428 if it exists, regardless of case); an existing set-up needs
+        `If-Match` with its latest version's ETag (412 with the current version's `ETag`
+        when stale, 400 when malformed). The set-up is validated as `/v1/map` validates it
+        (422 naming the field, nothing saved) and stored in canonical form (at most 1 MiB).
+      operationId: put
+      parameters:
+      - name: name
+        in: path
+        description: 1–100 characters of ASCII letters, digits and `-_. `
+        required: true
+        schema:
+          type: string
+      - name: If-Match
+        in: header
+        description: The latest version's ETag (required once the set-up exists)
+        required: false
+        schema:
+          type:
+          - string
+          - 'null'
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/PutSetupBody'
+        required: true
+      responses:
+        '201':
+          description: The version saved
+          headers:
+            ETag:
+              schema:
+                type: string
+              description: The new version's strong ETag
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/VersionInfo'
+        '400':
+          description: '`malformed_json`: the body is not JSON (line and column in the message); `malformed_if_match`: `If-Match` is not one strong ETag of a version; `unreadable_body`: the request body could not be read; `invalid_path`: a path segment could not be decoded'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: '`unauthorized`: the library needs `Authorization: Bearer <token>` with a live token'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`); `insufficient_role`: the token''s role is too low for this request; `library_locked`: the library has no token and the server is not on a loopback address (the message says how to add one)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: '`unknown_preset`: no such preset; the message names the known ones; `setup_not_found`: no saved set-up has this name'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '409':
+          description: '`setup_deleted`: the set-up was deleted: restore it before saving a version'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '410':
+          description: '`setup_gone`: the set-up was deleted (an admin can restore it)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '412':
+          description: '`precondition_failed`: `If-Match` is not the latest version''s ETag (the `ETag` header is the latest''s)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '413':
+          description: '`body_too_large`: the body is over the size limit (`GET /v1/limits`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '428':
+          description: '`precondition_required`: the set-up exists: saving a version needs `If-Match`'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '429':
+          description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished; `library_unavailable`: the library''s database is not available'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+    delete:
+      tags:
+      - library
+      summary: |-
+        Deletes a set-up (role `admin`): a tombstone, its versions kept; GET then answers
+        410, PUT 409, until `POST /v1/setups/{name}/restore`.
+      operationId: delete
+      parameters:
+      - name: name
+        in: path
+        description: The set-up's name (any case)
+        required: true
+        schema:
+          type: string
+      responses:
+        '204':
+          description: Deleted
+        '400':
+          description: '`invalid_path`: a path segment could not be decoded'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: '`unauthorized`: the library needs `Authorization: Bearer <token>` with a live token'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`); `insufficient_role`: the token''s role is too low for this request; `library_locked`: the library has no token and the server is not on a loopback address (the message says how to add one)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: '`setup_not_found`: no saved set-up has this name'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '409':
+          description: '`setup_not_deleted`: the set-up is not deleted'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '410':
+          description: '`setup_gone`: the set-up was deleted (an admin can restore it)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '429':
+          description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: '`library_unavailable`: the library''s database is not available'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+  /v1/setups/{name}/restore:
+    post:
+      tags:
+      - library
+      summary: Undoes a delete (role `admin`); answers the latest version.
+      operationId: restore
+      parameters:
+      - name: name
+        in: path
+        description: The set-up's name (any case)
+        required: true
+        schema:
+          type: string
+      responses:
+        '200':
+          description: 'Restored: its latest version'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/VersionInfo'
+        '400':
+          description: '`invalid_path`: a path segment could not be decoded'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: '`unauthorized`: the library needs `Authorization: Bearer <token>` with a live token'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`); `insufficient_role`: the token''s role is too low for this request; `library_locked`: the library has no token and the server is not on a loopback address (the message says how to add one)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: '`setup_not_found`: no saved set-up has this name'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '409':
+          description: '`setup_not_deleted`: the set-up is not deleted'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '410':
+          description: '`setup_gone`: the set-up was deleted (an admin can restore it)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '429':
+          description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: '`library_unavailable`: the library''s database is not available'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+  /v1/setups/{name}/tags:
+    post:
+      tags:
+      - library
+      summary: Adds and removes tags (role `write`); a tag in both lists is removed.
+      operationId: tags
+      parameters:
+      - name: name
+        in: path
+        description: The set-up's name (any case)
+        required: true
+        schema:
+          type: string
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/TagsBody'
+        required: true
+      responses:
+        '200':
+          description: The tags after
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/SetupTags'
+        '400':
+          description: '`malformed_json`: the body is not JSON (line and column in the message); `malformed_if_match`: `If-Match` is not one strong ETag of a version; `unreadable_body`: the request body could not be read; `invalid_path`: a path segment could not be decoded'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: '`unauthorized`: the library needs `Authorization: Bearer <token>` with a live token'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`); `insufficient_role`: the token''s role is too low for this request; `library_locked`: the library has no token and the server is not on a loopback address (the message says how to add one)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: '`unknown_preset`: no such preset; the message names the known ones; `setup_not_found`: no saved set-up has this name'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '409':
+          description: '`setup_deleted`: the set-up was deleted: restore it before saving a version'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '410':
+          description: '`setup_gone`: the set-up was deleted (an admin can restore it)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '412':
+          description: '`precondition_failed`: `If-Match` is not the latest version''s ETag (the `ETag` header is the latest''s)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '413':
+          description: '`body_too_large`: the body is over the size limit (`GET /v1/limits`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '428':
+          description: '`precondition_required`: the set-up exists: saving a version needs `If-Match`'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '429':
+          description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished; `library_unavailable`: the library''s database is not available'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+  /v1/setups/{name}/versions:
+    get:
+      tags:
+      - library
+      summary: Every version of a set-up, oldest first, without the set-ups (role `read`).
+      operationId: versions
+      parameters:
+      - name: name
+        in: path
+        description: The set-up's name (any case)
+        required: true
+        schema:
+          type: string
+      responses:
+        '200':
+          description: The versions
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/VersionList'
+        '400':
+          description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read; `invalid_path`: a path segment could not be decoded'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: '`unauthorized`: the library needs `Authorization: Bearer <token>` with a live token'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`); `insufficient_role`: the token''s role is too low for this request; `library_locked`: the library has no token and the server is not on a loopback address (the message says how to add one)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: '`setup_not_found`: no saved set-up has this name; `version_not_found`: the set-up has no such version'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '410':
+          description: '`setup_gone`: the set-up was deleted (an admin can restore it)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '413':
+          description: '`body_too_large`: the body is over the size limit (`GET /v1/limits`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '429':
+          description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `library_unavailable`: the library''s database is not available'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+  /v1/setups/{name}/versions/{version}:
+    get:
+      tags:
+      - library
+      summary: One version of a set-up, with its `ETag` (role `read`).
+      operationId: version
+      parameters:
+      - name: name
+        in: path
+        description: The set-up's name (any case)
+        required: true
+        schema:
+          type: string
+      - name: version
+        in: path
+        description: The version, from 1
+        required: true
+        schema:
+          type: integer
+          format: int64
+          minimum: 1
+      responses:
+        '200':
+          description: The version
+          headers:
+            ETag:
+              schema:
+                type: string
+              description: The version's strong ETag
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/SetupVersion'
+        '400':
+          description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read; `invalid_path`: a path segment could not be decoded'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: '`unauthorized`: the library needs `Authorization: Bearer <token>` with a live token'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`); `insufficient_role`: the token''s role is too low for this request; `library_locked`: the library has no token and the server is not on a loopback address (the message says how to add one)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: '`setup_not_found`: no saved set-up has this name; `version_not_found`: the set-up has no such version'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '410':
+          description: '`setup_gone`: the set-up was deleted (an admin can restore it)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '413':
+          description: '`body_too_large`: the body is over the size limit (`GET /v1/limits`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '429':
+          description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `library_unavailable`: the library''s database is not available'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
   /v1/solve:
     post:
       tags:
@@ -1346,6 +2292,24 @@ components:
           description: |-
             On each speed's primary branch the first point with u r = ay, in increasing
             speed (only speeds whose limit reaches the level).
+    Change:
+      type: object
+      description: One differing field.
+      required:
+      - path
+      properties:
+        a:
+          description: The value in `a`; null when `a` does not have the field.
+        b:
+          description: The value in `b`; null when `b` does not have the field.
+        path:
+          type: string
+          description: JSON path in the set-up (`rear.roll_stiffness`, `speeds[2]`).
+        unit:
+          type: string
+          description: |-
+            The field's unit (from the set-up rules tables; `""` dimensionless), absent for
+            fields without one (names, tags, file texts).
     Channels:
       type: object
       description: |-
@@ -1742,6 +2706,26 @@ components:
             tire:
               $ref: '#/components/schemas/MagicFormulaTire'
       description: Body of `POST /v1/tires/curves`.
+    DiffBody:
+      type: object
+      description: |-
+        Body of `POST /v1/setups/diff`: two set-ups, each a saved version's address
+        (`"name@3"`, or `"name"` for its latest) or a set-up object.
+      required:
+      - a
+      - b
+      properties:
+        a:
+          oneOf:
+          - type: string
+            description: 'A saved version: `name@3`, or `name` for the latest'
+          - $ref: '#/components/schemas/SetUp'
+        b:
+          oneOf:
+          - type: string
+            description: 'A saved version: `name@3`, or `name` for the latest'
+          - $ref: '#/components/schemas/SetUp'
+      additionalProperties: false
     Difference:
       type: object
       description: Per-speed differences of one entry to the baseline; null where a line has no value.
@@ -1945,6 +2929,19 @@ components:
         - `queue_full` (503): the compute queue is full; retry after `Retry-After` seconds
         - `deadline_exceeded` (503): the computation passed the deadline and was stopped
         - `cancelled` (503): the computation was stopped before it finished
+        - `malformed_if_match` (400): `If-Match` is not one strong ETag of a version
+        - `unauthorized` (401): the library needs `Authorization: Bearer <token>` with a live token
+        - `insufficient_role` (403): the token's role is too low for this request
+        - `library_locked` (403): the library has no token and the server is not on a loopback address (the message says how to add one)
+        - `setup_not_found` (404): no saved set-up has this name
+        - `version_not_found` (404): the set-up has no such version
+        - `setup_deleted` (409): the set-up was deleted: restore it before saving a version
+        - `setup_not_deleted` (409): the set-up is not deleted
+        - `setup_gone` (410): the set-up was deleted (an admin can restore it)
+        - `precondition_failed` (412): `If-Match` is not the latest version's ETag (the `ETag` header is the latest's)
+        - `precondition_required` (428): the set-up exists: saving a version needs `If-Match`
+        - `too_many_failed_authentications` (429): too many failed authentications from this address; retry after `Retry-After` seconds
+        - `library_unavailable` (503): the library's database is not available
       enum:
       - malformed_json
       - malformed_csv
@@ -1966,6 +2963,19 @@ components:
       - queue_full
       - deadline_exceeded
       - cancelled
+      - malformed_if_match
+      - unauthorized
+      - insufficient_role
+      - library_locked
+      - setup_not_found
+      - version_not_found
+      - setup_deleted
+      - setup_not_deleted
+      - setup_gone
+      - precondition_failed
+      - precondition_required
+      - too_many_failed_authentications
+      - library_unavailable
     ErrorDetail:
       type: object
       description: What went wrong.
@@ -3543,6 +4553,43 @@ components:
         version:
           type: string
           description: The gripmap version.
+    PutSetupBody:
+      type: object
+      description: |-
+        Body of `PUT /v1/setups/{name}`: the set-up (exactly one of `setup` and `preset`,
+        the preset optionally with a `patch`, as for `/v1/map`), an optional note and,
+        optionally, the set-up's tags from this version on.
+      properties:
+        note:
+          type:
+          - string
+          - 'null'
+          description: Why this version (at most 2000 characters), e.g. "+2 clicks rear wing after FP2".
+        patch:
+          oneOf:
+          - $ref: '#/components/schemas/SetUpPatch'
+            description: 'With `preset` only: a JSON Merge Patch of the preset''s set-up.'
+          - type: 'null'
+        preset:
+          type:
+          - string
+          - 'null'
+          description: 'A preset id: its set-up (with `patch` merged) is what is saved.'
+        setup:
+          oneOf:
+          - $ref: '#/components/schemas/SetUp'
+            description: A complete set-up.
+          - type: 'null'
+        tags:
+          type:
+          - array
+          - 'null'
+          items:
+            type: string
+          description: |-
+            The set-up's tags from now on (each 1–50 characters of ASCII letters, digits
+            and `-_.:`; at most 32); absent keeps them.
+      additionalProperties: false
     ReachedByAll:
       type: object
       description: The largest ã_y that every constant-speed line reaches.
@@ -3690,6 +4737,100 @@ components:
         `{"rear": {"roll_stiffness": 120000}}`: its members replace the preset's, `null`
         removes a member (its default applies), and an object that changes
         `driveline.differential.type` replaces the differential whole.
+    SetupDiff:
+      type: object
+      description: The answer of `POST /v1/setups/diff`.
+      required:
+      - a
+      - b
+      - changes
+      properties:
+        a:
+          type: string
+          description: 'The first set-up: its version''s address (`name@3`), or `posted`.'
+        b:
+          type: string
+          description: The second set-up, the same way.
+        changes:
+          type: array
+          items:
+            $ref: '#/components/schemas/Change'
+          description: The fields that differ, by path.
+    SetupList:
+      type: object
+      description: One page of `GET /v1/setups`.
+      required:
+      - items
+      properties:
+        items:
+          type: array
+          items:
+            $ref: '#/components/schemas/SetupSummary'
+          description: The set-ups, by name regardless of case.
+        next_cursor:
+          type: string
+          description: Pass as `cursor` for the next page; absent on the last.
+    SetupSummary:
+      type: object
+      description: A set-up in a listing.
+      required:
+      - name
+      - latest_version
+      - tags
+      - created_at
+      - updated_at
+      properties:
+        created_at:
+          type: string
+          description: When it was created, RFC 3339 UTC.
+        latest_version:
+          type: integer
+          format: int64
+          description: Its latest version.
+        name:
+          type: string
+          description: The name as first saved.
+        tags:
+          type: array
+          items:
+            type: string
+          description: Its tags, sorted.
+        updated_at:
+          type: string
+          description: When a version or its tags last changed, RFC 3339 UTC.
+    SetupTags:
+      type: object
+      description: A set-up's tags.
+      required:
+      - name
+      - tags
+      properties:
+        name:
+          type: string
+          description: The set-up.
+        tags:
+          type: array
+          items:
+            type: string
+          description: Its tags after the change, sorted.
+    SetupVersion:
+      allOf:
+      - $ref: '#/components/schemas/VersionInfo'
+        description: Who, when, why.
+      - type: object
+        required:
+        - tags
+        - setup
+        properties:
+          setup:
+            $ref: '#/components/schemas/SetUp'
+            description: The set-up in canonical form (defaults filled, built-in tyres as text).
+          tags:
+            type: array
+            items:
+              type: string
+            description: The set-up's current tags.
+      description: A version with its set-up and the set-up's tags.
     Side:
       type: string
       description: The side of the car a tyre is evaluated on.
@@ -4407,6 +5548,23 @@ components:
             type: number
             format: double
           description: Its values, in its unit.
+    TagsBody:
+      type: object
+      description: |-
+        Body of `POST /v1/setups/{name}/tags`: tags to add and to remove (a tag in both is
+        removed).
+      properties:
+        add:
+          type: array
+          items:
+            type: string
+          description: Tags to add (each 1–50 characters of ASCII letters, digits and `-_.:`).
+        remove:
+          type: array
+          items:
+            type: string
+          description: Tags to remove (absent ones are ignored).
+      additionalProperties: false
     TheoreticalSlipTag:
       type: string
       description: 'The `model` tag of a theoretical-slip tyre (optional: it is the default).'
@@ -4561,6 +5719,52 @@ components:
         side:
           type: string
           description: 'TYRESIDE: `left`, `right` or `symmetric`.'
+    VersionInfo:
+      type: object
+      description: One version of a set-up, without the set-up.
+      required:
+      - name
+      - version
+      - etag
+      - author
+      - saved_at
+      properties:
+        author:
+          type: string
+          description: Who saved it (the token's name; `local` on an open library).
+        etag:
+          type: string
+          description: |-
+            Its strong ETag (also the `ETag` header): send it as `If-Match` to save the
+            next version.
+        name:
+          type: string
+          description: The set-up's name as first saved.
+        note:
+          type: string
+          description: Why, as given.
+        saved_at:
+          type: string
+          description: When, RFC 3339 UTC.
+        version:
+          type: integer
+          format: int64
+          description: The version, from 1.
+    VersionList:
+      type: object
+      description: The versions of a set-up.
+      required:
+      - name
+      - versions
+      properties:
+        name:
+          type: string
+          description: The set-up.
+        versions:
+          type: array
+          items:
+            $ref: '#/components/schemas/VersionInfo'
+          description: Every version, oldest first.
     Wheel:
       type: object
       description: One wheel of a solved point.
@@ -4706,3 +5910,5 @@ tags:
   description: Closed-form set-up analysis and telemetry channels
 - name: service
   description: Health of the service
+- name: library
+  description: Saved, versioned set-ups (bearer tokens once any exist)

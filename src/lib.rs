@@ -8,12 +8,14 @@
 //!   type, also written into the OpenAPI schema), validation, JSON Merge Patch.
 //! - [`model`]: tyre, suspension and load transfer, differential, vehicle residual.
 //! - [`analysis`]: closed-form set-up analysis (section 9) and telemetry channels (section 10).
+//! - [`library`]: the set-up library: saved, versioned set-ups in SQLite or PostgreSQL.
 //! - [`cli`]: the command line's option parsing into request bodies.
 //! - [`api`]: the HTTP service (axum router, JSON errors, compute pool, streaming).
 
 pub mod analysis;
 pub mod api;
 pub mod cli;
+pub mod library;
 pub mod map;
 pub mod model;
 pub mod request;

@@ -5,7 +5,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 use gripmap::api::server::{ServerConfig, serve as serve_on};
-use gripmap::api::{Config, PoolConfig, app, default_allowed_hosts};
+use gripmap::api::{Config, PoolConfig, default_allowed_hosts};
 use std::time::Duration;
 
 /// Maps of Achievable Performance of race cars.
@@ -57,6 +57,23 @@ struct Cli {
         global = true
     )]
     cors_origins: Vec<String>,
+    /// The set-up library's SQLite file (created on first start); default
+    /// `library.sqlite3` in gripmap's folder of the user's data directory.
+    #[arg(
+        long,
+        env = "GRIPMAP_DB",
+        global = true,
+        conflicts_with = "database_url"
+    )]
+    db: Option<std::path::PathBuf>,
+    /// The set-up library on PostgreSQL instead: `postgres://user:password@host/db`.
+    #[arg(
+        long,
+        env = "GRIPMAP_DATABASE_URL",
+        global = true,
+        hide_env_values = true
+    )]
+    database_url: Option<String>,
     #[command(flatten)]
     service: ServiceArgs,
 }
@@ -106,6 +123,22 @@ struct ServiceArgs {
     /// Log format on standard error: `text` or `json` (one object a line).
     #[arg(long, env = "GRIPMAP_LOG_FORMAT", value_enum, default_value_t = LogFormat::Text, global = true)]
     log_format: LogFormat,
+    /// Compute requests need a library token too (once the library has one).
+    #[arg(long, env = "GRIPMAP_REQUIRE_TOKEN_FOR_COMPUTE", global = true)]
+    require_token_for_compute: bool,
+    /// Count failed authentications against the first `X-Forwarded-For` address (set
+    /// behind a proxy that sets it).
+    #[arg(long, env = "GRIPMAP_TRUST_PROXY", global = true)]
+    trust_proxy: bool,
+    /// An admin token (at least 32 characters) hashed into the library at start when
+    /// it has no admin, for a fresh cluster (from a Secret).
+    #[arg(
+        long,
+        env = "GRIPMAP_BOOTSTRAP_ADMIN_TOKEN",
+        global = true,
+        hide_env_values = true
+    )]
+    bootstrap_admin_token: Option<String>,
 }
 
 /// An `--allowed-host` entry: what a `Host` header may hold (`name` or `name:port`).
@@ -177,6 +210,12 @@ enum Command {
     /// Tyre files.
     #[command(subcommand)]
     Tire(TireCommand),
+    /// The set-up library's database (`--db` or `--database-url`).
+    #[command(subcommand)]
+    Db(gripmap::library::commands::DbCommand),
+    /// The set-up library's access tokens (`--db` or `--database-url`).
+    #[command(subcommand)]
+    Token(gripmap::library::commands::TokenCommand),
 }
 
 #[derive(Debug, Subcommand)]
@@ -309,6 +348,8 @@ fn main() -> ExitCode {
             }
             ExitCode::SUCCESS
         }
+        Command::Db(command) => report("db", library_command(&cli, |lib| command.run(lib))),
+        Command::Token(command) => report("token", library_command(&cli, |lib| command.run(lib))),
         Command::Serve => match serve(&cli) {
             Ok(()) => ExitCode::SUCCESS,
             Err(e) => {
@@ -455,6 +496,78 @@ fn describe(e: &gripmap::request::RequestError) -> String {
     text
 }
 
+/// Runs a library command on `--db` / `--database-url` and prints its output.
+fn library_command<F>(
+    cli: &Cli,
+    run: impl FnOnce(gripmap::library::Library) -> F,
+) -> Result<(), String>
+where
+    F: std::future::Future<Output = Result<String, gripmap::library::LibraryError>>,
+{
+    use gripmap::library::{Library, Location};
+    let location =
+        Location::from_args(cli.db.clone(), cli.database_url.clone()).map_err(|e| e.to_string())?;
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .map_err(|e| e.to_string())?;
+    let output = runtime.block_on(async {
+        // `db migrate` migrates itself; every other command needs the schema.
+        let library = Library::connect(&location).await?;
+        let out = run(library.clone()).await;
+        library.close().await;
+        out
+    });
+    print!("{}", output.map_err(|e| e.to_string())?);
+    Ok(())
+}
+
+/// The library `serve` runs: the one named by `--db` / `--database-url` (failing to
+/// open it is fatal), else the default SQLite file (failing to open it is a warning:
+/// the service computes as before and the library answers 503, so a read-only
+/// container still serves), with the bootstrap admin token hashed in.
+async fn open_library(
+    cli: &Cli,
+    local: SocketAddr,
+) -> std::io::Result<Option<gripmap::api::access::LibraryService>> {
+    use gripmap::library::{Library, Location};
+    let explicit = cli.db.is_some() || cli.database_url.is_some();
+    let opened = match Location::from_args(cli.db.clone(), cli.database_url.clone()) {
+        Ok(location) => Library::open(&location).await.map(|l| (l, location)),
+        Err(e) => Err(e),
+    };
+    let (library, location) = match opened {
+        Ok(opened) => opened,
+        Err(e) if !explicit && !cli.service.require_token_for_compute => {
+            tracing::warn!(error = %e, "running without the set-up library");
+            return Ok(None);
+        }
+        Err(e) => return Err(std::io::Error::other(e.to_string())),
+    };
+    if let Some(token) = &cli.service.bootstrap_admin_token {
+        if token.chars().count() < gripmap::library::tokens::MIN_BOOTSTRAP_CHARS {
+            return Err(std::io::Error::other(format!(
+                "GRIPMAP_BOOTSTRAP_ADMIN_TOKEN has fewer than {} characters",
+                gripmap::library::tokens::MIN_BOOTSTRAP_CHARS
+            )));
+        }
+        if library
+            .bootstrap_admin(token)
+            .await
+            .map_err(std::io::Error::other)?
+        {
+            tracing::info!("bootstrap admin token added to the library");
+        }
+    }
+    tracing::info!(library = %location, "set-up library open");
+    Ok(Some(gripmap::api::access::LibraryService::new(
+        library,
+        local.ip().is_loopback(),
+        cli.service.require_token_for_compute,
+        cli.service.trust_proxy,
+    )))
+}
+
 /// Serves on `--addr` until a shutdown signal, then lets open requests finish within
 /// the grace period. Every option is checked before "listening" is printed.
 fn serve(cli: &Cli) -> std::io::Result<()> {
@@ -469,7 +582,8 @@ fn serve(cli: &Cli) -> std::io::Result<()> {
         if config.allowed_hosts.is_empty() {
             config.allowed_hosts = default_allowed_hosts(local);
         }
-        let router = app(config)?;
+        let library = open_library(cli, local).await?;
+        let router = gripmap::api::app_with_library(config, library)?;
         println!("gripmap listening on http://{local}");
         serve_on(listener, router, cli.service.server(), shutdown_signal()).await;
         Ok(())

@@ -65,6 +65,33 @@ pub enum ErrorCode {
     DeadlineExceeded,
     /// 503: the computation was stopped before it finished.
     Cancelled,
+    /// 400: `If-Match` is not one strong ETag as the library answers them.
+    MalformedIfMatch,
+    /// 401: the library needs a bearer token, and this one is missing or not live.
+    Unauthorized,
+    /// 403: the token's role is too low for this request.
+    InsufficientRole,
+    /// 403: the library has no token and the server is not on a loopback address.
+    LibraryLocked,
+    /// 404: no saved set-up has this name.
+    SetupNotFound,
+    /// 404: the set-up has no such version.
+    VersionNotFound,
+    /// 409: saving a version of a deleted set-up.
+    SetupDeleted,
+    /// 409: restoring a set-up that is not deleted.
+    SetupNotDeleted,
+    /// 410: the set-up was deleted (an admin can restore it).
+    SetupGone,
+    /// 412: `If-Match` is not the latest version's ETag (`ETag` is the latest's).
+    PreconditionFailed,
+    /// 428: the set-up exists: saving a version needs `If-Match`.
+    PreconditionRequired,
+    /// 429: too many failed authentications from this address; retry after
+    /// `Retry-After` seconds.
+    TooManyFailedAuthentications,
+    /// 503: the library's database is not available.
+    LibraryUnavailable,
 }
 
 impl Serialize for ErrorCode {
@@ -75,7 +102,7 @@ impl Serialize for ErrorCode {
 
 impl ErrorCode {
     /// Every code, in the order of the documentation.
-    pub const ALL: [ErrorCode; 20] = [
+    pub const ALL: [ErrorCode; 33] = [
         Self::MalformedJson,
         Self::MalformedCsv,
         Self::UnreadableBody,
@@ -96,6 +123,19 @@ impl ErrorCode {
         Self::QueueFull,
         Self::DeadlineExceeded,
         Self::Cancelled,
+        Self::MalformedIfMatch,
+        Self::Unauthorized,
+        Self::InsufficientRole,
+        Self::LibraryLocked,
+        Self::SetupNotFound,
+        Self::VersionNotFound,
+        Self::SetupDeleted,
+        Self::SetupNotDeleted,
+        Self::SetupGone,
+        Self::PreconditionFailed,
+        Self::PreconditionRequired,
+        Self::TooManyFailedAuthentications,
+        Self::LibraryUnavailable,
     ];
 
     /// The HTTP status answered with this code.
@@ -115,9 +155,19 @@ impl ErrorCode {
             | Self::BeyondLimit
             | Self::NoSolution => StatusCode::UNPROCESSABLE_ENTITY,
             Self::Internal => StatusCode::INTERNAL_SERVER_ERROR,
-            Self::QueueFull | Self::DeadlineExceeded | Self::Cancelled => {
-                StatusCode::SERVICE_UNAVAILABLE
-            }
+            Self::QueueFull
+            | Self::DeadlineExceeded
+            | Self::Cancelled
+            | Self::LibraryUnavailable => StatusCode::SERVICE_UNAVAILABLE,
+            Self::MalformedIfMatch => StatusCode::BAD_REQUEST,
+            Self::Unauthorized => StatusCode::UNAUTHORIZED,
+            Self::InsufficientRole | Self::LibraryLocked => StatusCode::FORBIDDEN,
+            Self::SetupNotFound | Self::VersionNotFound => StatusCode::NOT_FOUND,
+            Self::SetupDeleted | Self::SetupNotDeleted => StatusCode::CONFLICT,
+            Self::SetupGone => StatusCode::GONE,
+            Self::PreconditionFailed => StatusCode::PRECONDITION_FAILED,
+            Self::PreconditionRequired => StatusCode::PRECONDITION_REQUIRED,
+            Self::TooManyFailedAuthentications => StatusCode::TOO_MANY_REQUESTS,
         }
     }
 
@@ -145,6 +195,19 @@ impl ErrorCode {
             Self::QueueFull => "queue_full",
             Self::DeadlineExceeded => "deadline_exceeded",
             Self::Cancelled => "cancelled",
+            Self::MalformedIfMatch => "malformed_if_match",
+            Self::Unauthorized => "unauthorized",
+            Self::InsufficientRole => "insufficient_role",
+            Self::LibraryLocked => "library_locked",
+            Self::SetupNotFound => "setup_not_found",
+            Self::VersionNotFound => "version_not_found",
+            Self::SetupDeleted => "setup_deleted",
+            Self::SetupNotDeleted => "setup_not_deleted",
+            Self::SetupGone => "setup_gone",
+            Self::PreconditionFailed => "precondition_failed",
+            Self::PreconditionRequired => "precondition_required",
+            Self::TooManyFailedAuthentications => "too_many_failed_authentications",
+            Self::LibraryUnavailable => "library_unavailable",
         }
     }
 
@@ -179,6 +242,28 @@ impl ErrorCode {
             Self::QueueFull => "the compute queue is full; retry after `Retry-After` seconds",
             Self::DeadlineExceeded => "the computation passed the deadline and was stopped",
             Self::Cancelled => "the computation was stopped before it finished",
+            Self::MalformedIfMatch => "`If-Match` is not one strong ETag of a version",
+            Self::Unauthorized => {
+                "the library needs `Authorization: Bearer <token>` with a live token"
+            }
+            Self::InsufficientRole => "the token's role is too low for this request",
+            Self::LibraryLocked => {
+                "the library has no token and the server is not on a loopback address \
+                 (the message says how to add one)"
+            }
+            Self::SetupNotFound => "no saved set-up has this name",
+            Self::VersionNotFound => "the set-up has no such version",
+            Self::SetupDeleted => "the set-up was deleted: restore it before saving a version",
+            Self::SetupNotDeleted => "the set-up is not deleted",
+            Self::SetupGone => "the set-up was deleted (an admin can restore it)",
+            Self::PreconditionFailed => {
+                "`If-Match` is not the latest version's ETag (the `ETag` header is the latest's)"
+            }
+            Self::PreconditionRequired => "the set-up exists: saving a version needs `If-Match`",
+            Self::TooManyFailedAuthentications => {
+                "too many failed authentications from this address; retry after `Retry-After` seconds"
+            }
+            Self::LibraryUnavailable => "the library's database is not available",
         }
     }
 }
@@ -226,6 +311,8 @@ pub struct AppError {
     pub more_fields: usize,
     /// Seconds after which a retry may succeed (`Retry-After`), for 503s.
     pub retry_after: Option<u32>,
+    /// The `ETag` header of the answer: a set-up's latest version, for 412s.
+    pub etag: Option<String>,
 }
 
 /// The JSON body of an error: `{"error": {...}}`.
@@ -260,6 +347,7 @@ impl AppError {
             fields: Vec::new(),
             more_fields: 0,
             retry_after: None,
+            etag: None,
         }
     }
 
@@ -426,6 +514,18 @@ impl IntoResponse for AppError {
                 .headers_mut()
                 .insert(header::RETRY_AFTER, HeaderValue::from(seconds));
         }
+        if let Some(etag) = self
+            .etag
+            .as_deref()
+            .and_then(|e| HeaderValue::from_str(e).ok())
+        {
+            response.headers_mut().insert(header::ETAG, etag);
+        }
+        if self.code == ErrorCode::Unauthorized {
+            response
+                .headers_mut()
+                .insert(header::WWW_AUTHENTICATE, HeaderValue::from_static("Bearer"));
+        }
         response
     }
 }
@@ -464,7 +564,9 @@ fn responses_of(codes: &[ErrorCode]) -> BTreeMap<String, RefOr<utoipa::openapi::
                         ))))
                         .build(),
                 );
-            if codes.contains(&ErrorCode::QueueFull) {
+            if codes.contains(&ErrorCode::QueueFull)
+                || codes.contains(&ErrorCode::TooManyFailedAuthentications)
+            {
                 builder = builder.header(
                     "Retry-After",
                     utoipa::openapi::HeaderBuilder::new()
@@ -539,6 +641,33 @@ error_set!(
     TyreComputeErrors = [
         MalformedJson, UnreadableBody, CrossSiteRequest, HostNotAllowed, BodyTooLarge,
         UnsupportedMediaType, InvalidInput, Internal, QueueFull, DeadlineExceeded, Cancelled,
+    ]
+);
+error_set!(
+    /// Errors of the library's reading endpoints (`GET /v1/setups…`, the diff).
+    LibraryReadErrors = [
+        MalformedJson, UnreadableBody, InvalidPath, CrossSiteRequest, HostNotAllowed,
+        BodyTooLarge, UnsupportedMediaType, InvalidInput, Unauthorized, InsufficientRole,
+        LibraryLocked, SetupNotFound, VersionNotFound, SetupGone, TooManyFailedAuthentications,
+        Internal, QueueFull, LibraryUnavailable,
+    ]
+);
+error_set!(
+    /// Errors of `PUT /v1/setups/{name}` and the tags.
+    LibraryWriteErrors = [
+        MalformedJson, MalformedIfMatch, UnreadableBody, InvalidPath, CrossSiteRequest,
+        HostNotAllowed, UnknownPreset, BodyTooLarge, UnsupportedMediaType, InvalidInput,
+        Unauthorized, InsufficientRole, LibraryLocked, SetupNotFound, SetupDeleted, SetupGone,
+        PreconditionFailed, PreconditionRequired, TooManyFailedAuthentications, Internal,
+        QueueFull, DeadlineExceeded, Cancelled, LibraryUnavailable,
+    ]
+);
+error_set!(
+    /// Errors of the library's admin endpoints (delete, restore).
+    LibraryAdminErrors = [
+        InvalidPath, CrossSiteRequest, HostNotAllowed, UnsupportedMediaType, Unauthorized,
+        InsufficientRole, LibraryLocked, SetupNotFound, SetupNotDeleted, SetupGone,
+        TooManyFailedAuthentications, Internal, LibraryUnavailable,
     ]
 );
 error_set!(

@@ -133,6 +133,25 @@ async fn log_request(request: Request, next: Next) -> Response {
     response
 }
 
+/// With `--require-token-for-compute`, a compute request (every POST outside the
+/// library) needs a token as a `read` library request does.
+async fn compute_access(
+    state: &AppState,
+    path: &str,
+    headers: &HeaderMap,
+    peer: Option<std::net::IpAddr>,
+) -> Option<AppError> {
+    let library = state.library.as_deref()?;
+    if !library.require_token_for_compute || path.starts_with("/v1/setups") {
+        return None;
+    }
+    let credentials = super::access::Credentials::from_headers(headers, peer);
+    library
+        .authorize(&credentials, crate::library::Role::Read)
+        .await
+        .err()
+}
+
 /// 403 `host_not_allowed` unless `Host` is in the allowlist (when there is one).
 async fn check_host(State(state): State<AppState>, request: Request, next: Next) -> Response {
     let allowed = &state.config.allowed_hosts;
@@ -173,7 +192,11 @@ fn strip_port(host: &str) -> &str {
 /// and 503 `queue_full` on a compute route while the pool is full (after
 /// [`SHED_PAUSE`]) — all before the body is read.
 async fn guard(State(state): State<AppState>, request: Request, next: Next) -> Response {
-    if request.method() != Method::POST {
+    // The library's PUT and DELETE change state as a POST does.
+    if !matches!(
+        *request.method(),
+        Method::POST | Method::PUT | Method::DELETE
+    ) {
         return next.run(request).await;
     }
     let headers = request.headers();
@@ -182,13 +205,20 @@ async fn guard(State(state): State<AppState>, request: Request, next: Next) -> R
     }
     let path = request.uri().path();
     let csv_allowed = path == "/v1/kinematics";
-    if !content_type_ok(headers, csv_allowed) {
+    if request.method() != Method::DELETE && !content_type_ok(headers, csv_allowed) {
         let expected = if csv_allowed {
             "application/json or text/csv"
         } else {
             "application/json"
         };
         return AppError::unsupported_media_type(expected).into_response();
+    }
+    let peer = request
+        .extensions()
+        .get::<axum::extract::ConnectInfo<std::net::SocketAddr>>()
+        .map(|c| c.0.ip());
+    if let Some(refusal) = compute_access(&state, path, request.headers(), peer).await {
+        return refusal.into_response();
     }
     if COMPUTE_PATHS.contains(&path) && state.pool.is_full() {
         // Clients that retry at once would spend on rejections the CPU the solves

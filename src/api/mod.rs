@@ -6,12 +6,14 @@
 //! Every error is JSON, `{"error": {"code", "message", "fields"}}` ([`AppError`]).
 //! The CPU-bound solves run on blocking threads, never on the async workers.
 
+pub mod access;
 pub mod analysis;
 pub mod assets;
 pub mod body;
 pub mod compare;
 pub mod error;
 pub mod layers;
+pub mod library;
 pub mod map;
 pub mod openapi;
 pub mod pool;
@@ -119,12 +121,23 @@ pub struct AppState {
     pub pool: Arc<ComputePool>,
     /// One permit per open stream (`max_streams`).
     pub streams: Arc<tokio::sync::Semaphore>,
+    /// The set-up library, when the server runs one.
+    pub library: Option<Arc<access::LibraryService>>,
 }
 
 /// The service's router, with its limits. Fails (`InvalidInput`, naming the option)
 /// on an origin that is not `*` or `scheme://host[:port]`, or if the compute threads
 /// cannot be started.
 pub fn app(config: Config) -> std::io::Result<Router> {
+    app_with_library(config, None)
+}
+
+/// [`app`] with the set-up library (`/v1/setups…` answer 503 `library_unavailable`
+/// without one).
+pub fn app_with_library(
+    config: Config,
+    library: Option<access::LibraryService>,
+) -> std::io::Result<Router> {
     let cors = cors_layer(&config.cors_origins)?;
     let pool = Arc::new(ComputePool::new(config.pool)?);
     let max_body = config.max_body_bytes;
@@ -132,6 +145,7 @@ pub fn app(config: Config) -> std::io::Result<Router> {
         streams: Arc::new(tokio::sync::Semaphore::new(config.max_streams.max(1))),
         config: Arc::new(config),
         pool,
+        library: library.map(Arc::new),
     };
     let state_for_layers = state.clone();
     let (api, _) = routes().split_for_parts();
@@ -166,6 +180,13 @@ fn routes() -> OpenApiRouter<AppState> {
         .routes(routes!(sweep::post_sweep_stream))
         .routes(routes!(analysis::post_analyze))
         .routes(routes!(analysis::post_kinematics))
+        .routes(routes!(library::list))
+        .routes(routes!(library::get, library::put, library::delete))
+        .routes(routes!(library::versions))
+        .routes(routes!(library::version))
+        .routes(routes!(library::tags))
+        .routes(routes!(library::restore))
+        .routes(routes!(library::post_diff))
 }
 
 /// `GET /openapi.yaml`: the OpenAPI 3.1 document (the same as `openapi.yaml` at the

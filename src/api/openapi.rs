@@ -25,7 +25,8 @@ use crate::request::FieldError;
         (name = "maps", description = "MAPs, comparisons and single steady states"),
         (name = "presets", description = "The built-in cars"),
         (name = "analysis", description = "Closed-form set-up analysis and telemetry channels"),
-        (name = "service", description = "Health of the service")
+        (name = "service", description = "Health of the service"),
+        (name = "library", description = "Saved, versioned set-ups (bearer tokens once any exist)")
     )
 )]
 pub struct ApiDoc;

@@ -72,7 +72,7 @@ pub async fn serve(
     loop {
         let stream = tokio::select! {
             accepted = listener.accept() => match accepted {
-                Ok((stream, _)) => stream,
+                Ok(accepted) => accepted,
                 Err(error) => {
                     tracing::warn!(%error, "accept failed; retrying");
                     tokio::time::sleep(Duration::from_millis(50)).await;
@@ -81,7 +81,12 @@ pub async fn serve(
             },
             () = &mut shutdown => break,
         };
-        let connection = connection(stream, router.clone(), &config);
+        let (stream, peer) = stream;
+        // The peer address, for what counts per client (failed authentications).
+        let router = router
+            .clone()
+            .layer(axum::Extension(axum::extract::ConnectInfo(peer)));
+        let connection = connection(stream, router, &config);
         let watched = graceful.watch(connection);
         tokio::spawn(async move {
             if let Err(error) = watched.await {

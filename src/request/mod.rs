@@ -22,6 +22,7 @@ pub mod body;
 pub mod compare;
 pub mod error;
 pub mod kinematics;
+pub mod library;
 pub mod map;
 pub mod parse;
 pub mod patch;

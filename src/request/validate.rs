@@ -17,15 +17,32 @@ use crate::setup::{Axle, Grid, SetUp, StepRange, TyreModel};
 /// zero for |γ| ≤ 10°.
 pub fn validate(setup: &SetUp) -> Result<(), Vec<FieldError>> {
     let mut report = Report::default();
-    check_name(&mut report, &setup.name);
+    check_setup(&mut report, setup);
+    report.finish()
+}
+
+/// The unit of every numeric field of `setup` that a rules table constrains, by JSON
+/// path (`rear.roll_stiffness` → `N m/rad`; `""` for dimensionless), read from the same
+/// tables [`validate`] walks, so a diff's units are the schema's.
+pub fn field_units(setup: &SetUp) -> std::collections::BTreeMap<String, &'static str> {
+    let mut report = Report {
+        units: Some(std::collections::BTreeMap::new()),
+        ..Report::default()
+    };
+    check_setup(&mut report, setup);
+    report.units.unwrap_or_default()
+}
+
+/// Every rule of a set-up, recorded in `report`.
+fn check_setup(report: &mut Report, setup: &SetUp) {
+    check_name(report, &setup.name);
     report.rules("", setup);
-    check_axle(&mut report, "front", &setup.front, setup.cg_height);
-    check_axle(&mut report, "rear", &setup.rear, setup.cg_height);
+    check_axle(report, "front", &setup.front, setup.cg_height);
+    check_axle(report, "rear", &setup.rear, setup.cg_height);
     report.rules("steering", &setup.steering);
     report.rules("aero", &setup.aero);
     report.rules("driveline", &setup.driveline);
     report.rules("driveline.differential", &setup.driveline.differential);
-    report.finish()
 }
 
 /// Checks a MAP grid and returns all violations: `speeds` non-empty, each in
@@ -226,6 +243,8 @@ fn check_steer_range(report: &mut Report, range: &StepRange) {
 #[derive(Debug, Default)]
 pub struct Report {
     errors: Vec<FieldError>,
+    /// When recording ([`field_units`]): the unit of every number checked, by path.
+    units: Option<std::collections::BTreeMap<String, &'static str>>,
 }
 
 impl Report {
@@ -263,6 +282,9 @@ impl Report {
     /// Checks that `value` is finite and in `range`; returns whether it is, so that
     /// rules depending on this value can be skipped instead of piling up messages.
     pub fn number(&mut self, path: &str, value: f64, range: Range) -> bool {
+        if let Some(units) = &mut self.units {
+            units.insert(path.to_owned(), range.unit);
+        }
         match range.check(path, value) {
             Ok(_) => true,
             Err(error) => {

@@ -9,6 +9,7 @@ mod api;
 mod assets;
 mod errors;
 mod hardening;
+mod library;
 mod patch;
 mod robustness;
 mod schema_bounds;
