@@ -427,7 +427,7 @@ async fn concurrent_creators_one_wins(lib: Library) {
             let lib = lib.clone();
             tokio::spawn(async move {
                 lib.create(
-                    &name(&format!("{}", if w % 2 == 0 { "Race" } else { "RACE" })),
+                    &name(if w % 2 == 0 { "Race" } else { "RACE" }),
                     &version("{}", &format!("w{w}"), None),
                 )
                 .await
@@ -523,7 +523,7 @@ async fn crash_safety() {
         // is what the test bounds).
         let kill_after = 5 + round * 7;
         let mut seen = 0;
-        while let Some(line) = lines.next() {
+        for line in lines.by_ref() {
             let line = line.unwrap();
             let Some(rest) = line.strip_prefix("acked ") else {
                 continue;
@@ -573,13 +573,24 @@ async fn crash_safety() {
 /// imports nothing.
 async fn export_import_round_trip(lib: Library) {
     let a = name("Alpha");
-    let v1 = lib.create(&a, &version("{\"x\": 1.5e-7}", "alice", Some("é ünïcode"))).await.unwrap();
-    lib.append(&a, &v1.etag(), &version("{\"x\":2}", "bob", None)).await.unwrap();
+    let v1 = lib
+        .create(&a, &version("{\"x\": 1.5e-7}", "alice", Some("é ünïcode")))
+        .await
+        .unwrap();
+    lib.append(&a, &v1.etag(), &version("{\"x\":2}", "bob", None))
+        .await
+        .unwrap();
     lib.tag(&a, &["t1".into(), "t2".into()], &[]).await.unwrap();
-    lib.create(&name("Beta"), &version("{}", "c", None)).await.unwrap();
+    lib.create(&name("Beta"), &version("{}", "c", None))
+        .await
+        .unwrap();
     lib.delete(&name("Beta"), "admin").await.unwrap();
-    lib.add_token("ci", gripmap::library::Role::Write).await.unwrap();
-    lib.add_token("old", gripmap::library::Role::Read).await.unwrap();
+    lib.add_token("ci", gripmap::library::Role::Write)
+        .await
+        .unwrap();
+    lib.add_token("old", gripmap::library::Role::Read)
+        .await
+        .unwrap();
     lib.revoke_token("old").await.unwrap();
     let exported = lib.export().await.unwrap();
     assert_eq!(exported.lines().count(), 2 + 3 + 2, "{exported}");
@@ -588,28 +599,54 @@ async fn export_import_round_trip(lib: Library) {
     let (fresh, _dir) = sqlite().await;
     assert_eq!(fresh.import(&exported).await.unwrap(), 7);
     assert_eq!(fresh.export().await.unwrap(), exported);
-    assert_eq!(fresh.get(&a, Some(1)).await.unwrap().setup, "{\"x\": 1.5e-7}");
-    assert!(matches!(fresh.get(&name("beta"), None).await, Err(LibraryError::Gone(_))));
+    assert_eq!(
+        fresh.get(&a, Some(1)).await.unwrap().setup,
+        "{\"x\": 1.5e-7}"
+    );
+    assert!(matches!(
+        fresh.get(&name("beta"), None).await,
+        Err(LibraryError::Gone(_))
+    ));
     // Not into a library that has data.
-    assert!(matches!(fresh.import(&exported).await, Err(LibraryError::Import { line: 0, .. })));
+    assert!(matches!(
+        fresh.import(&exported).await,
+        Err(LibraryError::Import { line: 0, .. })
+    ));
 
     let (other, _dir2) = sqlite().await;
     let tampered = exported.replacen("{\\\"x\\\":2}", "{\\\"x\\\":3}", 1);
     assert_ne!(tampered, exported);
-    assert!(matches!(other.import(&tampered).await, Err(LibraryError::Import { line: 3, .. })));
+    assert!(matches!(
+        other.import(&tampered).await,
+        Err(LibraryError::Import { line: 3, .. })
+    ));
     let partial: String = exported.lines().take(2).map(|l| format!("{l}\n")).collect();
-    assert!(matches!(other.import(&partial).await, Err(LibraryError::Import { line: 0, .. })));
-    assert!(other.export().await.unwrap().is_empty(), "a refused import leaves nothing");
+    assert!(matches!(
+        other.import(&partial).await,
+        Err(LibraryError::Import { line: 0, .. })
+    ));
+    assert!(
+        other.export().await.unwrap().is_empty(),
+        "a refused import leaves nothing"
+    );
 }
 
 #[tokio::test]
 async fn sqlite_backup_is_a_consistent_copy() {
     let (lib, dir) = sqlite().await;
     let n = name("kept");
-    let v1 = lib.create(&n, &version("{\"a\":1}", "w", None)).await.unwrap();
-    lib.append(&n, &v1.etag(), &version("{\"a\":2}", "w", None)).await.unwrap();
+    let v1 = lib
+        .create(&n, &version("{\"a\":1}", "w", None))
+        .await
+        .unwrap();
+    lib.append(&n, &v1.etag(), &version("{\"a\":2}", "w", None))
+        .await
+        .unwrap();
     let copy = dir.path().join("copy.sqlite3");
     lib.backup(&copy).await.unwrap();
     let restored = Library::open(&Location::Sqlite(copy)).await.unwrap();
-    assert_eq!(restored.export().await.unwrap(), lib.export().await.unwrap());
+    assert_eq!(
+        restored.export().await.unwrap(),
+        lib.export().await.unwrap()
+    );
 }

@@ -114,7 +114,11 @@ mod tests {
     #[test]
     fn a_set_up_over_one_mebibyte_is_refused() {
         let builtin = builtin_tyres::get("mf61_sample").unwrap();
-        let padded = format!("{}\n{}", builtin.tir, "$ padding line of a tyre file\n".repeat(40_000));
+        let padded = format!(
+            "{}\n{}",
+            builtin.tir,
+            "$ padding line of a tyre file\n".repeat(40_000)
+        );
         let mut value = serde_json::to_value(formula()).unwrap();
         value["rear"]["tire"] = json!({"model": "magic_formula", "tir": padded});
         let setup = from_value(value).unwrap();

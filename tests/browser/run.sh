@@ -32,9 +32,11 @@ cargo build --release --quiet
 binary="$TARGET/release/gripmap"
 
 log="$ARTIFACTS/server.log"
-"$binary" --addr 127.0.0.1:0 > "$log" 2>&1 &
+# The set-up library in a throw-away directory, never the user's data directory.
+library_dir=$(mktemp -d)
+GRIPMAP_DB="$library_dir/library.sqlite3" "$binary" --addr 127.0.0.1:0 > "$log" 2>&1 &
 server=$!
-trap 'kill "$server" 2> /dev/null || true; wait "$server" 2> /dev/null || true' EXIT
+trap 'kill "$server" 2> /dev/null || true; wait "$server" 2> /dev/null || true; rm -rf "$library_dir"' EXIT
 
 # The server prints the address it bound (port 0: a free one).
 url=""

@@ -132,16 +132,20 @@ struct Binary {
     child: Child,
     addr: std::net::SocketAddr,
     stderr: Option<ChildStderr>,
+    /// The library's directory: never the user's data directory.
+    _library: tempfile::TempDir,
 }
 
 impl Binary {
     /// Starts `gripmap` on an ephemeral loopback port with `args`; waits for its
     /// "listening" line.
     fn start(args: &[&str]) -> Self {
+        let library = tempfile::tempdir().expect("temp dir");
         let mut child = Command::new(env!("CARGO_BIN_EXE_gripmap"))
             .args(["--addr", "127.0.0.1:0"])
             .args(args)
             .env_remove("RUST_LOG")
+            .env("GRIPMAP_DB", library.path().join("library.sqlite3"))
             .stdin(Stdio::null())
             .stdout(Stdio::piped())
             .stderr(Stdio::piped())
@@ -163,6 +167,7 @@ impl Binary {
             child,
             addr,
             stderr,
+            _library: library,
         }
     }
 
@@ -212,9 +217,11 @@ impl Drop for Binary {
 /// Runs the binary with `args` and expects it to refuse them: non-zero exit, a
 /// message on stderr, never "listening".
 fn refused(args: &[&str]) -> String {
+    let library = tempfile::tempdir().expect("temp dir");
     let output = Command::new(env!("CARGO_BIN_EXE_gripmap"))
         .args(["--addr", "127.0.0.1:0"])
         .args(args)
+        .env("GRIPMAP_DB", library.path().join("library.sqlite3"))
         .stdin(Stdio::null())
         .output()
         .expect("the binary runs");

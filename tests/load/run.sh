@@ -33,7 +33,7 @@ trap cleanup EXIT
 
 # Port 0: the kernel picks a free port; the binary prints it. Request logs go to a
 # file (info level, one line a request, as deployed).
-target/release/gripmap --addr 127.0.0.1:0 --threads 2 >"$work/stdout" 2>"$work/server.log" &
+target/release/gripmap --addr 127.0.0.1:0 --threads 2 --db "$work/library.sqlite3" >"$work/stdout" 2>"$work/server.log" &
 server_pid=$!
 for _ in $(seq 100); do
   grep -q listening "$work/stdout" 2>/dev/null && break

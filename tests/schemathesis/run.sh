@@ -38,7 +38,11 @@ if [[ -z "${SCHEMATHESIS_BINARY:-}" ]]; then cargo build --release --locked --qu
 port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 base="http://127.0.0.1:$port"
 log=$out/server.log
+# The set-up library in the reports folder, fresh each run (never the user's data
+# directory).
+rm -f "$out"/library.sqlite3*
 "$bin" serve --addr "127.0.0.1:$port" --queue 4096 --max-streams 256 --log-format json \
+  --db "$out/library.sqlite3" \
   >"$out/server.stdout" 2>"$log" &
 pid=$!
 trap 'kill "$pid" 2>/dev/null || true; wait "$pid" 2>/dev/null || true' EXIT
