@@ -7,6 +7,7 @@
 //! - [`request`]: the transport-neutral request layer: rules (one table per set-up
 //!   type, also written into the OpenAPI schema), validation, JSON Merge Patch.
 //! - [`model`]: tyre, suspension and load transfer, differential, vehicle residual.
+//! - [`ymd`]: the yaw moment diagram (section 16) at one speed.
 //! - [`analysis`]: closed-form set-up analysis (section 9) and telemetry channels (section 10).
 //! - [`cli`]: the command line's option parsing into request bodies.
 //! - [`api`]: the HTTP service (axum router, JSON errors, compute pool, streaming).
@@ -19,3 +20,4 @@ pub mod model;
 pub mod request;
 pub mod setup;
 pub mod solve;
+pub mod ymd;

@@ -3,8 +3,8 @@
 //! them). [`Columns`] writes the columns of borrowed rows while it is serialised, so
 //! reporting a line copies none of its points.
 
-use crate::model::Vehicle;
 use crate::model::tyre::Tyre;
+use crate::model::{Equilibrium, Rates, Vehicle};
 use crate::solve::linear::{self, Linearisation};
 use crate::solve::stability::{self, Eigenvalue, Modes};
 use crate::solve::{Problem, Solution};
@@ -384,11 +384,56 @@ impl Point {
         let vehicle: &Vehicle<T> = problem.vehicle;
         let u = problem.u;
         let (x, delta) = problem.si(&solution.y);
-        let [v, r, omega_h, delta_omega, n_x] = x;
         let eq = vehicle.equilibrium(u, problem.ax_pseudo, x, delta);
-        let Linearisation { modes, gradients } =
-            linear::linearise(vehicle, u, problem.ax_pseudo, x, delta);
-        let modes = modes.ok();
+        let linearisation = linear::linearise(vehicle, u, problem.ax_pseudo, x, delta);
+        Self::build(
+            vehicle,
+            u,
+            x,
+            delta,
+            &eq,
+            solution.residual,
+            Some(linearisation),
+        )
+    }
+
+    /// The reported fields of a state that is not a steady state (a point of the yaw
+    /// moment diagram, model.md section 16: u̇ = v̇ = 0 but yaw acceleration `r_dot`,
+    /// rad/s², in the axle-force split): SI unknowns `x = [v, r, ω_h, Δω, N_X]` at
+    /// forward speed `u` (m/s), pseudo longitudinal acceleration `ax_pseudo` (m/s²)
+    /// and road-wheel steer `delta` (rad), with its largest scaled `residual`. The
+    /// modes and gradients of a steady state are not defined there: null.
+    pub fn unsteady<T: Tyre>(
+        vehicle: &Vehicle<T>,
+        u: f64,
+        ax_pseudo: f64,
+        x: [f64; 5],
+        delta: f64,
+        r_dot: f64,
+        residual: f64,
+    ) -> Self {
+        let rates = Rates {
+            r_dot,
+            ..Rates::zero()
+        };
+        let eq = vehicle.transient(u, ax_pseudo, x, delta, rates);
+        Self::build(vehicle, u, x, delta, &eq, residual, None)
+    }
+
+    fn build<T: Tyre>(
+        vehicle: &Vehicle<T>,
+        u: f64,
+        x: [f64; 5],
+        delta: f64,
+        eq: &Equilibrium<f64>,
+        residual: f64,
+        linearisation: Option<Linearisation>,
+    ) -> Self {
+        let [v, r, omega_h, delta_omega, n_x] = x;
+        let (modes, gradients) = match linearisation {
+            Some(Linearisation { modes, gradients }) => (modes.ok(), gradients),
+            None => (None, None),
+        };
         let eig = modes.map(|m| m.eigenvalues);
         let g = gradients;
         let w = eq.wheels.map(|w| Wheel {
@@ -429,7 +474,7 @@ impl Point {
             drive_force: w[2].fx + w[3].fx,
             wheel_lift: w.iter().any(|w| w.z < 0.0),
             tire_outside_range: vehicle.tyre_outside_range(&eq.wheels),
-            residual: solution.residual,
+            residual,
             stable: modes.map(|m| m.stable()),
             eig1_re: eig.map(|l| l[0].re),
             eig1_im: eig.map(|l| l[0].im),
