@@ -1026,6 +1026,161 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+  /v1/ymd:
+    post:
+      tags:
+      - maps
+      summary: |-
+        The yaw moment diagram at one speed (model.md section 16): over a grid of vehicle
+        slip angle β and road-wheel steer δ, the yaw moment N the car has in longitudinal
+        and lateral equilibrium but not in yaw. Lines of constant β (each traced from its
+        δ = 0 point, reached from β = 0) and of constant δ (columnar points with
+        `beta_deg`, `delta_deg`, `ay`, `ay_g`, `yaw_moment`, `cn` and the section 7
+        fields), the trim points (N = 0, the steady states) with ∂N/∂β and ∂N/∂δ, the
+        largest ã_y and the largest trimmed ã_y.
+      operationId: post_ymd
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/YmdBody'
+        required: true
+      responses:
+        '200':
+          description: The yaw moment diagram
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/YmdResponse'
+        '400':
+          description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: '`unknown_preset`: no such preset; the message names the known ones'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '413':
+          description: '`body_too_large`: the body is over the size limit (`GET /v1/limits`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest); `too_many_solves`: the grid asks for more solves than allowed (`GET /v1/limits`), counted before computing'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+  /v1/ymd/stream:
+    post:
+      tags:
+      - maps
+      summary: |-
+        The yaw moment diagram as NDJSON: `{"progress": {"done", "total"}}` lines as
+        constant-β lines finish (the last step is the trim points), then one
+        `{"result": …}` (the body of `/v1/ymd`) or `{"error": …}`. Input errors and a full
+        queue are answered before streaming, as by `/v1/ymd`.
+      operationId: post_ymd_stream
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/YmdBody'
+        required: true
+      responses:
+        '200':
+          description: NDJSON lines
+          content:
+            application/x-ndjson:
+              schema:
+                $ref: '#/components/schemas/StreamLine'
+        '400':
+          description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: '`unknown_preset`: no such preset; the message names the known ones'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '413':
+          description: '`body_too_large`: the body is over the size limit (`GET /v1/limits`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest); `too_many_solves`: the grid asks for more solves than allowed (`GET /v1/limits`), counted before computing'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
 components:
   schemas:
     Aero:
@@ -1169,6 +1324,35 @@ components:
         preset optionally with a `patch`), optional speeds and optionally one of a lateral
         acceleration and a lateral force (at G, split between the axles as the static
         weight is, N_X = 0).
+    AngleRange:
+      type: object
+      description: |-
+        An angle grid of the yaw moment diagram, deg: `from`, `from + step`, … up to `to`,
+        with −45 ≤ `from` < `to` ≤ 45 (negative and positive values alike).
+      required:
+      - from
+      - to
+      - step
+      properties:
+        from:
+          type: number
+          format: double
+          description: First value, deg.
+          maximum: 45
+          minimum: -45
+        step:
+          type: number
+          format: double
+          description: Spacing, deg.
+          maximum: 90
+          minimum: 0.045
+        to:
+          type: number
+          format: double
+          description: Last value, deg (greater than `from`).
+          maximum: 45
+          minimum: -45
+      additionalProperties: false
     Axle:
       type: object
       description: 'One axle: geometry, roll stiffness, alignment and tyre.'
@@ -2243,6 +2427,36 @@ components:
             type: number
             format: double
           description: Road-wheel steer δ of the constant-steer lines, deg.
+    GridMaximum:
+      type: object
+      description: The grid point of largest |ã_y|.
+      required:
+      - ay
+      - ay_g
+      - beta_deg
+      - delta_deg
+      - yaw_moment
+      properties:
+        ay:
+          type: number
+          format: double
+          description: ã_y, m/s².
+        ay_g:
+          type: number
+          format: double
+          description: ã_y/g (dimensionless).
+        beta_deg:
+          type: number
+          format: double
+          description: Vehicle slip angle, deg.
+        delta_deg:
+          type: number
+          format: double
+          description: Road-wheel steer, deg.
+        yaw_moment:
+          type: number
+          format: double
+          description: Yaw moment N there, N m.
     HandlingSurface:
       type: object
       description: A triangle mesh, in the layout of Plotly's `mesh3d`.
@@ -4064,8 +4278,8 @@ components:
           - type: 'null'
         result:
           description: |-
-            The final result: the body of the plain endpoint (`/v1/map`, `/v1/compare` or
-            `/v1/sweep`).
+            The final result: the body of the plain endpoint (`/v1/map`, `/v1/compare`,
+            `/v1/sweep` or `/v1/ymd`).
     SweepBody:
       allOf:
       - type: object
@@ -4561,6 +4775,44 @@ components:
         side:
           type: string
           description: 'TYRESIDE: `left`, `right` or `symmetric`.'
+    TrimMaximum:
+      type: object
+      description: |-
+        The largest trimmed lateral acceleration: the limit of the MAP's constant-speed
+        line at the diagram's speed (model.md section 8), from δ = 0 to the end of the
+        steer range in each turn direction it covers.
+      required:
+      - ay
+      - ay_g
+      - beta_deg
+      - delta_deg
+      - limit_is_bound
+      - end
+      properties:
+        ay:
+          type: number
+          format: double
+          description: |-
+            ã_y, m/s² (the larger in magnitude of the turn directions covered; the left
+            turn when they are equal to 1e-9).
+        ay_g:
+          type: number
+          format: double
+          description: ã_y/g (dimensionless).
+        beta_deg:
+          type: number
+          format: double
+          description: Vehicle slip angle there, deg.
+        delta_deg:
+          type: number
+          format: double
+          description: Road-wheel steer there, deg.
+        end:
+          type: string
+          description: 'Why that constant-speed line ends: `fold`, `range` or `no_solution`.'
+        limit_is_bound:
+          type: boolean
+          description: 'The limit is a lower bound: ã_y was still rising at the end of the steer range.'
     Wheel:
       type: object
       description: One wheel of a solved point.
@@ -4697,6 +4949,284 @@ components:
         rr:
           $ref: '#/components/schemas/Wheel'
           description: Wheel 22.
+    YmdBetaLine:
+      type: object
+      description: A constant-β line as reported.
+      required:
+      - beta_deg
+      - end
+      - points
+      properties:
+        beta_deg:
+          type: number
+          format: double
+          description: Vehicle slip angle β, deg.
+        end:
+          type: string
+          description: |-
+            `range` (every grid δ reached) or `no_solution` (continuation failed: the
+            δ = 0 point, or a step along δ, that side of the line ending there).
+        points:
+          $ref: '#/components/schemas/YmdPointColumns'
+          description: The grid points reached, in increasing δ.
+    YmdBody:
+      allOf:
+      - type: object
+        required:
+        - u
+        - beta_deg
+        - steer_deg
+        properties:
+          beta_deg:
+            $ref: '#/components/schemas/AngleRange'
+            description: Vehicle slip angle grid β, deg (required; v = u·radians(β)).
+          longitudinal_acceleration:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: Pseudo longitudinal acceleration a_x^p, m/s²; default 0.
+            maximum: 5
+            minimum: -5
+          patch:
+            oneOf:
+            - $ref: '#/components/schemas/SetUpPatch'
+              description: 'With `preset` only: a JSON Merge Patch of the preset''s set-up.'
+            - type: 'null'
+          preset:
+            type:
+            - string
+            - 'null'
+            description: A preset id.
+            enum:
+            - formula
+            - gp2
+            - fsae
+            - road
+            - formula-mf
+            - gp2-mf
+            - fsae-mf
+            - null
+          setup:
+            oneOf:
+            - $ref: '#/components/schemas/SetUp'
+              description: A complete set-up.
+            - type: 'null'
+          steer_deg:
+            $ref: '#/components/schemas/AngleRange'
+            description: Road-wheel steer grid δ, deg (required).
+          u:
+            type: number
+            format: double
+            description: Forward speed u, m/s (required).
+            maximum: 150
+            exclusiveMinimum: 0
+          wheels:
+            type:
+            - boolean
+            - 'null'
+            description: Include per-wheel loads, slips and forces in the columns; default false.
+        additionalProperties: false
+      - oneOf:
+        - type: object
+          title: a set-up
+          required:
+          - setup
+          properties:
+            patch:
+              type: 'null'
+            preset:
+              type: 'null'
+            setup:
+              $ref: '#/components/schemas/SetUp'
+        - type: object
+          title: a preset
+          required:
+          - preset
+          properties:
+            preset:
+              type: string
+              enum:
+              - formula
+              - gp2
+              - fsae
+              - road
+              - formula-mf
+              - gp2-mf
+              - fsae-mf
+            setup:
+              type: 'null'
+      description: |-
+        Body of `POST /v1/ymd`: a car (exactly one of `setup` and `preset`, the preset
+        optionally with a `patch`), the speed and the two grids. The diagram has
+        (β values) × (δ values) points, at most the server's solve budget.
+    YmdPointColumns:
+      allOf:
+      - $ref: '#/components/schemas/PointColumns'
+        description: The section 7 columns.
+      - type: object
+        required:
+        - ay_g
+        - yaw_moment
+        - cn
+        properties:
+          ay_g:
+            type: array
+            items:
+              type: number
+              format: double
+            description: ã_y/g (dimensionless; g = 9.81 m/s²).
+          cn:
+            type: array
+            items:
+              type: number
+              format: double
+            description: Yaw moment coefficient C_N = N/(m g l) (dimensionless).
+          yaw_moment:
+            type: array
+            items:
+              type: number
+              format: double
+            description: 'Yaw moment N = J_z ṙ, N m (positive: counter-clockwise seen from above).'
+      description: |-
+        Points of the yaw moment diagram as columns: every column of a MAP line's points
+        (model.md section 7; `beta_deg` and `delta_deg` are the grid's, the modes and
+        gradients of a steady state are null) and the diagram's own.
+    YmdProvenance:
+      type: object
+      description: What a yaw moment diagram was computed from.
+      required:
+      - setup
+      - beta_deg
+      - steer_deg
+      - longitudinal_acceleration
+      - version
+      properties:
+        beta_deg:
+          $ref: '#/components/schemas/StepRange'
+          description: The vehicle slip angle grid, deg.
+        longitudinal_acceleration:
+          type: number
+          format: double
+          description: Pseudo longitudinal acceleration a_x^p, m/s².
+        setup:
+          $ref: '#/components/schemas/SetUp'
+          description: The validated set-up, defaults filled in.
+        steer_deg:
+          $ref: '#/components/schemas/StepRange'
+          description: The road-wheel steer grid, deg.
+        version:
+          type: string
+          description: The gripmap version.
+    YmdResponse:
+      allOf:
+      - allOf:
+        - type: object
+          description: The yaw moment diagram as reported (model.md section 16).
+          required:
+          - u
+          - constant_beta
+          - constant_steer
+          - trim
+          - stats
+          properties:
+            constant_beta:
+              type: array
+              items:
+                $ref: '#/components/schemas/YmdBetaLine'
+              description: One line per grid β, in increasing β.
+            constant_steer:
+              type: array
+              items:
+                $ref: '#/components/schemas/YmdSteerLine'
+              description: One line per grid δ, in increasing δ.
+            max_ay:
+              oneOf:
+              - $ref: '#/components/schemas/GridMaximum'
+                description: The grid point of largest |ã_y|; null when no point was solved.
+              - type: 'null'
+            max_trim_ay:
+              oneOf:
+              - $ref: '#/components/schemas/TrimMaximum'
+                description: |-
+                  The largest trimmed ã_y: the MAP's limit at this speed over the steer range;
+                  null when there is none.
+              - type: 'null'
+            stats:
+              $ref: '#/components/schemas/MapStats'
+              description: Counts of the computation.
+            trim:
+              $ref: '#/components/schemas/YmdTrimColumns'
+              description: |-
+                The trim points (N = 0) on the constant-δ lines within the β range, located
+                exactly: the steady states of model.md section 3 at (u, δ), by δ then β.
+            u:
+              type: number
+              format: double
+              description: Forward speed, m/s.
+        - type: object
+          description: The diagram.
+      - type: object
+        required:
+        - provenance
+        properties:
+          provenance:
+            $ref: '#/components/schemas/YmdProvenance'
+            description: What the diagram was computed from.
+      description: The body of a computed yaw moment diagram.
+    YmdSteerLine:
+      type: object
+      description: A constant-δ line as reported.
+      required:
+      - delta_deg
+      - points
+      properties:
+        delta_deg:
+          type: number
+          format: double
+          description: Road-wheel steer δ, deg.
+        points:
+          $ref: '#/components/schemas/YmdPointColumns'
+          description: The grid points at this δ, in increasing β.
+    YmdTrimColumns:
+      allOf:
+      - $ref: '#/components/schemas/PointColumns'
+        description: The section 7 columns.
+      - type: object
+        required:
+        - ay_g
+        - dn_dbeta
+        - dn_ddelta
+        properties:
+          ay_g:
+            type: array
+            items:
+              type: number
+              format: double
+            description: ã_y/g (dimensionless).
+          dn_dbeta:
+            type: array
+            items:
+              type:
+              - number
+              - 'null'
+              format: double
+            description: |-
+              Stability derivative ∂N/∂β at constant δ, N m per rad, exact (total: r, ω_h,
+              Δω, N_X and ṙ re-solved); null where not defined.
+          dn_ddelta:
+            type: array
+            items:
+              type:
+              - number
+              - 'null'
+              format: double
+            description: |-
+              Control derivative ∂N/∂δ at constant β (road-wheel δ), N m per rad, exact;
+              null where not defined.
+      description: |-
+        The trim points as columns: the columns of a MAP line's points (they are steady
+        states, with their modes and gradients) and the diagram's derivatives.
 tags:
 - name: maps
   description: MAPs, comparisons and single steady states

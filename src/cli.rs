@@ -7,6 +7,7 @@ use crate::request::analyze::AnalyzeBody;
 use crate::request::body::{SpeedRange, Speeds, SteerRange};
 use crate::request::map::MapBody;
 use crate::request::tyres::CurvesBody;
+use crate::request::ymd::{AngleRange, YmdBody};
 use crate::setup::{MagicFormulaFields, MagicFormulaTag, SetUp, TyreModel};
 
 /// The car of a command: a preset id, or a set-up read from a file.
@@ -110,6 +111,36 @@ pub fn map_body(car: Car, grid: &GridOptions) -> Result<MapBody, String> {
         ay_levels: option("ay-levels", &grid.ay_levels, list)?,
         ax_pseudo: grid.longitudinal_acceleration,
         wheels: grid.wheels.then_some(true),
+    })
+}
+
+/// An angle grid `from:to:step` of the yaw moment diagram, deg (negative values
+/// allowed).
+pub fn angle_range(text: &str) -> Result<AngleRange, String> {
+    let (from, to, step) = triple(text)?;
+    Ok(AngleRange { from, to, step })
+}
+
+/// The `/v1/ymd` body of a car at speed `u` (m/s) with the β and δ grids
+/// (`from:to:step`, deg) and a_x^p (m/s²).
+pub fn ymd_body(
+    car: Car,
+    u: f64,
+    beta_deg: &str,
+    steer_deg: &str,
+    longitudinal_acceleration: Option<f64>,
+    wheels: bool,
+) -> Result<YmdBody, String> {
+    let (setup, preset) = car.members();
+    Ok(YmdBody {
+        setup,
+        preset,
+        patch: None,
+        u: Some(u),
+        beta_deg: option("beta-deg", &Some(beta_deg.to_owned()), angle_range)?,
+        steer_deg: option("steer-deg", &Some(steer_deg.to_owned()), angle_range)?,
+        ax_pseudo: longitudinal_acceleration,
+        wheels: wheels.then_some(true),
     })
 }
 

@@ -169,6 +169,8 @@ enum Command {
     Openapi,
     /// Compute a MAP and write the same JSON as `POST /v1/map`.
     Map(MapArgs),
+    /// Compute a yaw moment diagram and write the same JSON as `POST /v1/ymd`.
+    Ymd(YmdArgs),
     /// Closed-form set-up analysis, the same JSON as `POST /v1/setup/analyze`.
     Analyze(AnalyzeArgs),
     /// Telemetry math channels of a CSV log, written as CSV (as `POST /v1/kinematics`
@@ -256,6 +258,35 @@ struct KinematicsArgs {
     r_dot_window_s: f64,
 }
 
+/// Options of `gripmap ymd`.
+#[derive(Debug, clap::Args)]
+struct YmdArgs {
+    /// A preset id (formula, gp2, fsae, road).
+    #[arg(long, conflicts_with = "setup", required_unless_present = "setup")]
+    preset: Option<String>,
+    /// A set-up JSON file.
+    #[arg(long)]
+    setup: Option<std::path::PathBuf>,
+    /// Forward speed, m/s.
+    #[arg(long)]
+    u: f64,
+    /// Vehicle slip angle grid, deg: `from:to:step` (e.g. `-8:8:1`).
+    #[arg(long, allow_hyphen_values = true)]
+    beta_deg: String,
+    /// Road-wheel steer grid, deg: `from:to:step` (e.g. `-10:10:1`).
+    #[arg(long, allow_hyphen_values = true)]
+    steer_deg: String,
+    /// Pseudo longitudinal acceleration, m/s² (+0.5 power-on, −0.5 power-off).
+    #[arg(long, allow_negative_numbers = true)]
+    longitudinal_acceleration: Option<f64>,
+    /// Include per-wheel data.
+    #[arg(long)]
+    wheels: bool,
+    /// Where to write the JSON; standard output when omitted.
+    #[arg(long)]
+    out: Option<std::path::PathBuf>,
+}
+
 /// Options of `gripmap map`.
 #[derive(Debug, clap::Args)]
 struct MapArgs {
@@ -296,6 +327,7 @@ fn main() -> ExitCode {
     let mut cli = Cli::parse();
     match cli.command.take().unwrap_or(Command::Serve) {
         Command::Map(args) => report("map", map(&args, cli.max_solves)),
+        Command::Ymd(args) => report("ymd", ymd(&args, cli.max_solves)),
         Command::Analyze(args) => report("analyze", analyze(&args)),
         Command::Kinematics(args) => report("kinematics", kinematics(&args)),
         Command::Tire(TireCommand::Curves(args)) => report("tire curves", tire_curves(&args)),
@@ -348,6 +380,31 @@ fn map(args: &MapArgs, max_solves: u64) -> Result<(), String> {
     bar.finish_and_clear();
     let json = gripmap::api::map::render_json(&parsed.request, &map, parsed.wheels)
         .map_err(|e| format!("writing the MAP: {e}"))?;
+    write_out(&args.out, &json)
+}
+
+/// `gripmap ymd`: the `/v1/ymd` body from the options, validated and computed as the
+/// service would, with a progress bar on a terminal.
+fn ymd(args: &YmdArgs, max_solves: u64) -> Result<(), String> {
+    let body = gripmap::cli::ymd_body(
+        car(&args.preset, &args.setup)?,
+        args.u,
+        &args.beta_deg,
+        &args.steer_deg,
+        args.longitudinal_acceleration,
+        args.wheels,
+    )?;
+    let parsed = body.validate(max_solves).map_err(|e| describe(&e))?;
+    let bar = indicatif::ProgressBar::new(0).with_message("constant-β lines");
+    let progress = |done: usize, total: usize| {
+        bar.set_length(total as u64);
+        bar.set_position(done as u64);
+    };
+    let diagram = gripmap::ymd::compute(&parsed.request, &progress, &|| false)
+        .map_err(|_| "the computation was cancelled".to_owned())?;
+    bar.finish_and_clear();
+    let json = gripmap::api::ymd::render_json(&parsed, &diagram)
+        .map_err(|e| format!("writing the diagram: {e}"))?;
     write_out(&args.out, &json)
 }
 

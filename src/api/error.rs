@@ -496,7 +496,8 @@ macro_rules! error_set {
 }
 
 error_set!(
-    /// Errors of the MAP endpoints (`/v1/map`, `/v1/compare` and their streams).
+    /// Errors of the MAP endpoints (`/v1/map`, `/v1/compare`, `/v1/sweep`, `/v1/ymd` and
+    /// their streams).
     MapErrors = [
         MalformedJson, UnreadableBody, CrossSiteRequest, HostNotAllowed, UnknownPreset,
         BodyTooLarge, UnsupportedMediaType, InvalidInput, TooManySolves, Internal, QueueFull,

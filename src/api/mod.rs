@@ -21,6 +21,7 @@ pub mod solve;
 pub mod stream;
 pub mod sweep;
 pub mod tyres;
+pub mod ymd;
 
 pub use error::{AppError, ErrorCode};
 pub use pool::{ComputePool, JobContext, PoolConfig, PoolStatus};
@@ -164,6 +165,8 @@ fn routes() -> OpenApiRouter<AppState> {
         .routes(routes!(compare::post_compare_stream))
         .routes(routes!(sweep::post_sweep))
         .routes(routes!(sweep::post_sweep_stream))
+        .routes(routes!(ymd::post_ymd))
+        .routes(routes!(ymd::post_ymd_stream))
         .routes(routes!(analysis::post_analyze))
         .routes(routes!(analysis::post_kinematics))
 }

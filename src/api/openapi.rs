@@ -67,8 +67,8 @@ pub fn json() -> &'static str {
 pub struct StreamLine {
     /// Lines finished so far (`done`) of `total`, as they finish.
     pub progress: Option<Progress>,
-    /// The final result: the body of the plain endpoint (`/v1/map`, `/v1/compare` or
-    /// `/v1/sweep`).
+    /// The final result: the body of the plain endpoint (`/v1/map`, `/v1/compare`,
+    /// `/v1/sweep` or `/v1/ymd`).
     pub result: Option<serde_json::Value>,
     /// The final error, when the computation stopped (e.g. `deadline_exceeded`).
     pub error: Option<ErrorDetail<'static>>,
@@ -145,6 +145,8 @@ mod tests {
             "/v1/compare/stream",
             "/v1/sweep",
             "/v1/sweep/stream",
+            "/v1/ymd",
+            "/v1/ymd/stream",
             "/v1/limits",
         ] {
             assert!(doc.paths.paths.contains_key(path), "{path} documented");

@@ -226,15 +226,15 @@ fn patched(
 /// The members of a `{"from", "to", "step"}` object.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RangeMembers {
-    from: f64,
-    to: f64,
-    step: f64,
+pub(crate) struct RangeMembers {
+    pub(crate) from: f64,
+    pub(crate) to: f64,
+    pub(crate) step: f64,
 }
 
 /// Deserialises a `{"from", "to", "step"}` object, refusing an array (which serde's
 /// derived structs would match by position).
-fn range_object<'de, D: Deserializer<'de>>(
+pub(crate) fn range_object<'de, D: Deserializer<'de>>(
     deserializer: D,
     expecting: &'static str,
 ) -> Result<RangeMembers, D::Error> {

@@ -12,8 +12,8 @@
 //!   beside their bodies), and how they are written into the OpenAPI document.
 //! - [`validate`](mod@validate): set-up and grid validation, every violation reported.
 //! - [`body`]: what every body shares (reading, the car, the grid ranges).
-//! - [`map`], [`compare`], [`solve`], [`analyze`], [`kinematics`], [`sweep`]: one body
-//!   each.
+//! - [`map`], [`compare`], [`solve`], [`analyze`], [`kinematics`], [`sweep`],
+//!   [`ymd`](mod@ymd): one body each.
 //! - [`parse`]: JSON → validated [`crate::setup::SetUp`], with paths for structural
 //!   errors; [`patch`]: JSON Merge Patch; [`error`]: why a request is refused.
 
@@ -32,6 +32,7 @@ pub mod sweep;
 pub mod tyre;
 pub mod tyres;
 pub mod validate;
+pub mod ymd;
 
 pub use body::{ResolvedSetUp, parse_body};
 pub use error::RequestError;
@@ -57,6 +58,7 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
     apply::<analyze::AnalyzeBody>(doc);
     apply::<kinematics::KinematicsBody>(doc);
     sweep::apply_bounds(doc);
+    ymd::apply_bounds(doc);
     let Some(components) = doc.components.as_mut() else {
         return;
     };
@@ -82,6 +84,7 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
         "AnalyzeBody",
         "CompareEntry",
         "SweepBody",
+        "YmdBody",
     ] {
         if let Some(RefOr::T(Schema::Object(body))) = components.schemas.get_mut(component)
             && let Some(RefOr::T(Schema::Object(preset))) = body.properties.get_mut("preset")
