@@ -1338,8 +1338,8 @@ components:
           type: number
           format: double
           description: First value, deg.
-          maximum: 45
           minimum: -45
+          exclusiveMaximum: 45
         step:
           type: number
           format: double
@@ -1351,7 +1351,7 @@ components:
           format: double
           description: Last value, deg (greater than `from`).
           maximum: 45
-          minimum: -45
+          exclusiveMinimum: -45
       additionalProperties: false
     Axle:
       type: object

@@ -72,6 +72,50 @@ async fn map_writes_what_the_server_answers() {
 }
 
 #[tokio::test(flavor = "multi_thread")]
+async fn ymd_writes_what_the_server_answers() {
+    let run = gripmap(&[
+        "ymd",
+        "--preset",
+        "formula",
+        "--u",
+        "40",
+        "--beta-deg",
+        "-4:4:1",
+        "--steer-deg",
+        "-3:6:1.5",
+        "--longitudinal-acceleration",
+        "0.5",
+    ]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let written: Value = serde_json::from_slice(&run.stdout).expect("JSON");
+    let body = json!({"preset": "formula", "u": 40, "beta_deg": {"from": -4, "to": 4, "step": 1},
+        "steer_deg": {"from": -3, "to": 6, "step": 1.5}, "longitudinal_acceleration": 0.5});
+    let service = served("/v1/ymd", &body).await;
+    assert_eq!(written["constant_beta"].as_array().map(Vec::len), Some(9));
+    assert!(
+        without_time(written) == without_time(service),
+        "the CLI's diagram differs from the server's"
+    );
+    let refused = gripmap(&[
+        "ymd",
+        "--preset",
+        "formula",
+        "--u",
+        "40",
+        "--beta-deg",
+        "2:1:1",
+        "--steer-deg",
+        "0:5:1",
+    ]);
+    assert_eq!(refused.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("beta_deg.to"));
+}
+
+#[tokio::test(flavor = "multi_thread")]
 async fn analyze_prints_what_the_server_answers() {
     let run = gripmap(&[
         "analyze",

@@ -9,12 +9,22 @@ use super::map::{LONGITUDINAL_ACCELERATION, check_solve_count};
 use super::setup_rules::{FieldRule, Ruled};
 use super::solve::SPEED;
 use super::validate::Report;
-use super::{Range, RequestError};
+use super::{Bound, Range, RequestError};
 use crate::setup::{SetUp, StepRange};
 use crate::ymd::YmdRequest;
 
-/// `from` and `to` of a β or δ grid of the diagram, deg.
-pub const ANGLE: Range = Range::between(-45.0, 45.0, "deg");
+/// `from` of a β or δ grid of the diagram, deg (below `to`, so below 45).
+pub const ANGLE_FROM: Range = Range {
+    lo: Bound::Inclusive(-45.0),
+    hi: Bound::Exclusive(45.0),
+    unit: "deg",
+};
+/// `to` of a β or δ grid of the diagram, deg (above `from`, so above −45).
+pub const ANGLE_TO: Range = Range {
+    lo: Bound::Exclusive(-45.0),
+    hi: Bound::Inclusive(45.0),
+    unit: "deg",
+};
 /// Most intervals of one grid over its largest span (90°) at its smallest step.
 const MAX_INTERVALS: f64 = 2_000.0;
 /// `step` of a β or δ grid, deg: at least 90/2000, so a grid has at most 2001 values.
@@ -48,12 +58,12 @@ impl Ruled for AngleRange {
     const RULES: &'static [FieldRule<Self>] = &[
         FieldRule {
             name: "from",
-            range: ANGLE,
+            range: ANGLE_FROM,
             get: |r| Some(r.from),
         },
         FieldRule {
             name: "to",
-            range: ANGLE,
+            range: ANGLE_TO,
             get: |r| Some(r.to),
         },
         FieldRule {

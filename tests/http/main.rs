@@ -15,3 +15,4 @@ mod schema_bounds;
 mod service;
 mod sweep;
 mod tyres;
+mod ymd;

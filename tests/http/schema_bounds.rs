@@ -302,6 +302,16 @@ fn request_base(component: &str) -> (&'static str, Value, &'static str) {
         "CompareBody" => ("/v1/compare", compare, ""),
         "CompareEntry" => ("/v1/compare", compare, "/entries/1"),
         "KinematicsBody" => ("/v1/kinematics", kinematics, ""),
+        "YmdBody" | "AngleRange" => (
+            "/v1/ymd",
+            json!({"preset": "formula", "u": 30, "beta_deg": {"from": -1, "to": 1, "step": 1},
+                   "steer_deg": {"from": 0, "to": 2, "step": 1}}),
+            if component == "YmdBody" {
+                ""
+            } else {
+                "/beta_deg"
+            },
+        ),
         other => panic!("no base body for {other}"),
     }
 }
@@ -336,6 +346,8 @@ async fn every_numeric_request_bound_is_the_servers() {
         "CompareBody",
         "CompareEntry",
         "KinematicsBody",
+        "YmdBody",
+        "AngleRange",
     ] {
         for (name, property) in request_properties(&doc, component) {
             let (items, schema) = if property["items"].is_object() {
@@ -391,6 +403,15 @@ async fn every_numeric_request_bound_is_the_servers() {
                 if component == "SteerRange" && name == "to" {
                     body["steer_deg"]["from"] = json!(0.0_f64.min(value));
                     body["steer_deg"]["step"] = json!(1.0);
+                }
+                // An angle grid of the diagram: the other end at its far bound, few
+                // points.
+                if component == "AngleRange" {
+                    body["beta_deg"] = match name.as_str() {
+                        "from" => json!({"to": 45, "step": 1}),
+                        "to" => json!({"from": -45, "step": 1}),
+                        _ => json!({"from": 0, "to": 0.04}),
+                    };
                 }
                 let value_json = if items { json!([value]) } else { json!(value) };
                 let target = if at.is_empty() {

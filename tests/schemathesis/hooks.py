@@ -52,7 +52,8 @@ def ndjson(ctx, response):
 #   u = 5e-324 m/s) is what `/v1/solve` computes; no schema can know it.
 DOCUMENTED_CODES = [
     ("solve budget", {"POST /v1/map", "POST /v1/map/stream", "POST /v1/compare",
-                      "POST /v1/compare/stream"}, "too_many_solves"),
+                      "POST /v1/compare/stream", "POST /v1/ymd", "POST /v1/ymd/stream"},
+     "too_many_solves"),
     ("beyond the limit", {"POST /v1/solve"}, "beyond_limit"),
 ]
 
@@ -68,6 +69,8 @@ PATCH = ("a preset's patch (the merged set-up's rules)",
 FIELD_RULES = [
     # model.md section 2 and the grid: one member bounded by another
     ("a member bounded by another", None, r"(^|\.)steer_deg\.to$", r"^must be greater than steer_deg\.from \("),
+    ("a member bounded by another", {"POST /v1/ymd", "POST /v1/ymd/stream"}, r"^beta_deg\.to$",
+     r"^must be greater than beta_deg\.from \("),
     ("a member bounded by another", None, r"(^|\.)speeds\.to$", r"^must be ≥ from = .*: a range is from:to:step$"),
     ("a member bounded by another", None, r"(^|\.)speeds\[\d+\]$", r"^must be greater than the previous speed .*: speeds must increase"),
     ("a member bounded by another", None, r"(^|\.)roll_center_height$", r"^must not exceed cg_height \("),
