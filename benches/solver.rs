@@ -1,7 +1,8 @@
 //! Speed of the solver: (a) one solve from a continuation predictor, (b) one
 //! constant-speed line at 40 m/s, (c) the reference MAP of the solver issue; (a) and
 //! (b) also with the Magic Formula 6.1 sample tyre on all four wheels (`_mf61`), (c)
-//! also for the `formula-mf` preset (race_slick on all four wheels).
+//! also for the `formula-mf` preset (race_slick on all four wheels); (d) the sweep of
+//! issue 11; (e) a yaw moment diagram against a MAP of as many points.
 //!
 //! Run with `cargo bench --bench solver`.
 
@@ -167,5 +168,58 @@ fn sweep(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, single_solve, one_line, reference_map, sweep);
+/// Issue 12's YMD figure: a yaw moment diagram of 41 β × 41 δ (both −10…10° step
+/// 0.5°) at 40 m/s against a MAP of 41 speeds (20–60 m/s) × 41 steer values (0–10°
+/// step 0.25°, no steer lines or ã_y levels), both on all threads (goal: the diagram
+/// within 2× the MAP).
+fn ymd_against_map(c: &mut Criterion) {
+    let mut group = c.benchmark_group("e_ymd");
+    group.sample_size(20);
+    let setup = formula();
+    let angles = StepRange {
+        from: -10.0,
+        to: 10.0,
+        step: 0.5,
+    };
+    let diagram = gripmap::ymd::YmdRequest {
+        setup: setup.clone(),
+        u: 40.0,
+        ax_pseudo: 0.0,
+        beta_deg: angles.clone(),
+        steer_deg: angles,
+    };
+    group.bench_function("ymd_41x41", |b| {
+        b.iter(|| {
+            gripmap::ymd::compute(black_box(&diagram), &|_, _| {}, &|| false)
+                .expect("not cancelled")
+        })
+    });
+    let map = MapRequest {
+        setup,
+        grid: Grid {
+            speeds: (0..41).map(|k| 20.0 + f64::from(k)).collect(),
+            steer_deg: StepRange {
+                from: 0.0,
+                to: 10.0,
+                step: 0.25,
+            },
+            steer_lines_deg: vec![],
+            ay_levels: vec![],
+        },
+        ax_pseudo: 0.0,
+    };
+    group.bench_function("map_41x41", |b| {
+        b.iter(|| compute(black_box(&map), &|_, _| {}, &|| false).expect("not cancelled"))
+    });
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    single_solve,
+    one_line,
+    reference_map,
+    sweep,
+    ymd_against_map
+);
 criterion_main!(benches);
