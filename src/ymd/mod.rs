@@ -103,7 +103,7 @@ pub struct SteerLine {
     pub rows: YmdRows,
 }
 
-/// The grid point of largest |ã_y|.
+/// The grid point of largest |ã_y| (the left turn's when both turns reach it to 1e-9).
 #[derive(Clone, Debug, PartialEq, Serialize, utoipa::ToSchema)]
 pub struct GridMaximum {
     /// ã_y, m/s².
@@ -244,16 +244,22 @@ pub fn compute(
     })
 }
 
-/// The grid point of largest |ã_y| over the constant-β lines.
+/// The grid point of largest |ã_y| over the constant-β lines (a left turn on a tie).
 fn grid_maximum(lines: &[BetaLine]) -> Option<GridMaximum> {
     lines
         .iter()
         .flat_map(|l| (0..l.rows.len()).map(move |k| (l, k)))
-        .max_by(|(a, i), (b, j)| {
-            a.rows.points[*i]
-                .ay
-                .abs()
-                .total_cmp(&b.rows.points[*j].ay.abs())
+        .reduce(|best, next| {
+            let (a, b) = (best.0.rows.points[best.1].ay, next.0.rows.points[next.1].ay);
+            // A mirror-symmetric car's diagram is symmetric but for rounding: the left
+            // turn (ã_y > 0) wins a tie to 1e-9.
+            let larger = b.abs() > a.abs() * (1.0 + 1e-9);
+            let tie_to_the_left = b > 0.0 && a < 0.0 && b.abs() >= a.abs() * (1.0 - 1e-9);
+            if larger || tie_to_the_left {
+                next
+            } else {
+                best
+            }
         })
         .map(|(l, k)| {
             let p = &l.rows.points[k];

@@ -19,6 +19,7 @@ import { downloadReport as saveReport } from './report.js';
 import { Analysis } from './analysis.js';
 import { Telemetry } from './telemetry.js';
 import { Tyres } from './tyres.js';
+import { Ymd } from './ymd.js';
 import { distribute, noErrors } from './errors.js';
 import { esc } from './html.js';
 import { plotly2d } from './figures/plotly.js';
@@ -151,6 +152,7 @@ function subscribeRenders() {
     fillGrid(s);
     panel.refresh();
     if (view.result) view.draw();
+    ymd.draw();
   }));
   store.subscribe(when((s) => [s.entries.map((e) => [e.label, e.base, e.ax, e.setup]), s.active, s.entries.map((e) => hasUnread(s, e)), s.errors.version], (v, s) => fillEntries(s)));
   let selected = null;
@@ -529,7 +531,7 @@ async function solvePoint(u, delta, entryIndex) {
   }
 }
 
-// ---------- tabs: the MAP, the set-up analysis, telemetry, tyres ----------
+// ---------- tabs: the MAP, the set-up analysis, telemetry, tyres, the YMD ----------
 const currentTab = () => $('figures').dataset.tab;
 
 function showTab(tab) {
@@ -543,6 +545,7 @@ function showTab(tab) {
   if (tab === 'analysis') analysis.shown();
   if (tab === 'telemetry') telemetry.shown();
   if (tab === 'tyres') tyres.shown();
+  if (tab === 'ymd') ymd.shown();
 }
 
 /** The set-up the form holds changed (or another one is selected). */
@@ -550,6 +553,7 @@ function setupChanged() {
   analysis.schedule();
   telemetry.prefill(active().setup);
   tyres.axles();
+  ymd.setupChanged();
 }
 
 const analysis = new Analysis({ setup: () => (store.state ? active().setup : null), label: () => (store.state ? active().label : ''), shown: () => currentTab() === 'analysis' });
@@ -576,6 +580,12 @@ const tyres = new Tyres({
     for (const side of ['front', 'rear']) useTyre([side], preset.setup[side].tire);
     return true;
   },
+});
+const ymd = new Ymd({
+  setup: () => (store.state ? active().setup : null),
+  ax: () => (store.state ? active().ax : 0),
+  units: () => new U.Units(store.state ? store.state.units : undefined),
+  shown: () => currentTab() === 'ymd',
 });
 // The form names the built-in tyres once their list is here.
 tyres.onNames = () => store.state && fillEntry(store.state);

@@ -969,6 +969,100 @@ await step('tyres: a built-in tyre\'s curves, an uploaded .tir on the rear axle,
   await page.click('.tabs button[data-tab="map"]');
 });
 
+/** In the page: what the YMD figure holds. */
+function ymdFigure() {
+  return page.evaluate(() => {
+    const el = document.getElementById('fig-ymd');
+    const data = el.data || [];
+    const real = (a) => Array.isArray(a) && a.length > 0 && a.every((v) => typeof v === 'number' && Number.isFinite(v));
+    return {
+      traces: data.map((t) => ({ name: t.name, group: t.legendgroup || null, color: t.line?.color, n: (t.x || []).length, real: real(t.x) && real(t.y), y: Array.from(t.y || []), x: Array.from(t.x || []), text: Array.from(t.text || []) })),
+      xtitle: el._fullLayout?.xaxis.title.text,
+      ytitle: el._fullLayout?.yaxis.title.text,
+      ticks: el._fullLayout?.xaxis.ticktext || null,
+    };
+  });
+}
+
+await step('ymd: the yaw moment diagram of the selected set-up, its trim points and key figures, g, hover, bad input, three sizes', async () => {
+  await page.setViewportSize({ width: 1600, height: 1000 });
+  // ã_y in m/s² (an earlier step left g on).
+  await page.click('.seg[data-unit="acc"] button[data-value="ms2"]');
+  await page.click('#tab-ymd-button');
+  await page.waitForFunction(() => document.body.dataset.ymd === 'ready');
+  const direct = await page.evaluate(async () => {
+    const s = window.gripmap.state;
+    const e = s.entries[s.active];
+    const body = { setup: e.setup, u: 40, beta_deg: { from: -8, to: 8, step: 1 }, steer_deg: { from: -10, to: 10, step: 1 }, longitudinal_acceleration: e.ax };
+    return fetch('/v1/ymd', { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body) }).then((r) => r.json());
+  });
+  let fig = await ymdFigure();
+  const beta = fig.traces.filter((t) => t.group === 'beta');
+  const delta = fig.traces.filter((t) => t.group === 'delta');
+  const trim = fig.traces.find((t) => t.name === 'trim (N = 0)');
+  check(beta.length === direct.constant_beta.length && delta.length === direct.constant_steer.length, `YMD lines: ${beta.length} β, ${delta.length} δ against ${direct.constant_beta.length}, ${direct.constant_steer.length}`);
+  check(beta.every((t) => t.real && t.n === 21) && delta.every((t) => t.real && t.n === 17), 'a YMD line without its points');
+  // Two colour families: blues for β, oranges for δ.
+  check(beta.every((t) => /^hsl\(212,/.test(t.color)) && delta.every((t) => /^hsl\(24,/.test(t.color)), `YMD colours: ${beta[0].color}, ${delta[0].color}`);
+  // The drawn C_N are the server's, the trim points on C_N = 0 at the server's ã_y.
+  check(JSON.stringify(beta[8].y) === JSON.stringify(direct.constant_beta[8].points.cn), 'the β = 0 line is not the server\'s');
+  const trims = [...direct.trim.ay].sort((a, b) => a - b);
+  check(trim && trim.y.every((y) => y === 0) && JSON.stringify([...trim.x].sort((a, b) => a - b)) === JSON.stringify(trims), `trim points drawn: ${trim && trim.x.length} against ${trims.length}`);
+  check(/\(m\/s²\)/.test(fig.xtitle) && /C<sub>N<\/sub>/.test(fig.ytitle), `YMD axes: ${fig.xtitle} | ${fig.ytitle}`);
+  const table = await page.textContent('#ymd-table');
+  const limit = direct.max_trim_ay.ay.toFixed(2);
+  check(table.includes(limit) && /∂N\/∂β/.test(table) && /∂N\/∂δ/.test(table), `YMD key figures: ${table}`);
+  // Hover: β, δ, ã_y and N of the point.
+  const box = await page.locator('#fig-ymd .nsewdrag').first().boundingBox();
+  const point = await page.evaluate(() => {
+    const el = document.getElementById('fig-ymd');
+    const t = el.data[8];
+    const k = 15;
+    const xa = el._fullLayout.xaxis;
+    const ya = el._fullLayout.yaxis;
+    return { x: xa.l2p(t.x[k]), y: ya.l2p(t.y[k]), beta: t.customdata[k][0], delta: t.customdata[k][1] };
+  });
+  await page.mouse.move(box.x + point.x, box.y + point.y);
+  await page.waitForSelector('#fig-ymd .hoverlayer .hovertext', { timeout: 5000 });
+  const hover = await page.textContent('#fig-ymd .hoverlayer');
+  check(/β = /.test(hover) && /δ = /.test(hover) && /ã/.test(hover) && /N = .*N m/.test(hover), `YMD hover says: ${hover}`);
+  await shot('14-ymd-1600x1000');
+
+  // In g: the same data, the axis and the table in g.
+  await page.click('.seg[data-unit="acc"] button[data-value="g"]');
+  await page.waitForFunction(() => /\(g\)/.test(document.getElementById('fig-ymd')._fullLayout?.xaxis.title.text || ''));
+  fig = await ymdFigure();
+  check(JSON.stringify(fig.traces[8].x) === JSON.stringify(beta[8].x), 'the YMD data changed with the units');
+  check((await page.textContent('#ymd-table')).includes((direct.max_trim_ay.ay / 9.81).toFixed(3)), `the YMD table in g: ${await page.textContent('#ymd-table')}`);
+  await page.click('.seg[data-unit="acc"] button[data-value="ms2"]');
+
+  // A bad grid: the field is named at its input, the figure stays.
+  expected = [/status of 422/];
+  await page.fill('#ymd-beta-to', '-9');
+  await page.click('#ymd-compute');
+  await page.waitForFunction(() => document.body.dataset.ymd === 'error');
+  const marked = await page.$eval('#ymd-beta-to', (el) => el.closest('.inline-field').classList.contains('has-error'));
+  check(/beta_deg\.to/.test(await page.textContent('#ymd-errors')) && marked, 'the YMD error does not name beta_deg.to at its input');
+  expected = [];
+  await page.fill('#ymd-beta-to', '8');
+  await page.click('#ymd-compute');
+  await page.waitForFunction(() => document.body.dataset.ymd === 'ready');
+
+  for (const [width, height] of [[1024, 768], [390, 844]]) {
+    await page.setViewportSize({ width, height });
+    const overflowing = () => [document.documentElement, document.body, document.getElementById('figures')].filter((el) => el.scrollWidth > el.clientWidth).map((el) => `${el.id || el.tagName}: ${el.scrollWidth} > ${el.clientWidth}`);
+    let sideways = await page.evaluate(overflowing);
+    for (let waited = 0; sideways.length && waited < 3000; waited += 100) {
+      await page.waitForTimeout(100);
+      sideways = await page.evaluate(overflowing);
+    }
+    check(sideways.length === 0, `the YMD tab at ${width}×${height} scrolls sideways: ${sideways.join(', ')}`);
+    await shot(`14-ymd-${width}x${height}`);
+  }
+  await page.setViewportSize({ width: 1366, height: 768 });
+  await page.click('.tabs button[data-tab="map"]');
+});
+
 await step('stability: gp2\'s unstable parts dashed, its loss points marked, the panel\'s eigenvalues and gradients', async () => {
   const ctx = await newContext({ viewport: { width: 1600, height: 1000 } });
   const p = await ctx.newPage();
