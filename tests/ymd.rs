@@ -220,7 +220,12 @@ fn largest_trimmed_ay_is_the_map_limit() {
             max_ay.ay
         );
         // the grids are symmetric and so are the cars: the left turn is reported
-        assert!(max_ay.ay > 0.0 && trim.ay > 0.0, "{id}: {} and {}", max_ay.ay, trim.ay);
+        assert!(
+            max_ay.ay > 0.0 && trim.ay > 0.0,
+            "{id}: {} and {}",
+            max_ay.ay,
+            trim.ay
+        );
     }
 }
 
