@@ -2429,7 +2429,7 @@ components:
           description: Road-wheel steer δ of the constant-steer lines, deg.
     GridMaximum:
       type: object
-      description: The grid point of largest |ã_y|.
+      description: The grid point of largest |ã_y| (the left turn's when both turns reach it to 1e-9).
       required:
       - ay
       - ay_g
