@@ -4974,12 +4974,12 @@ components:
       - type: object
         required:
         - u
-        - beta_deg
-        - steer_deg
         properties:
           beta_deg:
-            $ref: '#/components/schemas/AngleRange'
-            description: Vehicle slip angle grid β, deg (required; v = u·radians(β)).
+            oneOf:
+            - $ref: '#/components/schemas/AngleRange'
+              description: Vehicle slip angle grid β, deg (v = u·radians(β)); default −8…8 step 1.
+            - type: 'null'
           longitudinal_acceleration:
             type:
             - number
@@ -5013,8 +5013,10 @@ components:
               description: A complete set-up.
             - type: 'null'
           steer_deg:
-            $ref: '#/components/schemas/AngleRange'
-            description: Road-wheel steer grid δ, deg (required).
+            oneOf:
+            - $ref: '#/components/schemas/AngleRange'
+              description: Road-wheel steer grid δ, deg; default −10…10 step 1.
+            - type: 'null'
           u:
             type: number
             format: double
@@ -5058,7 +5060,7 @@ components:
               type: 'null'
       description: |-
         Body of `POST /v1/ymd`: a car (exactly one of `setup` and `preset`, the preset
-        optionally with a `patch`), the speed and the two grids. The diagram has
+        optionally with a `patch`), the speed and the two grids (each with a default). The diagram has
         (β values) × (δ values) points, at most the server's solve budget.
     YmdPointColumns:
       allOf:

@@ -122,12 +122,12 @@ pub fn angle_range(text: &str) -> Result<AngleRange, String> {
 }
 
 /// The `/v1/ymd` body of a car at speed `u` (m/s) with the β and δ grids
-/// (`from:to:step`, deg) and a_x^p (m/s²).
+/// (`from:to:step`, deg; the body's defaults when not given) and a_x^p (m/s²).
 pub fn ymd_body(
     car: Car,
     u: f64,
-    beta_deg: &str,
-    steer_deg: &str,
+    beta_deg: &Option<String>,
+    steer_deg: &Option<String>,
     longitudinal_acceleration: Option<f64>,
     wheels: bool,
 ) -> Result<YmdBody, String> {
@@ -137,8 +137,8 @@ pub fn ymd_body(
         preset,
         patch: None,
         u: Some(u),
-        beta_deg: option("beta-deg", &Some(beta_deg.to_owned()), angle_range)?,
-        steer_deg: option("steer-deg", &Some(steer_deg.to_owned()), angle_range)?,
+        beta_deg: option("beta-deg", beta_deg, angle_range)?,
+        steer_deg: option("steer-deg", steer_deg, angle_range)?,
         ax_pseudo: longitudinal_acceleration,
         wheels: wheels.then_some(true),
     })

@@ -270,12 +270,12 @@ struct YmdArgs {
     /// Forward speed, m/s.
     #[arg(long)]
     u: f64,
-    /// Vehicle slip angle grid, deg: `from:to:step` (e.g. `-8:8:1`).
+    /// Vehicle slip angle grid, deg: `from:to:step`; default `-8:8:1`.
     #[arg(long, allow_hyphen_values = true)]
-    beta_deg: String,
-    /// Road-wheel steer grid, deg: `from:to:step` (e.g. `-10:10:1`).
+    beta_deg: Option<String>,
+    /// Road-wheel steer grid, deg: `from:to:step`; default `-10:10:1`.
     #[arg(long, allow_hyphen_values = true)]
-    steer_deg: String,
+    steer_deg: Option<String>,
     /// Pseudo longitudinal acceleration, m/s² (+0.5 power-on, −0.5 power-off).
     #[arg(long, allow_negative_numbers = true)]
     longitudinal_acceleration: Option<f64>,

@@ -75,7 +75,7 @@ impl Ruled for AngleRange {
 }
 
 /// Body of `POST /v1/ymd`: a car (exactly one of `setup` and `preset`, the preset
-/// optionally with a `patch`), the speed and the two grids. The diagram has
+/// optionally with a `patch`), the speed and the two grids (each with a default). The diagram has
 /// (β values) × (δ values) points, at most the server's solve budget.
 #[derive(Clone, Debug, PartialEq, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
@@ -89,11 +89,9 @@ pub struct YmdBody {
     /// Forward speed u, m/s (required).
     #[schema(required = true, nullable = false)]
     pub u: Option<f64>,
-    /// Vehicle slip angle grid β, deg (required; v = u·radians(β)).
-    #[schema(required = true, nullable = false)]
+    /// Vehicle slip angle grid β, deg (v = u·radians(β)); default −8…8 step 1.
     pub beta_deg: Option<AngleRange>,
-    /// Road-wheel steer grid δ, deg (required).
-    #[schema(required = true, nullable = false)]
+    /// Road-wheel steer grid δ, deg; default −10…10 step 1.
     pub steer_deg: Option<AngleRange>,
     /// Pseudo longitudinal acceleration a_x^p, m/s²; default 0.
     #[serde(rename = "longitudinal_acceleration")]
@@ -134,15 +132,21 @@ pub fn parse_ymd(body: serde_json::Value, max_solves: u64) -> Result<ValidatedYm
     parse_body::<YmdBody>(body)?.validate(max_solves)
 }
 
+/// The β grid of a request that gives none, deg.
+pub const DEFAULT_BETA: AngleRange = AngleRange {
+    from: -8.0,
+    to: 8.0,
+    step: 1.0,
+};
+/// The δ grid of a request that gives none, deg.
+pub const DEFAULT_STEER: AngleRange = AngleRange {
+    from: -10.0,
+    to: 10.0,
+    step: 1.0,
+};
+
 /// Checks one grid (`path` is `beta_deg` or `steer_deg`): its table, and `to` > `from`.
-fn check_range(report: &mut Report, path: &str, range: Option<AngleRange>, what: &str) {
-    let Some(r) = range else {
-        report.push(
-            path,
-            format!("missing field `{path}` ({what}: {{\"from\", \"to\", \"step\"}}, deg)"),
-        );
-        return;
-    };
+fn check_range(report: &mut Report, path: &str, r: AngleRange) {
     report.rules(path, &r);
     if r.from.is_finite() && r.to.is_finite() && r.to <= r.from {
         report.push(
@@ -170,22 +174,12 @@ impl YmdBody {
         if self.u.is_none() {
             report.push("u", "missing field `u` (forward speed, m/s)");
         }
-        check_range(
-            &mut report,
-            "beta_deg",
-            self.beta_deg,
-            "vehicle slip angle grid",
-        );
-        check_range(
-            &mut report,
-            "steer_deg",
-            self.steer_deg,
-            "road-wheel steer grid",
-        );
+        let beta = self.beta_deg.unwrap_or(DEFAULT_BETA);
+        let steer = self.steer_deg.unwrap_or(DEFAULT_STEER);
+        check_range(&mut report, "beta_deg", beta);
+        check_range(&mut report, "steer_deg", steer);
         report.finish().map_err(RequestError::Invalid)?;
-        let (Some(car), Some(u), Some(beta), Some(steer)) =
-            (car, self.u, self.beta_deg, self.steer_deg)
-        else {
+        let (Some(car), Some(u)) = (car, self.u) else {
             // `finish` passed, so every part was given and valid; be safe regardless.
             return Err(RequestError::Internal("incomplete ymd request".to_owned()));
         };
@@ -252,7 +246,6 @@ mod tests {
                 "longitudinal_acceleration",
                 "beta_deg.step",
                 "beta_deg.to",
-                "steer_deg"
             ]
         );
         assert_eq!(

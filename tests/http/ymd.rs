@@ -114,7 +114,6 @@ async fn bad_diagrams_are_422s_naming_the_field() {
     };
     for (body, path) in [
         (without("u"), "u"),
-        (without("beta_deg"), "beta_deg"),
         (with("u", json!(-1)), "u"),
         (
             with("beta_deg", json!({"from": 3, "to": 1, "step": 1})),
@@ -141,6 +140,11 @@ async fn bad_diagrams_are_422s_naming_the_field() {
             "{body}: {answer}"
         );
     }
+    // Without grids: the defaults, β −8…8° and δ −10…10° by 1°.
+    let (status, answer) = post_json(&base, "/v1/ymd", &without("beta_deg")).await;
+    assert_eq!(status, 200, "{answer}");
+    assert_eq!(answer["constant_beta"].as_array().map(Vec::len), Some(17));
+    assert_eq!(answer["provenance"]["beta_deg"]["from"], -8.0);
     let small = start(Config {
         max_solves: 100,
         ..Config::default()
