@@ -7,6 +7,7 @@
 //! - [`request`]: the transport-neutral request layer: rules (one table per set-up
 //!   type, also written into the OpenAPI schema), validation, JSON Merge Patch.
 //! - [`model`]: tyre, suspension and load transfer, differential, vehicle residual.
+//! - [`ymd`]: the yaw moment diagram (section 16) at one speed.
 //! - [`analysis`]: closed-form set-up analysis (section 9) and telemetry channels (section 10).
 //! - [`library`]: the set-up library: saved, versioned set-ups in SQLite or PostgreSQL.
 //! - [`cli`]: the command line's option parsing into request bodies.
@@ -21,3 +22,4 @@ pub mod model;
 pub mod request;
 pub mod setup;
 pub mod solve;
+pub mod ymd;
