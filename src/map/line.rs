@@ -5,7 +5,7 @@ use super::point::{Columns, Point, PointColumns};
 use crate::model::Vehicle;
 use crate::model::tyre::Tyre;
 use crate::solve::continuation::{self, Branch, BranchPoint, Cancelled, End, PointRole};
-use crate::solve::problem::DELTA;
+use crate::solve::problem::{DELTA, Y};
 use crate::solve::refine::{self, RefineError};
 use crate::solve::stability::{self, LossKind};
 use crate::solve::{Problem, Solution};
@@ -253,6 +253,65 @@ pub fn line_limit<T: Tyre>(
         stability_loss: stability_loss(&problem, &branch),
         solves: solver.solves,
     })
+}
+
+/// The state of the limit of the line of `problem` over the steer grid `grid_deg`
+/// (deg): the extended scaled unknown where [`line_limit`] finds its limit, the
+/// limit's kind, and the traced branch (for further solves on it). `None` for the
+/// state when the line has no point. The same choice as [`line_limit`], made on the
+/// states.
+pub fn limit_state<T: Tyre>(
+    problem: &Problem<'_, T>,
+    grid_deg: &[f64],
+    cancelled: &dyn Fn() -> bool,
+) -> Result<(Option<(Y, LimitKind)>, Branch), Cancelled> {
+    let last_deg = grid_deg.last().copied().unwrap_or(0.0);
+    let branch = continuation::trace(problem, last_deg.to_radians(), cancelled)?;
+    let solver = LineSolver {
+        problem,
+        branch: &branch,
+        solves: 0,
+        failures: 0,
+    };
+    let reach = solver.reach(last_deg.to_radians());
+    let d = branch.direction;
+    let ay = |y: &Y| d * problem.ay(y);
+    let mut best: Option<(Y, LimitKind)> = branch
+        .points
+        .iter()
+        .filter(|p| d * (reach - p.y[DELTA]) >= 0.0)
+        .filter(|p| matches!(p.role, PointRole::Start | PointRole::AyMaximum))
+        .map(|p| {
+            let kind = if p.role == PointRole::AyMaximum {
+                LimitKind::Maximum
+            } else {
+                LimitKind::None
+            };
+            (p.y, kind)
+        })
+        .reduce(|a, b| if ay(&b.0) > ay(&a.0) { b } else { a });
+    let end = match branch.end {
+        End::Range => {
+            let delta = last_deg.to_radians();
+            if solver.within(delta, reach) {
+                refine::at_delta(problem, &branch, delta).ok().map(|s| s.y)
+            } else {
+                None
+            }
+        }
+        _ => branch.points.last().map(|p| p.y),
+    };
+    if let Some(end) = end
+        && best.as_ref().is_none_or(|b| ay(&end) > ay(&b.0))
+    {
+        let kind = if branch.end == End::Fold {
+            LimitKind::Fold
+        } else {
+            LimitKind::Range
+        };
+        best = Some((end, kind));
+    }
+    Ok((best, branch))
 }
 
 /// Where the traced `branch` of `problem` loses stability, for the answer.

@@ -14,6 +14,7 @@ pub mod compare;
 pub mod grip;
 pub mod line;
 pub mod point;
+pub mod sensitivity;
 pub mod single;
 pub mod surface;
 pub mod sweep;

@@ -1,12 +1,12 @@
 //! Differential laws, the residual R5 of model.md section 6.
 
-use super::Scalar;
+use super::{Mixed, Param};
 use crate::setup;
 use std::f64::consts::FRAC_PI_2;
 
 /// A differential law with its constants.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Differential {
+pub enum Differential<S = f64> {
     /// Equal torques: F_x21 = F_x22.
     Open,
     /// Equal wheel speeds: Δω = 0.
@@ -14,15 +14,23 @@ pub enum Differential {
     /// Torque bias (7.25)–(7.26), valid in power-on and power-off.
     LimitedSlip {
         /// ln η_h (η_h the internal efficiency).
-        ln_efficiency: f64,
+        ln_efficiency: S,
         /// χ, s.
-        sharpness: f64,
+        sharpness: S,
     },
 }
 
 impl Differential {
     /// The law of a set-up's differential.
     pub fn new(d: &setup::Differential) -> Self {
+        Self::from_fields(d, &mut |_, v| v)
+    }
+}
+
+impl<S: Param> Differential<S> {
+    /// [`Differential::new`] with each set-up field read through `field(path, value)`
+    /// (paths as `driveline.differential.efficiency`).
+    pub fn from_fields(d: &setup::Differential, field: &mut dyn FnMut(&str, f64) -> S) -> Self {
         match *d {
             setup::Differential::Open => Self::Open,
             setup::Differential::Locked => Self::Locked,
@@ -30,8 +38,8 @@ impl Differential {
                 efficiency,
                 sharpness,
             } => Self::LimitedSlip {
-                ln_efficiency: efficiency.ln(),
-                sharpness,
+                ln_efficiency: field("driveline.differential.efficiency", efficiency).ln(),
+                sharpness: field("driveline.differential.sharpness", sharpness),
             },
         }
     }
@@ -41,12 +49,12 @@ impl Differential {
     /// `locked_force_scale` is m g r_2/(1 m/s) (N s/rad), which turns the locked law
     /// Δω = 0 into a force for the acceptance test and for Newton's scaling.
     #[inline]
-    pub fn residual<D: Scalar>(
+    pub fn residual<D: Mixed<S>>(
         &self,
         fx21: D,
         fx22: D,
         delta_omega: D,
-        locked_force_scale: f64,
+        locked_force_scale: S,
     ) -> D {
         match *self {
             Self::Open => fx22 - fx21,

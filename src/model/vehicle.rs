@@ -9,49 +9,58 @@
 
 use super::differential::Differential;
 use super::suspension::RollMap;
-use super::tyre::{AnyTyre, Tyre, WheelSide};
-use super::{GRAVITY, Scalar};
-use crate::setup::{Axle, SetUp};
+use super::tyre::{AnyTyre, MagicFormulaV1, SetUpTyre, Tyre, TyreLaw, WheelSide};
+use super::{GRAVITY, Mixed, Param, Scalar};
+use crate::setup::SetUp;
+use crate::setup::TyreModel;
+
+/// Radians per degree, the factor of `f64::to_radians` (so that the `f64` constants
+/// are what they were).
+const RAD_PER_DEG: f64 = std::f64::consts::PI / 180.0;
 
 /// A set-up turned into the constants of the model, ready to evaluate residuals.
+///
+/// `S` is the scalar of the constants: `f64` for every solve, or a dual number of
+/// [`crate::model::SetUpDual`] whose derivatives are with respect to set-up fields
+/// ([`Vehicle::with_field_derivatives`], model.md section 15).
 #[derive(Clone, Debug)]
-pub struct Vehicle<T = AnyTyre> {
+pub struct Vehicle<T = AnyTyre, S = f64> {
     /// m, kg.
-    pub(crate) mass: f64,
+    pub(crate) mass: S,
     /// a1 (G to front axle), m.
-    pub(crate) a1: f64,
+    pub(crate) a1: S,
     /// a2 (G to rear axle), m.
-    pub(crate) a2: f64,
+    pub(crate) a2: S,
     /// l = a1 + a2, m.
-    pub(crate) wheelbase: f64,
+    pub(crate) wheelbase: S,
     /// h, m.
-    pub(crate) cg_height: f64,
+    pub(crate) cg_height: S,
     /// J_z, kg m² (only transients need it: model.md section 13).
-    pub(crate) yaw_inertia: f64,
+    pub(crate) yaw_inertia: S,
     /// t_i, m.
-    pub(crate) track: [f64; 2],
+    pub(crate) track: [S; 2],
     /// 1 − t_i/(2 c_i): camber change per radian of suspension roll (1 for c_i = ∞).
-    camber_gain: [f64; 2],
+    camber_gain: [S; 2],
     /// γ_i^0, rad.
-    static_camber: [f64; 2],
+    static_camber: [S; 2],
     /// δ_i^0, rad (toe-in positive).
-    static_toe: [f64; 2],
+    static_toe: [S; 2],
     /// Roll steer s_i, rad/rad.
-    roll_steer: [f64; 2],
+    roll_steer: [S; 2],
     /// τ1 (dimensionless).
-    pub(crate) steering_ratio: f64,
+    pub(crate) steering_ratio: S,
     /// ε1 t1/(2 l), 1/rad: the Ackermann term A = this · δ².
-    ackermann_term: f64,
+    ackermann_term: S,
     /// ζ_i = ½ ρ_a S_a C_zi, N s²/m².
-    pub(crate) downforce: [f64; 2],
+    pub(crate) downforce: [S; 2],
     /// ½ ρ_a S_a C_x, N s²/m².
-    pub(crate) drag: f64,
+    pub(crate) drag: S,
     /// r_2, m.
-    pub(crate) rolling_radius: f64,
+    pub(crate) rolling_radius: S,
     /// The law R5.
-    pub(crate) differential: Differential,
+    pub(crate) differential: Differential<S>,
     /// The linear roll / load-transfer map.
-    pub(crate) roll: RollMap,
+    pub(crate) roll: RollMap<S>,
     /// Front and rear tyre.
     tyres: [T; 2],
 }
@@ -123,37 +132,8 @@ impl Vehicle<AnyTyre> {
 impl<T: Tyre> Vehicle<T> {
     /// The model of a set-up with the given front and rear tyres.
     pub fn with_tyres(setup: &SetUp, tyres: [T; 2]) -> Self {
-        let l = setup.wheelbase;
-        let a2 = setup.front_weight_fraction * l;
-        let axles: [&Axle; 2] = [&setup.front, &setup.rear];
-        let zeta = |area: f64| 0.5 * setup.aero.air_density * area;
-        Self {
-            mass: setup.mass,
-            a1: l - a2,
-            a2,
-            wheelbase: l,
-            cg_height: setup.cg_height,
-            yaw_inertia: setup.yaw_inertia,
-            track: axles.map(|a| a.track),
-            // (7.15): Δγ_i = −((t_i/2 − c_i)/c_i) φ_i^s + φ_i^p = (1 − t_i/(2 c_i)) φ_i^s + φ_i^p
-            camber_gain: axles.map(|a| a.camber_arm.map_or(1.0, |c| 1.0 - a.track / (2.0 * c))),
-            static_camber: axles.map(|a| a.static_camber_deg.to_radians()),
-            static_toe: axles.map(|a| a.static_toe_deg.to_radians()),
-            roll_steer: axles.map(|a| a.roll_steer),
-            steering_ratio: setup.steering.ratio,
-            ackermann_term: setup.steering.ackermann * setup.front.track / (2.0 * l),
-            downforce: [
-                zeta(setup.aero.front_downforce_area),
-                zeta(setup.aero.rear_downforce_area),
-            ],
-            drag: zeta(setup.aero.drag_area),
-            rolling_radius: setup.driveline.rolling_radius,
-            differential: Differential::new(&setup.driveline.differential),
-            roll: RollMap::new(setup),
-            tyres,
-        }
+        Self::from_fields(setup, tyres, &mut |_, v| v)
     }
-
     /// Whether some wheel of a solved state uses its tyre outside the range the tyre
     /// was fitted on (model.md section 12's `tire_outside_range`; wheels in the order
     /// of [`Equilibrium::wheels`]).
@@ -167,25 +147,83 @@ impl<T: Tyre> Vehicle<T> {
             self.tyres[k / 2].outside_range(side, w.z, w.gamma, w.sigma_x, w.sigma_y)
         })
     }
+}
+
+impl<T, S: Param> Vehicle<T, S> {
+    /// The model of a set-up with the given tyres, each numeric field read through
+    /// `field(path, value)` (`path` the field's JSON path, as `rear.roll_stiffness`;
+    /// `value` in the field's own unit, degrees for `_deg` fields): the identity for
+    /// [`Vehicle::with_tyres`], a seeded dual number for derivatives.
+    pub fn from_fields(
+        setup: &SetUp,
+        tyres: [T; 2],
+        field: &mut dyn FnMut(&str, f64) -> S,
+    ) -> Self {
+        let one = S::from(1.0);
+        let l = field("wheelbase", setup.wheelbase);
+        let a2 = field("front_weight_fraction", setup.front_weight_fraction) * l;
+        let axles = [(&setup.front, "front."), (&setup.rear, "rear.")];
+        let air_density = field("aero.air_density", setup.aero.air_density);
+        let mut zeta = |path: &str, area: f64| air_density * 0.5 * field(path, area);
+        let downforce = [
+            zeta("aero.front_downforce_area", setup.aero.front_downforce_area),
+            zeta("aero.rear_downforce_area", setup.aero.rear_downforce_area),
+        ];
+        let drag = zeta("aero.drag_area", setup.aero.drag_area);
+        let track = axles.map(|(a, prefix)| field(&format!("{prefix}track"), a.track));
+        Self {
+            mass: field("mass", setup.mass),
+            a1: l - a2,
+            a2,
+            wheelbase: l,
+            cg_height: field("cg_height", setup.cg_height),
+            yaw_inertia: field("yaw_inertia", setup.yaw_inertia),
+            track,
+            // (7.15): Δγ_i = −((t_i/2 − c_i)/c_i) φ_i^s + φ_i^p = (1 − t_i/(2 c_i)) φ_i^s + φ_i^p
+            camber_gain: [0, 1].map(|i| {
+                let (a, prefix) = axles[i];
+                a.camber_arm.map_or(one, |c| {
+                    -(track[i] / (field(&format!("{prefix}camber_arm"), c) * 2.0)) + 1.0
+                })
+            }),
+            static_camber: axles.map(|(a, prefix)| {
+                field(&format!("{prefix}static_camber_deg"), a.static_camber_deg) * RAD_PER_DEG
+            }),
+            static_toe: axles.map(|(a, prefix)| {
+                field(&format!("{prefix}static_toe_deg"), a.static_toe_deg) * RAD_PER_DEG
+            }),
+            roll_steer: axles
+                .map(|(a, prefix)| field(&format!("{prefix}roll_steer"), a.roll_steer)),
+            steering_ratio: field("steering.ratio", setup.steering.ratio),
+            ackermann_term: field("steering.ackermann", setup.steering.ackermann) * track[0]
+                / (l * 2.0),
+            downforce,
+            drag,
+            rolling_radius: field("driveline.rolling_radius", setup.driveline.rolling_radius),
+            differential: Differential::from_fields(&setup.driveline.differential, field),
+            roll: RollMap::from_fields(setup, field),
+            tyres,
+        }
+    }
 
     /// m g, N: the force scale of the residuals.
-    pub fn weight(&self) -> f64 {
+    pub fn weight(&self) -> S {
         self.mass * GRAVITY
     }
 
     /// Static load of one wheel of each axle, N: m g a2/(2l), m g a1/(2l).
-    pub fn static_wheel_load(&self) -> [f64; 2] {
-        let w = self.weight() / (2.0 * self.wheelbase);
+    pub fn static_wheel_load(&self) -> [S; 2] {
+        let w = self.weight() / (self.wheelbase * 2.0);
         [w * self.a2, w * self.a1]
     }
 
     /// Scale factors from the scaled unknowns `[v/u, r l/u, ω_h r_2/u, Δω r_2/u,
     /// N_X/(m g l)]` to SI `[v, r, ω_h, Δω, N_X]` at forward speed `u` (m/s).
-    pub fn unknown_scale(&self, u: f64) -> [f64; 5] {
-        let omega = u / self.rolling_radius;
+    pub fn unknown_scale(&self, u: f64) -> [S; 5] {
+        let omega = S::from(u) / self.rolling_radius;
         [
-            u,
-            u / self.wheelbase,
+            S::from(u),
+            S::from(u) / self.wheelbase,
             omega,
             omega,
             self.weight() * self.wheelbase,
@@ -193,15 +231,17 @@ impl<T: Tyre> Vehicle<T> {
     }
 
     /// Scale of the residuals R1–R5: m g for forces, m g l for moments.
-    pub fn residual_scale(&self) -> [f64; 5] {
+    pub fn residual_scale(&self) -> [S; 5] {
         let f = self.weight();
         let m = f * self.wheelbase;
         [f, f, m, m, f]
     }
+}
 
+impl<T: TyreLaw<S>, S: Param> Vehicle<T, S> {
     /// The residuals divided by [`Self::residual_scale`], at scaled unknowns `xi`.
     #[inline]
-    pub fn scaled_residual<D: Scalar>(
+    pub fn scaled_residual<D: Mixed<S>>(
         &self,
         u: f64,
         ax_pseudo: f64,
@@ -219,7 +259,7 @@ impl<T: Tyre> Vehicle<T> {
     /// unknowns: what the linearisations of the steady state (stability, gradients)
     /// differentiate, scaled as the solver scales its residuals.
     #[inline]
-    pub fn scaled_transient<D: Scalar>(
+    pub fn scaled_transient<D: Mixed<S>>(
         &self,
         u: D,
         ax_pseudo: f64,
@@ -236,7 +276,7 @@ impl<T: Tyre> Vehicle<T> {
     /// (m/s), pseudo longitudinal acceleration `ax_pseudo` (m/s²) and road-wheel steer
     /// `delta` (rad).
     #[inline]
-    pub fn equilibrium<D: Scalar>(
+    pub fn equilibrium<D: Mixed<S>>(
         &self,
         u: f64,
         ax_pseudo: f64,
@@ -251,7 +291,7 @@ impl<T: Tyre> Vehicle<T> {
     /// [`Self::equilibrium`], with a_x = u̇ − v r + a_x^p, the lateral acceleration
     /// a_y = v̇ + u r in R2 and in the axle forces, and J_z ṙ in R3 and in the
     /// axle-force split. With zero rates it is the steady state, to the last bit.
-    pub fn transient<D: Scalar>(
+    pub fn transient<D: Mixed<S>>(
         &self,
         u: D,
         ax_pseudo: f64,
@@ -278,7 +318,7 @@ impl<T: Tyre> Vehicle<T> {
         // 3. roll and lateral load transfer (section 5)
         let roll = self.roll.at([y1, y2]);
         // 4. vertical loads (7.17)
-        let static_axle = self.static_wheel_load().map(|z| 2.0 * z);
+        let static_axle = self.static_wheel_load().map(|z| z * 2.0);
         let longitudinal = ax * (m * self.cg_height / l);
         let half = [
             (-longitudinal + static_axle[0] + u * self.downforce[0] * u) * 0.5,
@@ -312,7 +352,7 @@ impl<T: Tyre> Vehicle<T> {
             let (i, j) = (k / 2, k % 2);
             let side = if j == 0 { 1.0 } else { -1.0 };
             let x_i = if i == 0 { self.a1 } else { -self.a2 };
-            let y_j = side * self.track[i] / 2.0;
+            let y_j = self.track[i] * side / 2.0;
             let z = half[i] - roll.load_transfer[i] * side;
             let gamma = camber_change[i] - self.static_camber[i] * side;
             let d = steer[k];
@@ -335,7 +375,7 @@ impl<T: Tyre> Vehicle<T> {
             } else {
                 WheelSide::Right
             };
-            let (fx, fy) = self.tyres[i].forces(wheel_side, z, gamma, sigma_x, sigma_y);
+            let (fx, fy) = self.tyres[i].law(wheel_side, z, gamma, sigma_x, sigma_y);
             let x_force = fx * cos - fy * sin;
             let y_force = fx * sin + fy * cos;
             fx_total += x_force;
@@ -369,5 +409,26 @@ impl<T: Tyre> Vehicle<T> {
             ay,
             ax,
         }
+    }
+}
+
+impl<S: crate::model::SetUpDual> Vehicle<SetUpTyre<S>, S> {
+    /// The model of a set-up whose constants carry derivatives: `field(path, value)`
+    /// returns each numeric field as a dual number (seeded for the fields wanted,
+    /// constant for the others). A section 4 tyre's parameters are fields
+    /// (`front.tire.friction`, …); a Magic Formula tyre's constants stay as read.
+    pub fn with_field_derivatives(setup: &SetUp, field: &mut dyn FnMut(&str, f64) -> S) -> Self {
+        let tyres =
+            [(&setup.front, "front.tire."), (&setup.rear, "rear.tire.")].map(|(axle, prefix)| {
+                match &axle.tyre {
+                    TyreModel::TheoreticalSlip(p) => {
+                        SetUpTyre::TheoreticalSlip(MagicFormulaV1::from_fields(p, prefix, field))
+                    }
+                    TyreModel::MagicFormula(mf) => {
+                        SetUpTyre::MagicFormula(Box::new(mf.tyre().clone()))
+                    }
+                }
+            });
+        Self::from_fields(setup, tyres, field)
     }
 }

@@ -26,6 +26,7 @@ pub mod map;
 pub mod parse;
 pub mod patch;
 pub mod rules;
+pub mod sensitivity;
 pub mod setup_rules;
 pub mod solve;
 pub mod sweep;

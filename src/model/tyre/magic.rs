@@ -1,65 +1,80 @@
 //! Tyre model v1 (model.md section 4): a Magic Formula on the theoretical slip, with
 //! isotropic combined slip (forces collinear with the slip vector, as in the brush model).
 
-use super::{Tyre, WheelSide};
-use crate::model::{Scalar, max_re};
+use super::{Tyre, TyreLaw, WheelSide};
+use crate::model::{FieldDual, FoldDual, Mixed, Param, Scalar, max_re};
 use crate::setup::TyreParams;
 
 /// Magic Formula on the theoretical slip, constants precomputed from [`TireParams`].
 #[derive(Clone, Debug)]
-pub struct MagicFormulaV1 {
+pub struct MagicFormulaV1<S = f64> {
     /// Reference load Z_0, N.
-    nominal_load: f64,
+    nominal_load: S,
     /// μ_0 Z_0, N: peak force at the reference load.
-    peak_at_nominal: f64,
+    peak_at_nominal: S,
     /// 1 + p_μ: exponent of the peak force in Z/Z_0.
-    peak_exponent: f64,
+    peak_exponent: S,
     /// K_0 / sin(2 atan(1/q_K)), N.
-    stiffness_scale: f64,
+    stiffness_scale: S,
     /// 1/q_K.
-    inv_peak_load_ratio: f64,
+    inv_peak_load_ratio: S,
     /// C.
-    shape: f64,
+    shape: S,
     /// E.
-    curvature: f64,
+    curvature: S,
     /// s_γ, 1/rad.
-    camber_slip_ratio: f64,
+    camber_slip_ratio: S,
     /// μ_γ, 1/rad².
-    camber_grip_loss: f64,
+    camber_grip_loss: S,
 }
 
 /// Smallest camber factor `1 − μ_γ γ²` of the peak force (model.md section 4).
 const CAMBER_FACTOR_FLOOR: f64 = 0.05;
 
 impl MagicFormulaV1 {
+    /// Precomputes the constants of one tyre.
+    pub fn new(p: &TyreParams) -> Self {
+        Self::from_fields(p, "", &mut |_, v| v)
+    }
+}
+
+impl<S: Param> MagicFormulaV1<S> {
     /// Reference load Z_0, N.
-    pub fn nominal_load(&self) -> f64 {
+    pub fn nominal_load(&self) -> S {
         self.nominal_load
     }
 
-    /// Precomputes the constants of one tyre.
-    pub fn new(p: &TyreParams) -> Self {
-        let q = p.stiffness_peak_load_ratio;
+    /// [`MagicFormulaV1::new`] with each parameter read through `field(path, value)`
+    /// (paths `prefix` + the parameter's name, as `front.tire.friction`).
+    pub fn from_fields(
+        p: &TyreParams,
+        prefix: &str,
+        field: &mut dyn FnMut(&str, f64) -> S,
+    ) -> Self {
+        let mut f = |name: &str, v: f64| field(&format!("{prefix}{name}"), v);
+        let one = S::from(1.0);
+        let q = f("stiffness_peak_load_ratio", p.stiffness_peak_load_ratio);
+        let nominal_load = f("nominal_load", p.nominal_load);
         Self {
-            nominal_load: p.nominal_load,
-            peak_at_nominal: p.friction * p.nominal_load,
-            peak_exponent: 1.0 + p.friction_load_exponent,
-            stiffness_scale: p.slip_stiffness / sin_two_atan(1.0 / q),
-            inv_peak_load_ratio: 1.0 / q,
-            shape: p.shape_factor,
-            curvature: p.curvature_factor,
-            camber_slip_ratio: p.camber_slip_ratio,
-            camber_grip_loss: p.camber_grip_loss,
+            nominal_load,
+            peak_at_nominal: f("friction", p.friction) * nominal_load,
+            peak_exponent: f("friction_load_exponent", p.friction_load_exponent) + 1.0,
+            stiffness_scale: f("slip_stiffness", p.slip_stiffness) / sin_two_atan(one / q),
+            inv_peak_load_ratio: one / q,
+            shape: f("shape_factor", p.shape_factor),
+            curvature: f("curvature_factor", p.curvature_factor),
+            camber_slip_ratio: f("camber_slip_ratio", p.camber_slip_ratio),
+            camber_grip_loss: f("camber_grip_loss", p.camber_grip_loss),
         }
     }
 
     /// Smooth lift-off Z⁺ = Z_s ln(1 + exp(Z/Z_s)), written so it cannot overflow, and
     /// kept above 1e-6 Z_0 so that B stays finite.
-    fn effective_load<D: Scalar>(&self, z: D) -> D {
-        let zs = 0.01 * self.nominal_load;
+    fn effective_load<D: Mixed<S>>(&self, z: D) -> D {
+        let zs = self.nominal_load * 0.01;
         let positive = max_re(z, 0.0);
         let soft = (-(z.abs() / zs)).exp().ln_1p() * zs;
-        max_re(positive + soft, 1e-6 * self.nominal_load)
+        max_re(positive + soft, 1e-6 * self.nominal_load.re())
     }
 }
 
@@ -69,7 +84,28 @@ fn sin_two_atan<D: Scalar>(x: D) -> D {
 }
 
 impl Tyre for MagicFormulaV1 {
-    fn forces<D: Scalar>(
+    #[inline]
+    fn forces<D: Scalar>(&self, side: WheelSide, z: D, gamma: D, sigma_x: D, sigma_y: D) -> (D, D) {
+        self.forces_with(side, z, gamma, sigma_x, sigma_y)
+    }
+}
+
+macro_rules! dual_law {
+    ($($t:ty),*) => {$(
+        impl TyreLaw<$t> for MagicFormulaV1<$t> {
+            #[inline]
+            fn law<D: Mixed<$t>>(&self, side: WheelSide, z: D, gamma: D, sigma_x: D, sigma_y: D) -> (D, D) {
+                self.forces_with(side, z, gamma, sigma_x, sigma_y)
+            }
+        }
+    )*};
+}
+dual_law!(FieldDual, FoldDual);
+
+impl<S: Param> MagicFormulaV1<S> {
+    /// The force law of model.md section 4 with constants of type `S`.
+    #[inline]
+    fn forces_with<D: Mixed<S>>(
         &self,
         _side: WheelSide,
         z: D,
@@ -83,7 +119,7 @@ impl Tyre for MagicFormulaV1 {
             CAMBER_FACTOR_FLOOR,
         );
         // D = μ_0 Z_0 (Z⁺/Z_0)^(1+p_μ) max(1 − μ_γ γ², 0.05)
-        let peak = load_ratio.powf(self.peak_exponent) * camber_factor * self.peak_at_nominal;
+        let peak = load_ratio.pow_param(self.peak_exponent) * camber_factor * self.peak_at_nominal;
         // K = K_0 sin(2 atan(Z⁺/(q_K Z_0))) / sin(2 atan(1/q_K))
         let stiffness = sin_two_atan(load_ratio * self.inv_peak_load_ratio) * self.stiffness_scale;
         let b = stiffness / (peak * self.shape);

@@ -10,7 +10,7 @@ pub mod tir;
 pub use magic::MagicFormulaV1;
 pub use magic_formula::{MagicFormula6, MfError, MfOptions, SCALING_NAMES};
 
-use super::Scalar;
+use super::{FieldDual, FoldDual, Mixed, Scalar};
 
 /// The side of the car a wheel is on (model.md section 3: j = 1 left, j = 2 right).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -77,3 +77,51 @@ impl Tyre for AnyTyre {
         }
     }
 }
+
+/// A tyre's force law with constants of type `S` (model.md section 15): every
+/// [`Tyre`] with `f64` constants, and the tyres of a vehicle whose constants carry
+/// derivatives with respect to set-up fields ([`SetUpTyre`]).
+pub trait TyreLaw<S>: Send + Sync {
+    /// As [`Tyre::forces`], for a scalar `D` that combines with the constants.
+    fn law<D: Mixed<S>>(&self, side: WheelSide, z: D, gamma: D, sigma_x: D, sigma_y: D) -> (D, D);
+}
+
+impl<T: Tyre> TyreLaw<f64> for T {
+    #[inline]
+    fn law<D: Mixed<f64>>(
+        &self,
+        side: WheelSide,
+        z: D,
+        gamma: D,
+        sigma_x: D,
+        sigma_y: D,
+    ) -> (D, D) {
+        self.forces(side, z, gamma, sigma_x, sigma_y)
+    }
+}
+
+/// A tyre whose parameters are set-up fields with derivatives (`S` a dual number):
+/// the section 4 tyre with every parameter, a Magic Formula 6.x tyre with its
+/// constants as read (its pressure and λ scalings are not yet differentiated).
+#[derive(Clone, Debug)]
+pub enum SetUpTyre<S> {
+    /// The section 4 tyre on the theoretical slip.
+    TheoreticalSlip(MagicFormulaV1<S>),
+    /// A Magic Formula 6.1 / 6.2 tyre read from a `.tir` file (section 12).
+    MagicFormula(Box<MagicFormula6>),
+}
+
+macro_rules! set_up_tyre {
+    ($($t:ty),*) => {$(
+        impl TyreLaw<$t> for SetUpTyre<$t> {
+            #[inline]
+            fn law<D: Mixed<$t>>(&self, side: WheelSide, z: D, gamma: D, sigma_x: D, sigma_y: D) -> (D, D) {
+                match self {
+                    Self::TheoreticalSlip(t) => t.law(side, z, gamma, sigma_x, sigma_y),
+                    Self::MagicFormula(t) => t.forces(side, z, gamma, sigma_x, sigma_y),
+                }
+            }
+        }
+    )*};
+}
+set_up_tyre!(FieldDual, FoldDual);
