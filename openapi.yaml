@@ -524,6 +524,78 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+  /v1/sensitivity:
+    post:
+      tags:
+      - maps
+      summary: '`POST /v1/sensitivity`: the body parsed, validated and computed on the pool.'
+      operationId: post_sensitivity
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/SensitivityBody'
+        required: true
+      responses:
+        '200':
+          description: The sensitivities
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/SensitivityAnswer'
+        '400':
+          description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: '`unknown_preset`: no such preset; the message names the known ones'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '413':
+          description: '`body_too_large`: the body is over the size limit (`GET /v1/limits`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest); `too_many_solves`: the grid asks for more solves than allowed (`GET /v1/limits`), counted before computing'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
   /v1/setup/analyze:
     post:
       tags:
@@ -2033,6 +2105,59 @@ components:
           description: |-
             Range errors: the unit of `min`, `max` and `got` (`kg`, `m/s²`, `deg`,
             `N m/rad`), `""` when dimensionless.
+    FieldSensitivity:
+      type: object
+      description: |-
+        The sensitivities of the limit to one set-up field, one value per speed (null
+        where the limit's kind is `none`).
+      required:
+      - path
+      - value
+      - unit
+      - d_limit_ay
+      - elasticity
+      - one_percent
+      properties:
+        d_limit_ay:
+          type: array
+          items:
+            type:
+            - number
+            - 'null'
+            format: double
+          description: d(limit ã_y)/dp, m/s² per unit of the field (per rad for `_deg` fields).
+        elasticity:
+          type: array
+          items:
+            type:
+            - number
+            - 'null'
+            format: double
+          description: |-
+            (p/ã*)(dã*/dp), dimensionless: the limit's relative change per relative change
+            of the field (null also where ã* = 0).
+        one_percent:
+          type: array
+          items:
+            type:
+            - number
+            - 'null'
+            format: double
+          description: |-
+            The linear estimate of the change of the limit for a +1 % change of the field,
+            m/s² (derivative × 1 % of the value).
+        path:
+          type: string
+          description: The field's JSON path in the set-up, as `rear.roll_stiffness`.
+        unit:
+          type: string
+          description: |-
+            The field's unit (`deg` for angles, whose derivatives are per radian; empty
+            when dimensionless).
+        value:
+          type: number
+          format: double
+          description: Its value in the set-up, in `unit`.
     ForceColumns:
       type: object
       description: 'The forces at each point: columns.'
@@ -3462,6 +3587,46 @@ components:
           - $ref: '#/components/schemas/WheelColumns'
             description: Per-wheel data, present when asked for.
           - type: 'null'
+    PointSensitivity:
+      type: object
+      description: |-
+        dρ/dp and dβ/dp at one (u, δ), by field path; null with a `reason` where the point
+        has none.
+      required:
+      - u
+      - delta_deg
+      properties:
+        d_beta:
+          type:
+          - object
+          - 'null'
+          description: dβ/dp, rad per unit of each field (per rad for `_deg` fields).
+          additionalProperties:
+            type: number
+            format: double
+          propertyNames:
+            type: string
+        d_rho:
+          type:
+          - object
+          - 'null'
+          description: dρ/dp, 1/m per unit of each field (per rad for `_deg` fields).
+          additionalProperties:
+            type: number
+            format: double
+          propertyNames:
+            type: string
+        delta_deg:
+          type: number
+          format: double
+          description: Road-wheel steer, deg.
+        reason:
+          type: string
+          description: Why the derivatives are null (beyond the limit, not solved, a fold).
+        u:
+          type: number
+          format: double
+          description: Forward speed, m/s.
     PresetDetail:
       type: object
       description: 'One preset in full: its set-up and default grid.'
@@ -3585,6 +3750,186 @@ components:
           type: number
           format: double
           description: k_φ with rigid tyres, k_φ1^s + k_φ2^s, N m/rad.
+    SensitivityAnswer:
+      type: object
+      description: The answer of `/v1/sensitivity` and `gripmap sensitivity`.
+      required:
+      - limits
+      - fields
+      - points
+      - stats
+      properties:
+        fields:
+          type: array
+          items:
+            $ref: '#/components/schemas/FieldSensitivity'
+          description: 'One entry per field, in the order asked for (default: the set-up''s order).'
+        limits:
+          type: array
+          items:
+            $ref: '#/components/schemas/SpeedLimit'
+          description: The limit of each speed line, in the order of the speeds.
+        points:
+          type: array
+          items:
+            $ref: '#/components/schemas/PointSensitivity'
+          description: One entry per requested point.
+        stats:
+          $ref: '#/components/schemas/SensitivityStats'
+          description: What the computation cost.
+    SensitivityBody:
+      allOf:
+      - type: object
+        properties:
+          fields:
+            type:
+            - array
+            - 'null'
+            items:
+              type: string
+            description: |-
+              The set-up fields to differentiate with respect to, by path
+              (`rear.roll_stiffness`, `front.tire.friction`); default: every numeric field
+              of the set-up after defaults are filled (null fields skipped; a Magic Formula
+              tyre's object is not differentiated yet). At most 200.
+            maxItems: 200
+          longitudinal_acceleration:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: Pseudo longitudinal acceleration a_x^p, m/s²; default 0.
+            maximum: 5
+            minimum: -5
+          patch:
+            oneOf:
+            - $ref: '#/components/schemas/SetUpPatch'
+              description: 'With `preset` only: a JSON Merge Patch of the preset''s set-up.'
+            - type: 'null'
+          points:
+            type:
+            - array
+            - 'null'
+            items:
+              $ref: '#/components/schemas/SensitivityPoint'
+            description: Points (u, δ) at which dρ/dp and dβ/dp are wanted; at most 1000.
+            maxItems: 1000
+          preset:
+            type:
+            - string
+            - 'null'
+            description: A preset id.
+            enum:
+            - formula
+            - gp2
+            - fsae
+            - road
+            - formula-mf
+            - gp2-mf
+            - fsae-mf
+            - null
+          setup:
+            oneOf:
+            - $ref: '#/components/schemas/SetUp'
+              description: A complete set-up.
+            - type: 'null'
+          speeds:
+            oneOf:
+            - $ref: '#/components/schemas/Speeds'
+              description: Speeds of the lines whose limits are differentiated, m/s.
+            - type: 'null'
+          steer_deg:
+            oneOf:
+            - $ref: '#/components/schemas/SteerRange'
+              description: |-
+                Road-wheel steer range of every line, deg (the limit is looked for up to its
+                end, as in a MAP with this grid).
+            - type: 'null'
+        additionalProperties: false
+      - oneOf:
+        - type: object
+          title: a set-up
+          required:
+          - setup
+          properties:
+            patch:
+              type: 'null'
+            preset:
+              type: 'null'
+            setup:
+              $ref: '#/components/schemas/SetUp'
+        - type: object
+          title: a preset
+          required:
+          - preset
+          properties:
+            preset:
+              type: string
+              enum:
+              - formula
+              - gp2
+              - fsae
+              - road
+              - formula-mf
+              - gp2-mf
+              - fsae-mf
+            setup:
+              type: 'null'
+      description: |-
+        Body of `POST /v1/sensitivity`. Give exactly one of `setup` and `preset` (the
+        preset optionally with a `patch`); `speeds` and `steer_deg` default to the
+        preset's grid (the `formula` grid for a custom set-up).
+    SensitivityPoint:
+      type: object
+      description: A steady state on the primary branch, by speed and steer.
+      required:
+      - u
+      - delta_deg
+      properties:
+        delta_deg:
+          type: number
+          format: double
+          description: Road-wheel steer δ, deg.
+          maximum: 45
+          minimum: -45
+        u:
+          type: number
+          format: double
+          description: Forward speed u, m/s.
+          maximum: 150
+          exclusiveMinimum: 0
+      additionalProperties: false
+    SensitivityStats:
+      type: object
+      description: What a sensitivity computation cost.
+      required:
+      - fields
+      - speeds
+      - points
+      - solves
+      - time_ms
+      properties:
+        fields:
+          type: integer
+          description: Fields differentiated.
+          minimum: 0
+        points:
+          type: integer
+          description: Points solved.
+          minimum: 0
+        solves:
+          type: integer
+          format: int64
+          description: Newton solves made (traces count one per continuation step).
+          minimum: 0
+        speeds:
+          type: integer
+          description: Speed lines traced.
+          minimum: 0
+        time_ms:
+          type: number
+          format: double
+          description: Wall time of the computation, ms.
     SetUp:
       type: object
       description: A complete car set-up.
@@ -3812,6 +4157,26 @@ components:
       description: |-
         Body of `POST /v1/solve`: a car (exactly one of `setup` and `preset`, the preset
         optionally with a `patch`), a speed, and exactly one of `delta_deg` and `ay`.
+    SpeedLimit:
+      type: object
+      description: The limit of one speed line.
+      required:
+      - u
+      - kind
+      properties:
+        ay:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: The limit ã_y, m/s² (null when the line has no point).
+        kind:
+          $ref: '#/components/schemas/LimitKind'
+          description: What the limit is; the derivatives of a `none` limit are null.
+        u:
+          type: number
+          format: double
+          description: Forward speed u, m/s.
     SpeedLineOut:
       type: object
       description: A constant-speed line (a slowly increasing steer test at speed `u`).

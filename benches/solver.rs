@@ -167,5 +167,38 @@ fn sweep(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, single_solve, one_line, reference_map, sweep);
+/// Issue 11's sensitivity figure: every default numeric field of `formula` at the
+/// reference grid's 31 speeds and steer range (goal: at most 3× the reference MAP).
+fn sensitivity(c: &mut Criterion) {
+    let mut group = c.benchmark_group("e_sensitivity");
+    group.sample_size(10);
+    let setup = preset("formula").expect("ships").setup.clone();
+    let fields = gripmap::request::sensitivity::default_fields(&setup);
+    let grid = reference_grid();
+    let deltas = grid.steer_deg.values();
+    group.bench_function("formula_all_fields_31", |b| {
+        b.iter(|| {
+            gripmap::map::sensitivity::sensitivities(
+                black_box(&setup),
+                &fields,
+                &grid.speeds,
+                &deltas,
+                0.0,
+                &[],
+                &|| false,
+            )
+            .expect("not cancelled")
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    single_solve,
+    one_line,
+    reference_map,
+    sweep,
+    sensitivity
+);
 criterion_main!(benches);

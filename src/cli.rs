@@ -2,10 +2,12 @@
 //! the same typed request bodies the service deserialises, so both validate and
 //! compute alike.
 
+use crate::map::sensitivity::SensitivityAnswer;
 use crate::model::tyre::curves::Curves;
 use crate::request::analyze::AnalyzeBody;
 use crate::request::body::{SpeedRange, Speeds, SteerRange};
 use crate::request::map::MapBody;
+use crate::request::sensitivity::{SensitivityBody, SensitivityPoint};
 use crate::request::tyres::CurvesBody;
 use crate::setup::{MagicFormulaFields, MagicFormulaTag, SetUp, TyreModel};
 
@@ -228,6 +230,89 @@ pub fn curves_csv(curves: &Curves) -> String {
         &curves.mu_y_load.fz,
         &curves.mu_y_load.mu_y,
     );
+    out
+}
+
+/// A point `u:delta_deg` of `gripmap sensitivity --points`.
+pub fn sensitivity_point(text: &str) -> Result<SensitivityPoint, String> {
+    let parts: Vec<&str> = text.split(':').collect();
+    let [u, delta] = parts.as_slice() else {
+        return Err(format!("`{text}`: a point is u:delta_deg"));
+    };
+    Ok(SensitivityPoint {
+        u: number(u)?,
+        delta_deg: number(delta)?,
+    })
+}
+
+/// The `/v1/sensitivity` body of a car and options (only what was given).
+pub fn sensitivity_body(
+    car: Car,
+    speeds_text: Option<&str>,
+    steer_deg: Option<&str>,
+    longitudinal_acceleration: Option<f64>,
+    fields: Option<Vec<String>>,
+    points: Option<Vec<SensitivityPoint>>,
+) -> Result<SensitivityBody, String> {
+    let (setup, preset) = car.members();
+    Ok(SensitivityBody {
+        setup,
+        preset,
+        patch: None,
+        speeds: speeds_text
+            .map(speeds)
+            .transpose()
+            .map_err(|e| format!("--speeds: {e}"))?,
+        steer_deg: steer_deg
+            .map(steer_range)
+            .transpose()
+            .map_err(|e| format!("--steer-deg: {e}"))?,
+        ax_pseudo: longitudinal_acceleration,
+        fields,
+        points,
+    })
+}
+
+/// The table of `gripmap sensitivity --format table`: a header of speeds and limit
+/// kinds, then one row per field: path, value, unit, and per speed the derivative of
+/// the limit and its elasticity (`-` where null).
+pub fn sensitivity_table(answer: &SensitivityAnswer) -> String {
+    use std::fmt::Write as _;
+    let cell = |v: Option<f64>| v.map_or("-".to_owned(), |v| format!("{v:.6e}"));
+    let mut out = String::new();
+    let _ = write!(out, "{:<36} {:>14} {:<8}", "field", "value", "unit");
+    for l in &answer.limits {
+        let _ = write!(
+            out,
+            " {:>14} {:>14}",
+            format!("d/dp u={}", l.u),
+            "elasticity"
+        );
+    }
+    out.push('\n');
+    let _ = write!(out, "{:<36} {:>14} {:<8}", "limit ay (kind)", "", "m/s²");
+    for l in &answer.limits {
+        let _ = write!(
+            out,
+            " {:>14} {:>14}",
+            cell(l.ay),
+            format!("{:?}", l.kind).to_lowercase()
+        );
+    }
+    out.push('\n');
+    for f in &answer.fields {
+        let _ = write!(
+            out,
+            "{:<36} {:>14} {:<8}",
+            f.path,
+            format!("{}", f.value),
+            f.unit
+        );
+        for (d, e) in f.d_limit_ay.iter().zip(&f.elasticity) {
+            let _ = write!(out, " {:>14} {:>14}", cell(*d), cell(*e));
+        }
+        out.push('\n');
+    }
     out
 }
 

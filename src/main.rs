@@ -169,6 +169,9 @@ enum Command {
     Openapi,
     /// Compute a MAP and write the same JSON as `POST /v1/map`.
     Map(MapArgs),
+    /// Exact set-up sensitivities of the limit, the same JSON as `POST
+    /// /v1/sensitivity` (or a table).
+    Sensitivity(SensitivityArgs),
     /// Closed-form set-up analysis, the same JSON as `POST /v1/setup/analyze`.
     Analyze(AnalyzeArgs),
     /// Telemetry math channels of a CSV log, written as CSV (as `POST /v1/kinematics`
@@ -256,6 +259,48 @@ struct KinematicsArgs {
     r_dot_window_s: f64,
 }
 
+/// Options of `gripmap sensitivity`.
+#[derive(Debug, clap::Args)]
+struct SensitivityArgs {
+    /// A preset id.
+    #[arg(long, conflicts_with = "setup", required_unless_present = "setup")]
+    preset: Option<String>,
+    /// A set-up JSON file.
+    #[arg(long)]
+    setup: Option<std::path::PathBuf>,
+    /// Speeds, m/s: a list `20,30,40` or a range `20:80:2`.
+    #[arg(long)]
+    speeds: Option<String>,
+    /// Road-wheel steer grid, deg: `from:to:step`.
+    #[arg(long)]
+    steer_deg: Option<String>,
+    /// Pseudo longitudinal acceleration, m/s².
+    #[arg(long, allow_negative_numbers = true)]
+    longitudinal_acceleration: Option<f64>,
+    /// Field paths, comma-separated (default: every numeric field).
+    #[arg(long, value_delimiter = ',')]
+    fields: Option<Vec<String>>,
+    /// Points `u:delta_deg`, comma-separated (`40:1,50:2`).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    points: Option<Vec<String>>,
+    /// `json` (as the service answers) or `table` (one row per field: path, value,
+    /// unit, then d_limit_ay and elasticity per speed).
+    #[arg(long, value_enum, default_value_t = TableFormat::Json)]
+    format: TableFormat,
+    /// Where to write; standard output when omitted.
+    #[arg(long)]
+    out: Option<std::path::PathBuf>,
+}
+
+/// Output format of `gripmap sensitivity`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum TableFormat {
+    /// The JSON of `POST /v1/sensitivity`.
+    Json,
+    /// A text table.
+    Table,
+}
+
 /// Options of `gripmap map`.
 #[derive(Debug, clap::Args)]
 struct MapArgs {
@@ -296,6 +341,7 @@ fn main() -> ExitCode {
     let mut cli = Cli::parse();
     match cli.command.take().unwrap_or(Command::Serve) {
         Command::Map(args) => report("map", map(&args, cli.max_solves)),
+        Command::Sensitivity(args) => report("sensitivity", sensitivity(&args)),
         Command::Analyze(args) => report("analyze", analyze(&args)),
         Command::Kinematics(args) => report("kinematics", kinematics(&args)),
         Command::Tire(TireCommand::Curves(args)) => report("tire curves", tire_curves(&args)),
@@ -349,6 +395,36 @@ fn map(args: &MapArgs, max_solves: u64) -> Result<(), String> {
     let json = gripmap::api::map::render_json(&parsed.request, &map, parsed.wheels)
         .map_err(|e| format!("writing the MAP: {e}"))?;
     write_out(&args.out, &json)
+}
+
+/// `gripmap sensitivity`: the `/v1/sensitivity` body from the options, validated and
+/// computed as the service would.
+fn sensitivity(args: &SensitivityArgs) -> Result<(), String> {
+    let points = args
+        .points
+        .iter()
+        .flatten()
+        .map(|p| gripmap::cli::sensitivity_point(p))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| format!("--points: {e}"))?;
+    let body = gripmap::cli::sensitivity_body(
+        car(&args.preset, &args.setup)?,
+        args.speeds.as_deref(),
+        args.steer_deg.as_deref(),
+        args.longitudinal_acceleration,
+        args.fields.clone(),
+        args.points.is_some().then_some(points),
+    )?;
+    let parsed = body.validate().map_err(|e| describe(&e))?;
+    let answer = gripmap::api::sensitivity::answer(&parsed, &|| false)
+        .map_err(|_| "the computation was cancelled".to_owned())?;
+    let text = match args.format {
+        TableFormat::Json => {
+            serde_json::to_string(&answer).map_err(|e| format!("writing the answer: {e}"))?
+        }
+        TableFormat::Table => gripmap::cli::sensitivity_table(&answer),
+    };
+    write_out(&args.out, text.as_bytes())
 }
 
 /// Exit code 0, or the error on standard error and exit code 2.

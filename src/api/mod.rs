@@ -16,6 +16,7 @@ pub mod map;
 pub mod openapi;
 pub mod pool;
 pub mod presets;
+pub mod sensitivity;
 pub mod server;
 pub mod solve;
 pub mod stream;
@@ -162,6 +163,7 @@ fn routes() -> OpenApiRouter<AppState> {
         .routes(routes!(solve::post_solve))
         .routes(routes!(compare::post_compare))
         .routes(routes!(compare::post_compare_stream))
+        .routes(routes!(sensitivity::post_sensitivity))
         .routes(routes!(sweep::post_sweep))
         .routes(routes!(sweep::post_sweep_stream))
         .routes(routes!(analysis::post_analyze))

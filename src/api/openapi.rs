@@ -145,6 +145,7 @@ mod tests {
             "/v1/compare/stream",
             "/v1/sweep",
             "/v1/sweep/stream",
+            "/v1/sensitivity",
             "/v1/limits",
         ] {
             assert!(doc.paths.paths.contains_key(path), "{path} documented");

@@ -79,6 +79,159 @@ pub const NOT_SOLVED: &str = "no steady state could be solved at this point";
 pub const SINGULAR: &str =
     "the steady state is a fold (singular Jacobian): its derivatives are unbounded";
 
+/// The answer of `/v1/sensitivity` and `gripmap sensitivity`.
+#[derive(Clone, Debug, Serialize, utoipa::ToSchema)]
+pub struct SensitivityAnswer {
+    /// The limit of each speed line, in the order of the speeds.
+    pub limits: Vec<SpeedLimit>,
+    /// One entry per field, in the order asked for (default: the set-up's order).
+    pub fields: Vec<FieldSensitivity>,
+    /// One entry per requested point.
+    pub points: Vec<PointSensitivity>,
+    /// What the computation cost.
+    pub stats: SensitivityStats,
+}
+
+/// The sensitivities of the limit to one set-up field, one value per speed (null
+/// where the limit's kind is `none`).
+#[derive(Clone, Debug, Serialize, utoipa::ToSchema)]
+pub struct FieldSensitivity {
+    /// The field's JSON path in the set-up, as `rear.roll_stiffness`.
+    pub path: String,
+    /// Its value in the set-up, in `unit`.
+    pub value: f64,
+    /// The field's unit (`deg` for angles, whose derivatives are per radian; empty
+    /// when dimensionless).
+    pub unit: &'static str,
+    /// d(limit ã_y)/dp, m/s² per unit of the field (per rad for `_deg` fields).
+    pub d_limit_ay: Vec<Option<f64>>,
+    /// (p/ã*)(dã*/dp), dimensionless: the limit's relative change per relative change
+    /// of the field (null also where ã* = 0).
+    pub elasticity: Vec<Option<f64>>,
+    /// The linear estimate of the change of the limit for a +1 % change of the field,
+    /// m/s² (derivative × 1 % of the value).
+    pub one_percent: Vec<Option<f64>>,
+}
+
+/// dρ/dp and dβ/dp at one (u, δ), by field path; null with a `reason` where the point
+/// has none.
+#[derive(Clone, Debug, Serialize, utoipa::ToSchema)]
+pub struct PointSensitivity {
+    /// Forward speed, m/s.
+    pub u: f64,
+    /// Road-wheel steer, deg.
+    pub delta_deg: f64,
+    /// dρ/dp, 1/m per unit of each field (per rad for `_deg` fields).
+    pub d_rho: Option<std::collections::BTreeMap<String, f64>>,
+    /// dβ/dp, rad per unit of each field (per rad for `_deg` fields).
+    pub d_beta: Option<std::collections::BTreeMap<String, f64>>,
+    /// Why the derivatives are null (beyond the limit, not solved, a fold).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(nullable = false)]
+    pub reason: Option<&'static str>,
+}
+
+/// What a sensitivity computation cost.
+#[derive(Clone, Copy, Debug, Serialize, utoipa::ToSchema)]
+pub struct SensitivityStats {
+    /// Fields differentiated.
+    pub fields: usize,
+    /// Speed lines traced.
+    pub speeds: usize,
+    /// Points solved.
+    pub points: usize,
+    /// Newton solves made (traces count one per continuation step).
+    pub solves: u64,
+    /// Wall time of the computation, ms.
+    pub time_ms: f64,
+}
+
+impl SensitivityAnswer {
+    /// The answer of `result` for `fields` (each with its unit in `units`) and the
+    /// requested `points` (u in m/s, δ in deg), computed in `time_ms`.
+    pub fn new(
+        result: &Sensitivities,
+        fields: &[Field],
+        units: &[&'static str],
+        points: &[(f64, f64)],
+        time_ms: f64,
+    ) -> Self {
+        let fields_out = fields
+            .iter()
+            .enumerate()
+            .map(|(k, f)| {
+                let d: Vec<Option<f64>> = result
+                    .d_limit_ay
+                    .iter()
+                    .map(|d| d.as_ref().map(|d| d[k]))
+                    .collect();
+                // per unit of the field as posted (per degree for angles)
+                let per_unit = |d: f64| d / per_radian(&f.path);
+                let elasticity = d
+                    .iter()
+                    .zip(&result.limits)
+                    .map(|(d, l)| match (d, l.ay) {
+                        (Some(d), Some(ay)) if ay != 0.0 => Some(f.value / ay * per_unit(*d)),
+                        _ => None,
+                    })
+                    .collect();
+                let one_percent = d
+                    .iter()
+                    .map(|d| d.map(|d| per_unit(d) * 0.01 * f.value))
+                    .collect();
+                FieldSensitivity {
+                    path: f.path.clone(),
+                    value: f.value,
+                    unit: units.get(k).copied().unwrap_or(""),
+                    d_limit_ay: d,
+                    elasticity,
+                    one_percent,
+                }
+            })
+            .collect();
+        let by_path = |d: &[f64]| {
+            fields
+                .iter()
+                .zip(d)
+                // + 0.0: an exact zero is reported as 0, not −0
+                .map(|(f, d)| (f.path.clone(), *d + 0.0))
+                .collect::<std::collections::BTreeMap<_, _>>()
+        };
+        let points_out = points
+            .iter()
+            .zip(&result.points)
+            .map(|(&(u, delta_deg), p)| match p {
+                Ok(p) => PointSensitivity {
+                    u,
+                    delta_deg,
+                    d_rho: Some(by_path(&p.d_rho)),
+                    d_beta: Some(by_path(&p.d_beta)),
+                    reason: None,
+                },
+                Err(reason) => PointSensitivity {
+                    u,
+                    delta_deg,
+                    d_rho: None,
+                    d_beta: None,
+                    reason: Some(reason),
+                },
+            })
+            .collect();
+        Self {
+            limits: result.limits.clone(),
+            fields: fields_out,
+            points: points_out,
+            stats: SensitivityStats {
+                fields: fields.len(),
+                speeds: result.limits.len(),
+                points: points.len(),
+                solves: result.solves,
+                time_ms,
+            },
+        }
+    }
+}
+
 /// Whether `path` is an angle in degrees, whose derivatives are reported per radian.
 pub fn is_degrees(path: &str) -> bool {
     path.ends_with("_deg")
@@ -308,10 +461,7 @@ fn fold<T: crate::model::tyre::Tyre>(
             .residual;
         // eps[i][k]: ∂(R_i/rs_i)/∂z_k (re) and its derivative along φ, ∂(Jφ)_i/∂z_k (eps)
         let eps = [0, 1, 2, 3, 4].map(|i| {
-            r[i].eps
-                .clone()
-                .unwrap_generic(nalgebra::Const::<N>, nalgebra::U1)
-                / Dual64::from(rs[i])
+            r[i].eps.unwrap_generic(nalgebra::Const::<N>, nalgebra::U1) / Dual64::from(rs[i])
         });
         let w = match w {
             Some(w) => w,

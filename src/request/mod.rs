@@ -58,6 +58,9 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
     apply::<analyze::AnalyzeBody>(doc);
     apply::<kinematics::KinematicsBody>(doc);
     sweep::apply_bounds(doc);
+    apply::<sensitivity::SensitivityBody>(doc);
+    apply::<sensitivity::SensitivityPoint>(doc);
+    sensitivity::apply_bounds(doc);
     let Some(components) = doc.components.as_mut() else {
         return;
     };
@@ -83,6 +86,7 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
         "AnalyzeBody",
         "CompareEntry",
         "SweepBody",
+        "SensitivityBody",
     ] {
         if let Some(RefOr::T(Schema::Object(body))) = components.schemas.get_mut(component)
             && let Some(RefOr::T(Schema::Object(preset))) = body.properties.get_mut("preset")

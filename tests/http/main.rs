@@ -12,6 +12,7 @@ mod hardening;
 mod patch;
 mod robustness;
 mod schema_bounds;
+mod sensitivity;
 mod service;
 mod sweep;
 mod tyres;

@@ -95,6 +95,10 @@ FIELD_RULES = [
      r"^(the set-up has no field `|`.*` is not a number of the set-up$|sweep two different fields$)"),
     ("a sweep's paths and counts", {"POST /v1/sweep", "POST /v1/sweep/stream"},
      r"^(fields|speeds)$", r"^at most \d+ (combinations of values|lines of combinations × speeds) \(got "),
+    # issue 11 item 3: a sensitivity's field must be a numeric field of the set-up
+    # given with it (which depends on its tyre model and differential), named once
+    ("a sensitivity's field paths", {"POST /v1/sensitivity"},
+     r"^fields\[\d+\]$", r"^`.*` is (not a numeric field of this set-up with a derivative|named twice)"),
 ]
 FIELD_RULES = [(c, ops, re.compile(p), re.compile(m)) for c, ops, p, m in FIELD_RULES]
 POSTED_FILE = "a posted .tir file's own rules (its text, hash, pressure range)"
