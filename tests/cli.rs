@@ -347,3 +347,48 @@ async fn map_with_a_tir_file_writes_what_the_server_answers() {
         );
     }
 }
+
+#[tokio::test(flavor = "multi_thread")]
+async fn sensitivity_writes_what_the_server_answers_or_a_table() {
+    let args = [
+        "sensitivity",
+        "--preset",
+        "gp2",
+        "--speeds",
+        "30,50",
+        "--steer-deg",
+        "0:8:0.5",
+        "--fields",
+        "mass,rear.tire.friction,front.static_camber_deg",
+        "--points",
+        "50:1,50:5",
+    ];
+    let run = gripmap(&args);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let printed: Value = serde_json::from_slice(&run.stdout).expect("JSON");
+    let body = json!({"preset": "gp2", "speeds": [30, 50], "steer_deg": {"from": 0, "to": 8, "step": 0.5},
+        "fields": ["mass", "rear.tire.friction", "front.static_camber_deg"],
+        "points": [{"u": 50, "delta_deg": 1}, {"u": 50, "delta_deg": 5}]});
+    let answer = served("/v1/sensitivity", &body).await;
+    assert_eq!(without_time(printed), without_time(answer));
+    let mut table_args = args.to_vec();
+    table_args.extend(["--format", "table"]);
+    let run = gripmap(&table_args);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let table = String::from_utf8(run.stdout).expect("utf-8");
+    let lines: Vec<&str> = table.lines().collect();
+    assert_eq!(lines.len(), 2 + 3, "{table}");
+    assert!(lines[1].contains("fold"), "{table}");
+    assert!(lines[3].starts_with("rear.tire.friction"), "{table}");
+    let bad = gripmap(&["sensitivity", "--preset", "gp2", "--fields", "mass,nope"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("fields[1]"));
+}
