@@ -3791,7 +3791,8 @@ components:
               The set-up fields to differentiate with respect to, by path
               (`rear.roll_stiffness`, `front.tire.friction`); default: every numeric field
               of the set-up after defaults are filled (null fields skipped; a Magic Formula
-              tyre's object is not differentiated yet). At most 200.
+              tyre has `pressure`, Pa, and `scaling.LMUX`, `scaling.LMUY`, `scaling.LKX`,
+              `scaling.LKY`, not its file's raw coefficients). At most 200.
             maxItems: 200
           longitudinal_acceleration:
             type:

@@ -518,11 +518,22 @@ mod tests {
             .unwrap_or_else(|| panic!("{path} is a default field"))
     }
 
-    /// The set-up with the field at `path` set to `value`.
+    /// The set-up with the field at `path` set to `value` (a Magic Formula tyre's
+    /// `pressure` or `scaling.<λ>` added when the set-up leaves it to the file).
     fn with(setup: &SetUp, path: &str, value: f64) -> SetUp {
         let mut json = serde_json::to_value(setup).expect("a set-up serialises");
-        let pointer = format!("/{}", path.replace('.', "/"));
-        *json.pointer_mut(&pointer).expect("the path exists") = value.into();
+        let mut node = &mut json;
+        let segments: Vec<&str> = path.split('.').collect();
+        for (k, segment) in segments.iter().enumerate() {
+            let members = node.as_object_mut().expect("an object on the path");
+            if k + 1 == segments.len() {
+                members.insert((*segment).to_owned(), value.into());
+                break;
+            }
+            node = members
+                .entry((*segment).to_owned())
+                .or_insert_with(|| serde_json::json!({}));
+        }
         serde_json::from_value(json).expect("the changed set-up reads back")
     }
 
@@ -687,13 +698,18 @@ mod tests {
                 .into_iter()
                 .map(|f| f.path)
                 .collect();
-            let tyre = |p: &String| p.starts_with("front.tire.") || p.starts_with("rear.tire.");
+            assert_eq!(defaults, read, "{}", preset.id);
             if preset.id.ends_with("-mf") {
-                let read: std::collections::BTreeSet<_> =
-                    read.into_iter().filter(|p| !tyre(p)).collect();
-                assert_eq!(defaults, read, "{}", preset.id);
-            } else {
-                assert_eq!(defaults, read, "{}", preset.id);
+                for name in [
+                    "pressure",
+                    "scaling.LMUX",
+                    "scaling.LMUY",
+                    "scaling.LKX",
+                    "scaling.LKY",
+                ] {
+                    let path = format!("rear.tire.{name}");
+                    assert!(defaults.contains(&path), "{} {path}", preset.id);
+                }
             }
         }
     }

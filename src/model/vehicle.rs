@@ -416,7 +416,8 @@ impl<S: crate::model::SetUpDual> Vehicle<SetUpTyre<S>, S> {
     /// The model of a set-up whose constants carry derivatives: `field(path, value)`
     /// returns each numeric field as a dual number (seeded for the fields wanted,
     /// constant for the others). A section 4 tyre's parameters are fields
-    /// (`front.tire.friction`, …); a Magic Formula tyre's constants stay as read.
+    /// (`front.tire.friction`, …), a Magic Formula tyre's pressure and λ scalings
+    /// LMUX, LMUY, LKX, LKY (`front.tire.pressure`, `front.tire.scaling.LMUY`).
     pub fn with_field_derivatives(setup: &SetUp, field: &mut dyn FnMut(&str, f64) -> S) -> Self {
         let tyres =
             [(&setup.front, "front.tire."), (&setup.rear, "rear.tire.")].map(|(axle, prefix)| {
@@ -425,7 +426,7 @@ impl<S: crate::model::SetUpDual> Vehicle<SetUpTyre<S>, S> {
                         SetUpTyre::TheoreticalSlip(MagicFormulaV1::from_fields(p, prefix, field))
                     }
                     TyreModel::MagicFormula(mf) => {
-                        SetUpTyre::MagicFormula(Box::new(mf.tyre().clone()))
+                        SetUpTyre::MagicFormula(Box::new(mf.tyre().with_fields(prefix, field)))
                     }
                 }
             });

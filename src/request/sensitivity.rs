@@ -14,7 +14,7 @@ use super::validate::Report;
 use super::{RequestError, validate_grid};
 use crate::map::sensitivity::Field;
 use crate::setup::{
-    Aero, Axle, Differential, Driveline, Grid, SetUp, Steering, StepRange, TyreParams,
+    Aero, Axle, Differential, Driveline, Grid, SetUp, Steering, StepRange, TyreModel, TyreParams,
 };
 
 /// Most (u, δ) points one request may ask for.
@@ -46,7 +46,8 @@ pub struct SensitivityBody {
     /// The set-up fields to differentiate with respect to, by path
     /// (`rear.roll_stiffness`, `front.tire.friction`); default: every numeric field
     /// of the set-up after defaults are filled (null fields skipped; a Magic Formula
-    /// tyre's object is not differentiated yet). At most 200.
+    /// tyre has `pressure`, Pa, and `scaling.LMUX`, `scaling.LMUY`, `scaling.LKX`,
+    /// `scaling.LKY`, not its file's raw coefficients). At most 200.
     pub fields: Option<Vec<String>>,
     /// Points (u, δ) at which dρ/dp and dβ/dp are wanted; at most 1000.
     pub points: Option<Vec<SensitivityPoint>>,
@@ -212,6 +213,8 @@ pub fn unit(path: &str) -> &'static str {
         ["driveline", "differential", name] => find::<Differential>(name),
         ["driveline", name] => find::<Driveline>(name),
         [_, "camber_arm"] => Some("m"),
+        [_, "tire", "pressure"] => Some("Pa"),
+        [_, "tire", "scaling", _] => Some(""),
         [_, "tire", name] => find::<TyreParams>(name),
         [_, name] => find::<Axle>(name),
         _ => None,
@@ -221,19 +224,29 @@ pub fn unit(path: &str) -> &'static str {
 
 /// Every numeric field of `setup` after its defaults are filled, by JSON path in
 /// document order: the default list of a sensitivity request. Fields left null (rigid
-/// tyres, an infinite camber arm) are skipped, and so is a Magic Formula tyre's
-/// object (its pressure and λ scalings are not differentiated yet).
+/// tyres, an infinite camber arm) are skipped; a Magic Formula tyre has its pressure
+/// (the file's INFLPRES when the set-up gives none) and its λ scalings LMUX, LMUY,
+/// LKX, LKY (the file's or the set-up's), not its file's raw coefficients.
 pub fn default_fields(setup: &SetUp) -> Vec<Field> {
-    fn walk(value: &Value, prefix: &str, out: &mut Vec<Field>) {
+    fn walk(setup: &SetUp, value: &Value, prefix: &str, out: &mut Vec<Field>) {
         match value {
             Value::Object(members) => {
-                if prefix.ends_with("tire")
-                    && members.get("model").and_then(Value::as_str) == Some("magic_formula")
-                {
+                let axle = match prefix {
+                    "front.tire" => Some(&setup.front),
+                    "rear.tire" => Some(&setup.rear),
+                    _ => None,
+                };
+                if let Some(TyreModel::MagicFormula(mf)) = axle.map(|a| &a.tyre) {
+                    out.extend(mf.tyre().differentiable_fields().into_iter().map(
+                        |(name, value)| Field {
+                            path: format!("{prefix}.{name}"),
+                            value,
+                        },
+                    ));
                     return;
                 }
                 for (name, member) in members {
-                    walk(member, &super::rules::join(prefix, name), out);
+                    walk(setup, member, &super::rules::join(prefix, name), out);
                 }
             }
             Value::Number(n) => {
@@ -249,7 +262,7 @@ pub fn default_fields(setup: &SetUp) -> Vec<Field> {
     }
     let mut out = Vec::new();
     if let Ok(value) = serde_json::to_value(setup) {
-        walk(&value, "", &mut out);
+        walk(setup, &value, "", &mut out);
     }
     out
 }

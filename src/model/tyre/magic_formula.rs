@@ -3,8 +3,8 @@
 //! A_μ = 1, no speed terms), generic over the scalar so Jacobians stay exact.
 
 use super::tir::{TirFile, TyreSide};
-use super::{Tyre, WheelSide};
-use crate::model::{Scalar, max_re};
+use super::{Tyre, TyreLaw, WheelSide};
+use crate::model::{FieldDual, FoldDual, Mixed, Param, Scalar, max_re};
 
 /// ε of section 12, added with the sign of the quantity in the denominators of B_x,
 /// B_y and SH_y.
@@ -149,12 +149,18 @@ impl Range {
 
 /// A Magic Formula 6.1 / 6.2 tyre (model.md section 12), ready to evaluate.
 #[derive(Clone, Debug)]
-pub struct MagicFormula6 {
+pub struct MagicFormula6<S = f64> {
     c: Coefficients,
     /// Fz0' = LFZO · FNOMIN, N.
     fz0: f64,
     /// dpi = (p − NOMPRES)/NOMPRES at the tyre's pressure (0 without NOMPRES).
-    dpi: f64,
+    dpi: S,
+    /// The λ scalings a sensitivity differentiates: LMUX, LMUY, LKX, LKY (the same
+    /// values as in `c`, of the constants' scalar).
+    lambda: [S; 4],
+    /// The tyre's pressure (Pa) and the file's NOMPRES, when both are known (what
+    /// `dpi` is made of).
+    pressure: Option<(f64, f64)>,
     alpha_star: bool,
     /// The side the file's tyre was measured on.
     side: TyreSide,
@@ -221,7 +227,7 @@ impl MagicFormula6 {
                 .find(|(n, _)| n == name)
                 .map_or_else(|| file.coefficient(name), |&(_, v)| v)
         };
-        let dpi = match (options.pressure.or(file.inflpres), file.nompres) {
+        let pressure = match (options.pressure.or(file.inflpres), file.nompres) {
             (Some(p), Some(nom)) => {
                 if !(p.is_finite() && p > 0.0) {
                     return Err(MfError::NotPositive {
@@ -229,10 +235,11 @@ impl MagicFormula6 {
                         value: p,
                     });
                 }
-                (p - nom) / nom
+                Some((p, nom))
             }
-            _ => 0.0,
+            _ => None,
         };
+        let dpi = pressure.map_or(0.0, |(p, nom)| (p - nom) / nom);
         let range = |lo: &str, hi: &str| Range {
             min: file.get(lo),
             max: file.get(hi),
@@ -249,9 +256,11 @@ impl MagicFormula6 {
             LKX, LHX, LVX, LCY, LMUY, LEY, LKY, LKYC, LHY, LVY, LXAL, LYKA, LVYKA,
         );
         Ok(Self {
+            lambda: [c.LMUX, c.LMUY, c.LKX, c.LKY],
             c,
             fz0: k("LFZO") * file.fnomin,
             dpi,
+            pressure,
             alpha_star: options.alpha_star,
             side: file.side,
             ranges: [
@@ -263,6 +272,51 @@ impl MagicFormula6 {
         })
     }
 
+    /// The set-up fields of this tyre a sensitivity differentiates, relative to the
+    /// tyre object: `pressure` (Pa, when the file has NOMPRES) and `scaling.LMUX`,
+    /// `scaling.LMUY`, `scaling.LKX`, `scaling.LKY` (dimensionless), with their values.
+    pub fn differentiable_fields(&self) -> Vec<(String, f64)> {
+        let pressure = self.pressure.map(|(p, _)| ("pressure".to_owned(), p));
+        let lambda = LAMBDA_NAMES
+            .iter()
+            .zip(self.lambda)
+            .map(|(n, v)| (format!("scaling.{n}"), v));
+        pressure.into_iter().chain(lambda).collect()
+    }
+
+    /// This tyre with its pressure and λ scalings read through `field(path, value)`
+    /// (paths `prefix` + [`Self::differentiable_fields`]' names).
+    pub fn with_fields<S: Param>(
+        &self,
+        prefix: &str,
+        field: &mut dyn FnMut(&str, f64) -> S,
+    ) -> MagicFormula6<S> {
+        let dpi = self.pressure.map_or(S::from(0.0), |(p, nom)| {
+            (field(&format!("{prefix}pressure"), p) - nom) / nom
+        });
+        let mut k = 0;
+        let lambda = self.lambda.map(|v| {
+            let s = field(&format!("{prefix}scaling.{}", LAMBDA_NAMES[k]), v);
+            k += 1;
+            s
+        });
+        MagicFormula6 {
+            c: self.c.clone(),
+            fz0: self.fz0,
+            dpi,
+            lambda,
+            pressure: self.pressure,
+            alpha_star: self.alpha_star,
+            side: self.side,
+            ranges: self.ranges,
+        }
+    }
+}
+
+/// The λ names of [`MagicFormula6::differentiable_fields`], in `lambda`'s order.
+const LAMBDA_NAMES: [&str; 4] = ["LMUX", "LMUY", "LKX", "LKY"];
+
+impl<S: Param> MagicFormula6<S> {
     /// Fz0' = LFZO · FNOMIN, N.
     pub fn nominal_load(&self) -> f64 {
         self.fz0
@@ -286,9 +340,11 @@ impl MagicFormula6 {
     /// `(F_x, F_y)` in N, ISO-W, in the file's own frame (no mirroring), for load `fz`
     /// (N, > 0), practical slip `kappa`, slip angle `alpha` (rad) and inclination
     /// `gamma` (rad): the section 12 equations exactly.
-    pub fn forces_in_file_frame<D: Scalar>(&self, fz: D, kappa: D, alpha: D, gamma: D) -> (D, D) {
+    pub fn forces_in_file_frame<D: Mixed<S>>(&self, fz: D, kappa: D, alpha: D, gamma: D) -> (D, D) {
         let c = &self.c;
         let dpi = self.dpi;
+        let [lmux, lmuy, lkx, lky] = self.lambda;
+        let one_s = S::from(1.0);
         let (a_s, g_s) = if self.alpha_star {
             (alpha.tan(), gamma.sin())
         } else {
@@ -302,9 +358,9 @@ impl MagicFormula6 {
         let kx = kappa + shx;
         let cx = D::from(c.PCX1 * c.LCX);
         let mux = (dfz * c.PDX2 + c.PDX1)
-            * (1.0 + c.PPX3 * dpi + c.PPX4 * dpi * dpi)
+            * (one_s + dpi * c.PPX3 + dpi * c.PPX4 * dpi)
             * (one - gamma * gamma * c.PDX3)
-            * c.LMUX;
+            * lmux;
         let dx = mux * fz;
         let ex = cap_one(
             (dfz * c.PEX2 + dfz * dfz * c.PEX3 + c.PEX1) * (1.0 - c.PEX4 * sgn(kx)) * c.LEX,
@@ -312,28 +368,29 @@ impl MagicFormula6 {
         let kxk = fz
             * (dfz * c.PKX2 + c.PKX1)
             * (dfz * c.PKX3).exp()
-            * (1.0 + c.PPX1 * dpi + c.PPX2 * dpi * dpi)
-            * c.LKX;
+            * (one_s + dpi * c.PPX1 + dpi * c.PPX2 * dpi)
+            * lkx;
         let bx = kxk / plus_eps(cx * dx);
-        let svx = fz * (dfz * c.PVX2 + c.PVX1) * c.LVX * c.LMUX;
+        let svx = fz * (dfz * c.PVX2 + c.PVX1) * c.LVX * lmux;
         let fx0 = dx * shape(bx, cx, ex, kx).sin() + svx;
 
         // Pure lateral slip.
         let cy = D::from(c.PCY1 * c.LCY);
         let gs2 = g_s * g_s;
         let muy = (dfz * c.PDY2 + c.PDY1)
-            * (1.0 + c.PPY3 * dpi + c.PPY4 * dpi * dpi)
+            * (one_s + dpi * c.PPY3 + dpi * c.PPY4 * dpi)
             * (one - gs2 * c.PDY3)
-            * c.LMUY;
+            * lmuy;
         let dy = muy * fz;
-        let load_term = ((fz / self.fz0) / ((gs2 * c.PKY5 + c.PKY2) * (1.0 + c.PPY2 * dpi))).atan();
+        let load_term =
+            ((fz / self.fz0) / ((gs2 * c.PKY5 + c.PKY2) * (one_s + dpi * c.PPY2))).atan();
         let kya = (one - g_s.abs() * c.PKY3)
             * (load_term * c.PKY4).sin()
-            * (c.PKY1 * self.fz0 * (1.0 + c.PPY1 * dpi) * c.LKY);
-        let kyg0 = fz * (dfz * c.PKY7 + c.PKY6) * ((1.0 + c.PPY5 * dpi) * c.LKYC);
-        let svyg = fz * (dfz * c.PVY4 + c.PVY3) * g_s * (c.LKYC * c.LMUY);
+            * (S::from(c.PKY1 * self.fz0) * (one_s + dpi * c.PPY1) * lky);
+        let kyg0 = fz * (dfz * c.PKY7 + c.PKY6) * ((one_s + dpi * c.PPY5) * c.LKYC);
+        let svyg = fz * (dfz * c.PVY4 + c.PVY3) * g_s * (lmuy * c.LKYC);
         let shy = (dfz * c.PHY2 + c.PHY1) * c.LHY + (kyg0 * g_s - svyg) / plus_eps(kya);
-        let svy = fz * (dfz * c.PVY2 + c.PVY1) * (c.LVY * c.LMUY) + svyg;
+        let svy = fz * (dfz * c.PVY2 + c.PVY1) * (lmuy * c.LVY) + svyg;
         let ay = a_s + shy;
         let ey = cap_one(
             (dfz * c.PEY2 + c.PEY1)
@@ -363,7 +420,7 @@ impl MagicFormula6 {
     /// `(F_x, F_y)` in N for a wheel on `side`, mirroring the file's tyre when it was
     /// measured on the other side: F_x(κ, α, γ) = F_x,file(κ, −α, −γ),
     /// F_y(κ, α, γ) = −F_y,file(κ, −α, −γ). Units as [`Self::forces_in_file_frame`].
-    pub fn forces_on_side<D: Scalar>(
+    pub fn forces_on_side<D: Mixed<S>>(
         &self,
         side: WheelSide,
         fz: D,
@@ -429,6 +486,19 @@ impl MagicFormula6 {
             .all(|(&x, r)| r.contains(x))
     }
 }
+
+macro_rules! dual_law {
+    ($($t:ty),*) => {$(
+        impl TyreLaw<$t> for MagicFormula6<$t> {
+            #[inline]
+            fn law<D: Mixed<$t>>(&self, side: WheelSide, z: D, gamma: D, sigma_x: D, sigma_y: D) -> (D, D) {
+                let (fz, kappa, alpha) = self.inputs(z, sigma_x, sigma_y);
+                self.forces_on_side(side, fz, kappa, alpha, gamma)
+            }
+        }
+    )*};
+}
+dual_law!(FieldDual, FoldDual);
 
 impl Tyre for MagicFormula6 {
     fn forces<D: Scalar>(&self, side: WheelSide, z: D, gamma: D, sigma_x: D, sigma_y: D) -> (D, D) {

@@ -102,13 +102,13 @@ impl<T: Tyre> TyreLaw<f64> for T {
 
 /// A tyre whose parameters are set-up fields with derivatives (`S` a dual number):
 /// the section 4 tyre with every parameter, a Magic Formula 6.x tyre with its
-/// constants as read (its pressure and λ scalings are not yet differentiated).
+/// pressure and the λ scalings LMUX, LMUY, LKX, LKY (its other coefficients as read).
 #[derive(Clone, Debug)]
 pub enum SetUpTyre<S> {
     /// The section 4 tyre on the theoretical slip.
     TheoreticalSlip(MagicFormulaV1<S>),
     /// A Magic Formula 6.1 / 6.2 tyre read from a `.tir` file (section 12).
-    MagicFormula(Box<MagicFormula6>),
+    MagicFormula(Box<MagicFormula6<S>>),
 }
 
 macro_rules! set_up_tyre {
@@ -118,7 +118,7 @@ macro_rules! set_up_tyre {
             fn law<D: Mixed<$t>>(&self, side: WheelSide, z: D, gamma: D, sigma_x: D, sigma_y: D) -> (D, D) {
                 match self {
                     Self::TheoreticalSlip(t) => t.law(side, z, gamma, sigma_x, sigma_y),
-                    Self::MagicFormula(t) => t.forces(side, z, gamma, sigma_x, sigma_y),
+                    Self::MagicFormula(t) => t.law(side, z, gamma, sigma_x, sigma_y),
                 }
             }
         }
