@@ -148,6 +148,7 @@ mod tests {
             "/v1/sweep/stream",
             "/v1/ymd",
             "/v1/ymd/stream",
+            "/v1/sensitivity",
             "/v1/limits",
         ] {
             assert!(doc.paths.paths.contains_key(path), "{path} documented");

@@ -27,6 +27,7 @@ pub mod map;
 pub mod parse;
 pub mod patch;
 pub mod rules;
+pub mod sensitivity;
 pub mod setup_rules;
 pub mod solve;
 pub mod sweep;
@@ -60,6 +61,9 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
     apply::<kinematics::KinematicsBody>(doc);
     sweep::apply_bounds(doc);
     ymd::apply_bounds(doc);
+    apply::<sensitivity::SensitivityBody>(doc);
+    apply::<sensitivity::SensitivityPoint>(doc);
+    sensitivity::apply_bounds(doc);
     let Some(components) = doc.components.as_mut() else {
         return;
     };
@@ -86,6 +90,7 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
         "CompareEntry",
         "SweepBody",
         "YmdBody",
+        "SensitivityBody",
     ] {
         if let Some(RefOr::T(Schema::Object(body))) = components.schemas.get_mut(component)
             && let Some(RefOr::T(Schema::Object(preset))) = body.properties.get_mut("preset")

@@ -13,6 +13,7 @@ mod library;
 mod patch;
 mod robustness;
 mod schema_bounds;
+mod sensitivity;
 mod service;
 mod sweep;
 mod tyres;
