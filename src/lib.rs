@@ -8,6 +8,8 @@
 //!   type, also written into the OpenAPI schema), validation, JSON Merge Patch.
 //! - [`model`]: tyre, suspension and load transfer, differential, vehicle residual.
 //! - [`analysis`]: closed-form set-up analysis (section 9) and telemetry channels (section 10).
+//! - [`simulate`]: transient manoeuvres of the full model and the frequency response
+//!   (section 17).
 //! - [`cli`]: the command line's option parsing into request bodies.
 //! - [`api`]: the HTTP service (axum router, JSON errors, compute pool, streaming).
 
@@ -18,4 +20,5 @@ pub mod map;
 pub mod model;
 pub mod request;
 pub mod setup;
+pub mod simulate;
 pub mod solve;

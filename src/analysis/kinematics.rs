@@ -23,6 +23,7 @@ mod validate;
 use serde::{Deserialize, Serialize};
 
 pub use csv_io::{parse_csv, to_csv};
+pub use trajectory::path;
 
 /// Measured samples, one equal-length column per quantity, in time order.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]

@@ -207,6 +207,103 @@ pub fn housing_speed<T: Tyre>(
     })))
 }
 
+/// A linearised transient with the road-wheel steer δ as its input: ẋ = A x + B δ,
+/// with the states' derivatives also the rows of A (so the lateral acceleration
+/// v̇ + u r is a row of A plus terms in the states).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StateSpace<const S: usize> {
+    /// ∂ẋ/∂x, 1/s (rows and columns the states).
+    pub a: SMatrix<f64, S, S>,
+    /// ∂ẋ/∂δ per radian of road-wheel steer (units of ẋ per rad).
+    pub b: SVector<f64, S>,
+}
+
+/// A and B of a linearised transient whose Jacobian `jac` (5 × Z) has the `S`
+/// states first, the 5 algebraic unknowns after them (the state derivatives first
+/// among those) and δ last: the first `S` rows of −(∂G/∂w)⁻¹ [∂G/∂x | ∂G/∂δ].
+fn state_space<const S: usize, const Z: usize>(
+    jac: &SMatrix<f64, 5, Z>,
+) -> Result<StateSpace<S>, StabilityError> {
+    let g_w: SMatrix<f64, 5, 5> = jac.fixed_columns::<5>(S).into_owned();
+    let lu = g_w.lu();
+    let g_x: SMatrix<f64, 5, S> = jac.fixed_columns::<S>(0).into_owned();
+    let g_d: SVector<f64, 5> = jac.column(Z - 1).into_owned();
+    let dw_dx = lu.solve(&g_x).ok_or(StabilityError::Singular)?;
+    let dw_dd = lu.solve(&g_d).ok_or(StabilityError::Singular)?;
+    let a = -dw_dx.fixed_rows::<S>(0).into_owned();
+    let b = -dw_dd.fixed_rows::<S>(0).into_owned();
+    if a.iter().chain(b.iter()).all(|x| x.is_finite()) {
+        Ok(StateSpace { a, b })
+    } else {
+        Err(StabilityError::Singular)
+    }
+}
+
+/// The constant-speed linearisation (states v, r) with δ as input, at the steady
+/// state `x` (arguments as [`constant_speed_matrix`], whose matrix is its A).
+pub fn constant_speed_system<T: Tyre>(
+    vehicle: &Vehicle<T>,
+    u: f64,
+    ax_pseudo: f64,
+    x: [f64; 5],
+    delta: f64,
+) -> Result<StateSpace<2>, StabilityError> {
+    // z = (v, r | v̇, ṙ, ω_h, Δω, N_X | δ).
+    let [v, r, omega_h, delta_omega, n_x] = x;
+    let z = SVector::<f64, 8>::from([v, r, 0.0, 0.0, omega_h, delta_omega, n_x, delta]);
+    let (_, jac) = jacobian(
+        |z: SVector<DualSVec64<8>, 8>| {
+            let rates = Rates {
+                u_dot: 0.0.into(),
+                v_dot: z[2],
+                r_dot: z[3],
+            };
+            SVector::from(vehicle.scaled_transient(
+                u.into(),
+                ax_pseudo,
+                [z[0], z[1], z[4], z[5], z[6]],
+                z[7],
+                rates,
+            ))
+        },
+        &z,
+    );
+    state_space::<2, 8>(&jac)
+}
+
+/// The housing-speed linearisation (states u, v, r, ω_h held) with δ as input, at
+/// the steady state `x` (arguments as [`housing_speed_matrix`], whose matrix is its
+/// A).
+pub fn housing_speed_system<T: Tyre>(
+    vehicle: &Vehicle<T>,
+    u: f64,
+    ax_pseudo: f64,
+    x: [f64; 5],
+    delta: f64,
+) -> Result<StateSpace<3>, StabilityError> {
+    // z = (u, v, r | u̇, v̇, ṙ, Δω, N_X | δ).
+    let [v, r, omega_h, delta_omega, n_x] = x;
+    let z = SVector::<f64, 9>::from([u, v, r, 0.0, 0.0, 0.0, delta_omega, n_x, delta]);
+    let (_, jac) = jacobian(
+        |z: SVector<DualSVec64<9>, 9>| {
+            let rates = Rates {
+                u_dot: z[3],
+                v_dot: z[4],
+                r_dot: z[5],
+            };
+            SVector::from(vehicle.scaled_transient(
+                z[0],
+                ax_pseudo,
+                [z[1], z[2], omega_h.into(), z[6], z[7]],
+                z[8],
+                rates,
+            ))
+        },
+        &z,
+    );
+    state_space::<3, 9>(&jac)
+}
+
 /// The eigenvalues of a real 2×2 matrix, by decreasing real part, then decreasing
 /// imaginary part.
 pub fn eigenvalues_2x2(a: &SMatrix<f64, 2, 2>) -> [Eigenvalue; 2] {

@@ -13,23 +13,33 @@ pub(super) struct Path {
 
 /// Integrates validated `samples` (at least one, times increasing).
 pub(super) fn integrate(samples: &Samples) -> Path {
-    let psi = cumulative_trapezoid(&samples.t, &samples.r);
+    let v: Vec<f64> = (0..samples.t.len())
+        .map(|k| lateral_velocity(samples.u[k], samples.beta_hat_deg[k]))
+        .collect();
+    let (psi, x, y) = path(&samples.t, &samples.u, &v, &samples.r);
+    Path {
+        psi_deg: psi.iter().map(|psi| finite(psi.to_degrees())).collect(),
+        x: finite_all(x),
+        y: finite_all(y),
+    }
+}
+
+/// ψ (rad), X and Y (m) at times `t` (s, increasing) of G moving with forward and
+/// lateral speeds `u`, `v` (m/s) and yaw rate `r` (rad/s), from ψ = X = Y = 0.
+pub fn path(t: &[f64], u: &[f64], v: &[f64], r: &[f64]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let psi = cumulative_trapezoid(t, r);
     // Earth-frame velocity of G at each sample, m/s.
     let (x_dot, y_dot): (Vec<f64>, Vec<f64>) = psi
         .iter()
         .enumerate()
         .map(|(k, &psi)| {
-            let u = samples.u[k];
-            let v = lateral_velocity(u, samples.beta_hat_deg[k]);
             let (sin, cos) = psi.sin_cos();
-            (u * cos - v * sin, u * sin + v * cos)
+            (u[k] * cos - v[k] * sin, u[k] * sin + v[k] * cos)
         })
         .unzip();
-    Path {
-        psi_deg: psi.iter().map(|psi| finite(psi.to_degrees())).collect(),
-        x: finite_all(cumulative_trapezoid(&samples.t, &x_dot)),
-        y: finite_all(cumulative_trapezoid(&samples.t, &y_dot)),
-    }
+    let x = cumulative_trapezoid(t, &x_dot);
+    let y = cumulative_trapezoid(t, &y_dot);
+    (psi, x, y)
 }
 
 /// ∫ f dt from the first sample to each sample, trapezoidal rule.
