@@ -170,6 +170,82 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+  /v1/frequency-response:
+    post:
+      tags:
+      - maps
+      summary: |-
+        The steady-state frequency response of yaw rate, lateral acceleration (v̇ + u r)
+        and β to the steering-wheel angle δ_v at an operating point, from the
+        housing-speed (default) or constant-speed linearisation of model.md section 13:
+        gains per radian of δ_v, phases in degrees.
+      operationId: post_frequency_response
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/FrequencyResponseBody'
+        required: true
+      responses:
+        '200':
+          description: Gain and phase over frequency
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/FrequencyResponse'
+        '400':
+          description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: '`unknown_preset`: no such preset; the message names the known ones'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '413':
+          description: '`body_too_large`: the body is over the size limit (`GET /v1/limits`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest); `beyond_limit`: `/v1/solve` (or the starting point of `/v1/simulate`, `/v1/frequency-response`) past the line''s limit (the limit in the message); `no_solution`: no steady state on the primary branch (`/v1/solve`, the starting point of `/v1/simulate` or `/v1/frequency-response`), or a simulation could not continue'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
   /v1/kinematics:
     post:
       tags:
@@ -589,6 +665,85 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+  /v1/simulate:
+    post:
+      tags:
+      - maps
+      summary: |-
+        Runs a manoeuvre (`ramp_steer`, `step_steer`, `sine_steer` or a `table` of δ and
+        optionally ω_h) from the steady state at `initial` by an implicit, adaptive,
+        error-controlled integration of the index-1 DAE, and answers the time histories
+        at the output step (and at the end time exactly), the trajectory of G and the
+        integrator's counts. 422 `beyond_limit`/`no_solution` when the initial steady
+        state does not exist, `no_solution` when the integration cannot continue (the car
+        leaves the model's domain).
+      operationId: post_simulate
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/SimulateBody'
+        required: true
+      responses:
+        '200':
+          description: The time histories
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/SimulationResult'
+        '400':
+          description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: '`unknown_preset`: no such preset; the message names the known ones'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '413':
+          description: '`body_too_large`: the body is over the size limit (`GET /v1/limits`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '415':
+          description: '`unsupported_media_type`: the `Content-Type` is not one the endpoint accepts'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest); `beyond_limit`: `/v1/solve` (or the starting point of `/v1/simulate`, `/v1/frequency-response`) past the line''s limit (the limit in the message); `no_solution`: no steady state on the primary branch (`/v1/solve`, the starting point of `/v1/simulate` or `/v1/frequency-response`), or a simulation could not continue'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
   /v1/solve:
     post:
       tags:
@@ -642,7 +797,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '422':
-          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest); `beyond_limit`: `/v1/solve` past the line''s limit (the limit in the message); `no_solution`: `/v1/solve` found no steady state on the primary branch'
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest); `beyond_limit`: `/v1/solve` (or the starting point of `/v1/simulate`, `/v1/frequency-response`) past the line''s limit (the limit in the message); `no_solution`: no steady state on the primary branch (`/v1/solve`, the starting point of `/v1/simulate` or `/v1/frequency-response`), or a simulation could not continue'
           content:
             application/json:
               schema:
@@ -1939,8 +2094,8 @@ components:
         - `invalid_input` (422): wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest)
         - `too_many_solves` (422): the grid asks for more solves than allowed (`GET /v1/limits`), counted before computing
         - `output_too_large` (422): the answer would have more values than allowed
-        - `beyond_limit` (422): `/v1/solve` past the line's limit (the limit in the message)
-        - `no_solution` (422): `/v1/solve` found no steady state on the primary branch
+        - `beyond_limit` (422): `/v1/solve` (or the starting point of `/v1/simulate`, `/v1/frequency-response`) past the line's limit (the limit in the message)
+        - `no_solution` (422): no steady state on the primary branch (`/v1/solve`, the starting point of `/v1/simulate` or `/v1/frequency-response`), or a simulation could not continue
         - `internal` (500): a bug of the service
         - `queue_full` (503): the compute queue is full; retry after `Retry-After` seconds
         - `deadline_exceeded` (503): the computation passed the deadline and was stopped
@@ -2161,6 +2316,168 @@ components:
             tire:
               $ref: '#/components/schemas/MagicFormulaTire'
       description: Body of `POST /v1/tires/forces`.
+    FrequencyRange:
+      type: object
+      description: '`points` frequencies from `from` to `to`, evenly spaced in log f.'
+      required:
+      - from
+      - to
+      - points
+      properties:
+        from:
+          type: number
+          format: double
+          description: Lowest frequency, Hz.
+          maximum: 1000
+          exclusiveMinimum: 0
+        points:
+          type: integer
+          format: int32
+          description: Number of frequencies (1 to 10000; 1 gives `from` only).
+          maximum: 10000
+          minimum: 1
+        to:
+          type: number
+          format: double
+          description: Highest frequency, Hz (at least `from`).
+          maximum: 1000
+          exclusiveMinimum: 0
+      additionalProperties: false
+    FrequencyResponse:
+      type: object
+      description: The frequency response at one operating point.
+      required:
+      - u
+      - delta_deg
+      - linearisation
+      - frequency_hz
+      - yaw_rate
+      - ay
+      - beta
+      properties:
+        ay:
+          $ref: '#/components/schemas/Response'
+          description: Lateral acceleration v̇ + u r per rad of δ_v, m/s² per rad.
+        beta:
+          $ref: '#/components/schemas/Response'
+          description: β = v/u per rad of δ_v, rad/rad.
+        delta_deg:
+          type: number
+          format: double
+          description: Road-wheel steer of the operating point, deg.
+        frequency_hz:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Frequencies, Hz.
+        linearisation:
+          $ref: '#/components/schemas/Linearisation'
+          description: The linearisation used.
+        u:
+          type: number
+          format: double
+          description: Forward speed of the operating point, m/s.
+        yaw_rate:
+          $ref: '#/components/schemas/Response'
+          description: Yaw rate r per rad of δ_v, 1/s (the same number as (deg/s)/deg).
+    FrequencyResponseBody:
+      allOf:
+      - type: object
+        required:
+        - u
+        - frequencies_hz
+        properties:
+          delta_deg:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: Road-wheel steer of the operating point, deg; default 0.
+            maximum: 45
+            minimum: -45
+          frequencies_hz:
+            $ref: '#/components/schemas/FrequencyRange'
+            description: The frequencies (required).
+          linearisation:
+            oneOf:
+            - $ref: '#/components/schemas/Linearisation'
+              description: |-
+                `housing_speed` (default: states u, v, r, the differential housing speed held)
+                or `constant_speed` (states v, r).
+            - type: 'null'
+          longitudinal_acceleration:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: Pseudo longitudinal acceleration a_x^p, m/s²; default 0.
+            maximum: 5
+            minimum: -5
+          patch:
+            oneOf:
+            - $ref: '#/components/schemas/SetUpPatch'
+              description: 'With `preset` only: a JSON Merge Patch of the preset''s set-up.'
+            - type: 'null'
+          preset:
+            type:
+            - string
+            - 'null'
+            description: A preset id.
+            enum:
+            - formula
+            - gp2
+            - fsae
+            - road
+            - formula-mf
+            - gp2-mf
+            - fsae-mf
+            - null
+          setup:
+            oneOf:
+            - $ref: '#/components/schemas/SetUp'
+              description: A complete set-up.
+            - type: 'null'
+          u:
+            type: number
+            format: double
+            description: Forward speed of the operating point, m/s (required).
+            maximum: 150
+            exclusiveMinimum: 0
+        additionalProperties: false
+      - oneOf:
+        - type: object
+          title: a set-up
+          required:
+          - setup
+          properties:
+            patch:
+              type: 'null'
+            preset:
+              type: 'null'
+            setup:
+              $ref: '#/components/schemas/SetUp'
+        - type: object
+          title: a preset
+          required:
+          - preset
+          properties:
+            preset:
+              type: string
+              enum:
+              - formula
+              - gp2
+              - fsae
+              - road
+              - formula-mf
+              - gp2-mf
+              - fsae-mf
+            setup:
+              type: 'null'
+      description: |-
+        Body of `POST /v1/frequency-response`: a car, the operating point (a steady state
+        at `u` and `delta_deg`, default straight running), log-spaced frequencies and the
+        linearisation.
     FxKappa:
       type: object
       description: F_x against κ at one load.
@@ -2322,6 +2639,29 @@ components:
         version:
           type: string
           description: The gripmap version.
+    InitialState:
+      type: object
+      description: |-
+        The initial steady state: at forward speed `u` and road-wheel steer `delta_deg`
+        (default 0: straight running).
+      required:
+      - u
+      properties:
+        delta_deg:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Road-wheel steer δ_0, deg; default 0.
+          maximum: 45
+          minimum: -45
+        u:
+          type: number
+          format: double
+          description: Forward speed u_0, m/s.
+          maximum: 150
+          exclusiveMinimum: 0
+      additionalProperties: false
     KinematicsBody:
       type: object
       description: |-
@@ -2506,6 +2846,12 @@ components:
           type: integer
           description: Largest `/v1/kinematics` upload, bytes; above it 413 `body_too_large`.
           minimum: 0
+    Linearisation:
+      type: string
+      description: Which linearisation of section 13.
+      enum:
+      - housing_speed
+      - constant_speed
     Lines:
       type: object
       description: The lines of a MAP.
@@ -2719,6 +3065,144 @@ components:
       description: |-
         A Magic Formula 6.1 / 6.2 tyre object as posted (model.md section 12): exactly one
         of `tir` and `tir_id`, and options.
+    Manoeuvre:
+      oneOf:
+      - type: object
+        description: δ from the initial δ to `to_deg` linearly over `ramp_s`, then held.
+        required:
+        - to_deg
+        - ramp_s
+        - type
+        properties:
+          ramp_s:
+            type: number
+            format: double
+            description: Duration of the ramp, s.
+            maximum: 3600
+            minimum: 0.01
+          to_deg:
+            type: number
+            format: double
+            description: Final road-wheel steer, deg.
+            maximum: 45
+            minimum: -45
+          type:
+            type: string
+            enum:
+            - ramp_steer
+      - type: object
+        description: |-
+          δ raised by `delta_deg` (added to the initial δ) linearly from `at_s` over
+          `rise_s`, then held.
+        required:
+        - delta_deg
+        - at_s
+        - rise_s
+        - type
+        properties:
+          at_s:
+            type: number
+            format: double
+            description: Start of the rise, s.
+            maximum: 3600
+            minimum: 0
+          delta_deg:
+            type: number
+            format: double
+            description: The step, deg (added to the initial δ).
+            maximum: 45
+            minimum: -45
+          rise_s:
+            type: number
+            format: double
+            description: Duration of the rise, s (at least 0.01).
+            maximum: 3600
+            minimum: 0.01
+          type:
+            type: string
+            enum:
+            - step_steer
+      - type: object
+        description: δ = δ_0 + A sin(2π f t) for `cycles` periods, then δ_0.
+        required:
+        - amplitude_deg
+        - frequency_hz
+        - cycles
+        - type
+        properties:
+          amplitude_deg:
+            type: number
+            format: double
+            description: Amplitude A, deg.
+            maximum: 45
+            minimum: 0
+          cycles:
+            type: number
+            format: double
+            description: Number of periods.
+            maximum: 100000
+            exclusiveMinimum: 0
+          frequency_hz:
+            type: number
+            format: double
+            description: Frequency f, Hz.
+            maximum: 1000
+            exclusiveMinimum: 0
+          type:
+            type: string
+            enum:
+            - sine_steer
+      - type: object
+        description: |-
+          Piecewise linear δ (absolute, starting at the initial δ) and optionally ω_h
+          over strictly increasing times from 0; the last values are held after the
+          last time.
+        required:
+        - t
+        - delta_deg
+        - type
+        properties:
+          delta_deg:
+            type: array
+            items:
+              type: number
+              format: double
+              maximum: 45
+              minimum: -45
+            description: Road-wheel steer at each time, deg (the first equal to the initial δ).
+            maxItems: 100000
+            minItems: 2
+          omega_h:
+            type:
+            - array
+            - 'null'
+            items:
+              type: number
+              format: double
+              maximum: 10000
+              exclusiveMinimum: 0
+            description: |-
+              Housing speed at each time, rad/s (absent: held at the initial
+              steady state's).
+            maxItems: 100000
+            minItems: 2
+          t:
+            type: array
+            items:
+              type: number
+              format: double
+              maximum: 3600
+              minimum: 0
+            description: Times, s (strictly increasing, the first 0).
+            maxItems: 100000
+            minItems: 2
+          type:
+            type: string
+            enum:
+            - table
+      description: |-
+        A manoeuvre: steer angles are road-wheel δ in degrees; ω_h is held at the initial
+        steady state's unless a `table` gives it.
     MapBody:
       allOf:
       - type: object
@@ -3562,6 +4046,27 @@ components:
           type: number
           format: double
           description: The speed of that line, m/s.
+    Response:
+      type: object
+      description: Gain and phase of one output over the frequencies.
+      required:
+      - gain
+      - phase_deg
+      properties:
+        gain:
+          type: array
+          items:
+            type: number
+            format: double
+          description: '|H(j2πf)| per radian of steering-wheel angle (units of the output per rad).'
+        phase_deg:
+          type: array
+          items:
+            type: number
+            format: double
+          description: |-
+            arg H(j2πf), deg, continuous over the frequencies (0 at low frequency for a
+            response in phase with the steer).
     RollStiffnesses:
       type: object
       description: Roll stiffnesses of the car, N m/rad.
@@ -3585,6 +4090,202 @@ components:
           type: number
           format: double
           description: k_φ with rigid tyres, k_φ1^s + k_φ2^s, N m/rad.
+    Series:
+      type: object
+      description: |-
+        Time histories at the output samples (model.md sections 7 and 17), one array
+        per field.
+      required:
+      - t
+      - delta_deg
+      - steering_wheel_deg
+      - omega_h
+      - u
+      - v
+      - r
+      - rho
+      - radius
+      - beta_deg
+      - ay
+      - ax
+      - u_dot
+      - v_dot
+      - r_dot
+      - l_over_r
+      - handling_deg
+      - delta_omega
+      - n_x
+      - n_d
+      - n_f
+      - alpha1_deg
+      - alpha2_deg
+      - drive_force
+      - wheel_lift
+      - tire_outside_range
+      - residual
+      properties:
+        alpha1_deg:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Front apparent slip degrees(δ − (v + r a1)/u), deg.
+        alpha2_deg:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Rear apparent slip degrees(−(v − r a2)/u), deg.
+        ax:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Longitudinal acceleration u̇ − v r + a_x^p, m/s².
+        ay:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Lateral acceleration of G as an accelerometer measures it, v̇ + u r, m/s².
+        beta_deg:
+          type: array
+          items:
+            type: number
+            format: double
+          description: degrees(v/u), deg.
+        delta_deg:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Road-wheel steer δ (the input), deg.
+        delta_omega:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Half the right–left rear wheel speed difference Δω, rad/s.
+        drive_force:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Rear drive force F_x21 + F_x22, N.
+        handling_deg:
+          type: array
+          items:
+            type: number
+            format: double
+          description: degrees(δ − lρ), deg.
+        l_over_r:
+          type: array
+          items:
+            type: number
+            format: double
+          description: lρ (dimensionless).
+        n_d:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Yaw moment of the differential t2/2 (F_x22 − F_x21), N m.
+        n_f:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Yaw moment of the front lateral forces t1/2 (F_y11 sin δ11 − F_y12 sin δ12), N m.
+        n_x:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Yaw moment of the longitudinal force components N_X, N m.
+        omega_h:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Differential housing speed ω_h (the input), rad/s.
+        r:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Yaw rate r, rad/s.
+        r_dot:
+          type: array
+          items:
+            type: number
+            format: double
+          description: ṙ, rad/s².
+        radius:
+          type: array
+          items:
+            type:
+            - number
+            - 'null'
+            format: double
+          description: u/r, m; null at r = 0.
+        residual:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Largest scaled residual of R1–R5 at the sample (dimensionless).
+        rho:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Curvature r/u, 1/m.
+        steering_wheel_deg:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Steering-wheel angle δ_v = δ/τ1, deg.
+        t:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Time, s.
+        tire_outside_range:
+          type: array
+          items:
+            type: boolean
+          description: Some wheel's tyre is used outside its file's ranges (model.md section 12).
+        u:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Forward speed u, m/s.
+        u_dot:
+          type: array
+          items:
+            type: number
+            format: double
+          description: u̇, m/s².
+        v:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Lateral speed of G v, m/s.
+        v_dot:
+          type: array
+          items:
+            type: number
+            format: double
+          description: v̇, m/s².
+        wheel_lift:
+          type: array
+          items:
+            type: boolean
+          description: Some wheel load Z_ij < 0.
     SetUp:
       type: object
       description: A complete car set-up.
@@ -3696,6 +4397,149 @@ components:
       enum:
       - left
       - right
+    SimulateBody:
+      allOf:
+      - type: object
+        required:
+        - initial
+        - manoeuvre
+        - duration_s
+        - output_step_s
+        properties:
+          duration_s:
+            type: number
+            format: double
+            description: Simulated time, s (required).
+            maximum: 3600
+            exclusiveMinimum: 0
+          initial:
+            $ref: '#/components/schemas/InitialState'
+            description: The initial steady state (required).
+          longitudinal_acceleration:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: Pseudo longitudinal acceleration a_x^p, m/s² (the slope of section 3); default 0.
+            maximum: 5
+            minimum: -5
+          manoeuvre:
+            $ref: '#/components/schemas/Manoeuvre'
+            description: The inputs over time (required).
+          output_step_s:
+            type: number
+            format: double
+            description: Output step, s (required); the end time is always a sample.
+            maximum: 3600
+            exclusiveMinimum: 0
+          patch:
+            oneOf:
+            - $ref: '#/components/schemas/SetUpPatch'
+              description: 'With `preset` only: a JSON Merge Patch of the preset''s set-up.'
+            - type: 'null'
+          preset:
+            type:
+            - string
+            - 'null'
+            description: A preset id.
+            enum:
+            - formula
+            - gp2
+            - fsae
+            - road
+            - formula-mf
+            - gp2-mf
+            - fsae-mf
+            - null
+          rtol:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: Relative tolerance of the integrator's local error; default 1e-6.
+            maximum: 0.001
+            minimum: 1e-10
+          setup:
+            oneOf:
+            - $ref: '#/components/schemas/SetUp'
+              description: A complete set-up.
+            - type: 'null'
+        additionalProperties: false
+      - oneOf:
+        - type: object
+          title: a set-up
+          required:
+          - setup
+          properties:
+            patch:
+              type: 'null'
+            preset:
+              type: 'null'
+            setup:
+              $ref: '#/components/schemas/SetUp'
+        - type: object
+          title: a preset
+          required:
+          - preset
+          properties:
+            preset:
+              type: string
+              enum:
+              - formula
+              - gp2
+              - fsae
+              - road
+              - formula-mf
+              - gp2-mf
+              - fsae-mf
+            setup:
+              type: 'null'
+      description: |-
+        Body of `POST /v1/simulate`: a car (exactly one of `setup` and `preset`, the
+        preset optionally with a `patch`), the initial steady state, a manoeuvre, the
+        duration and the output step (at most 100000 output samples).
+    SimulationResult:
+      type: object
+      description: The answer of a simulation.
+      required:
+      - series
+      - trajectory
+      - stats
+      properties:
+        series:
+          $ref: '#/components/schemas/Series'
+          description: Time histories at the output samples.
+        stats:
+          $ref: '#/components/schemas/SimulationStats'
+          description: Integration statistics.
+        trajectory:
+          $ref: '#/components/schemas/Trajectory'
+          description: The path of G.
+    SimulationStats:
+      type: object
+      description: How the integration went.
+      required:
+      - steps
+      - rejected_steps
+      - newton_iterations
+      - time_ms
+      properties:
+        newton_iterations:
+          type: integer
+          description: Newton iterations (stages, initial state and output samples).
+          minimum: 0
+        rejected_steps:
+          type: integer
+          description: Rejected steps (error too large, or a stage's Newton did not converge).
+          minimum: 0
+        steps:
+          type: integer
+          description: Accepted steps.
+          minimum: 0
+        time_ms:
+          type: number
+          format: double
+          description: Wall-clock time of the simulation, ms.
     SolveBody:
       allOf:
       - type: object
@@ -4561,6 +5405,34 @@ components:
         side:
           type: string
           description: 'TYRESIDE: `left`, `right` or `symmetric`.'
+    Trajectory:
+      type: object
+      description: |-
+        The path of G from ψ = X = Y = 0, by the trapezoidal rule on the output samples
+        (model.md section 10).
+      required:
+      - x
+      - y
+      - psi_deg
+      properties:
+        psi_deg:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Heading ψ, deg.
+        x:
+          type: array
+          items:
+            type: number
+            format: double
+          description: X, m (the initial heading).
+        y:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Y, m (to the left).
     Wheel:
       type: object
       description: One wheel of a solved point.

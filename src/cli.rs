@@ -6,6 +6,7 @@ use crate::model::tyre::curves::Curves;
 use crate::request::analyze::AnalyzeBody;
 use crate::request::body::{SpeedRange, Speeds, SteerRange};
 use crate::request::map::MapBody;
+use crate::request::simulate::{InitialState, SimulateBody};
 use crate::request::tyres::CurvesBody;
 use crate::setup::{MagicFormulaFields, MagicFormulaTag, SetUp, TyreModel};
 
@@ -131,6 +132,57 @@ pub fn analyze_body(
         lateral_acceleration,
         lateral_force,
     }
+}
+
+/// What `gripmap simulate` was given besides the car.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SimulateOptions {
+    /// Initial forward speed, m/s.
+    pub u: f64,
+    /// Initial road-wheel steer, deg.
+    pub delta_deg: Option<f64>,
+    /// The manoeuvre, as JSON (`{"type": "ramp_steer", "to_deg": 2, "ramp_s": 20}`).
+    pub manoeuvre: String,
+    /// Simulated time, s.
+    pub duration_s: f64,
+    /// Output step, s.
+    pub output_step_s: f64,
+    /// Relative tolerance.
+    pub rtol: Option<f64>,
+    /// Pseudo longitudinal acceleration, m/s².
+    pub longitudinal_acceleration: Option<f64>,
+}
+
+/// The `/v1/simulate` body of a car and options; the manoeuvre's JSON is read here
+/// (its errors name the member).
+pub fn simulate_body(car: Car, options: &SimulateOptions) -> Result<SimulateBody, String> {
+    let manoeuvre = serde_json::from_str::<serde_json::Value>(&options.manoeuvre)
+        .map_err(|e| format!("--manoeuvre is not JSON: {e}"))?;
+    let manoeuvre = crate::request::parse_body(manoeuvre).map_err(|e| match e {
+        crate::request::RequestError::Invalid(fields) => {
+            let fields: Vec<String> = fields
+                .iter()
+                .map(|f| format!("{}: {}", f.path, f.message))
+                .collect();
+            format!("--manoeuvre: {}", fields.join("; "))
+        }
+        e => format!("--manoeuvre: {e}"),
+    })?;
+    let (setup, preset) = car.members();
+    Ok(SimulateBody {
+        setup,
+        preset,
+        patch: None,
+        initial: Some(InitialState {
+            u: options.u,
+            delta_deg: options.delta_deg,
+        }),
+        manoeuvre: Some(manoeuvre),
+        duration_s: Some(options.duration_s),
+        output_step_s: Some(options.output_step_s),
+        rtol: options.rtol,
+        ax_pseudo: options.longitudinal_acceleration,
+    })
 }
 
 /// The Magic Formula tyre of a `.tir` file's text, at the file's pressure: its

@@ -171,6 +171,9 @@ enum Command {
     Map(MapArgs),
     /// Closed-form set-up analysis, the same JSON as `POST /v1/setup/analyze`.
     Analyze(AnalyzeArgs),
+    /// Simulate a manoeuvre from a steady state: the same JSON as `POST /v1/simulate`,
+    /// or CSV of the time histories.
+    Simulate(SimulateArgs),
     /// Telemetry math channels of a CSV log, written as CSV (as `POST /v1/kinematics`
     /// with `Accept: text/csv`).
     Kinematics(KinematicsArgs),
@@ -205,12 +208,12 @@ struct CurvesArgs {
     out: Option<std::path::PathBuf>,
 }
 
-/// Output format of `gripmap tire curves`.
+/// Output format of `gripmap tire curves` and `gripmap simulate`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 enum Format {
     /// The JSON of `POST /v1/tires/curves`.
     Json,
-    /// One row per point: `curve,fz,x,y`.
+    /// One row per point: `curve,fz,x,y` (tire curves); one per output sample (simulate).
     Csv,
 }
 
@@ -235,6 +238,44 @@ struct AnalyzeArgs {
     /// Lateral force at G, N.
     #[arg(long, allow_negative_numbers = true)]
     lateral_force: Option<f64>,
+}
+
+/// Options of `gripmap simulate`.
+#[derive(Debug, clap::Args)]
+struct SimulateArgs {
+    /// A preset id.
+    #[arg(long, conflicts_with = "setup", required_unless_present = "setup")]
+    preset: Option<String>,
+    /// A set-up JSON file.
+    #[arg(long)]
+    setup: Option<std::path::PathBuf>,
+    /// Initial forward speed, m/s.
+    #[arg(long)]
+    u: f64,
+    /// Initial road-wheel steer, deg (default 0: straight running).
+    #[arg(long, allow_negative_numbers = true)]
+    delta_deg: Option<f64>,
+    /// The manoeuvre as JSON, e.g. '{"type": "ramp_steer", "to_deg": 2, "ramp_s": 20}'.
+    #[arg(long)]
+    manoeuvre: String,
+    /// Simulated time, s.
+    #[arg(long, allow_negative_numbers = true)]
+    duration_s: f64,
+    /// Output step, s.
+    #[arg(long, allow_negative_numbers = true, default_value_t = 0.01)]
+    output_step_s: f64,
+    /// Relative tolerance of the integrator (default 1e-6).
+    #[arg(long)]
+    rtol: Option<f64>,
+    /// Pseudo longitudinal acceleration, m/s².
+    #[arg(long, allow_negative_numbers = true)]
+    longitudinal_acceleration: Option<f64>,
+    /// `json` (as the service answers) or `csv` (one row per output sample).
+    #[arg(long, value_enum, default_value_t = Format::Json)]
+    format: Format,
+    /// Where to write; standard output when omitted.
+    #[arg(long)]
+    out: Option<std::path::PathBuf>,
 }
 
 /// Options of `gripmap kinematics`.
@@ -298,6 +339,7 @@ fn main() -> ExitCode {
         Command::Map(args) => report("map", map(&args, cli.max_solves)),
         Command::Analyze(args) => report("analyze", analyze(&args)),
         Command::Kinematics(args) => report("kinematics", kinematics(&args)),
+        Command::Simulate(args) => report("simulate", simulate(&args)),
         Command::Tire(TireCommand::Curves(args)) => report("tire curves", tire_curves(&args)),
         Command::Openapi => {
             print!("{}", gripmap::api::openapi::yaml());
@@ -407,6 +449,33 @@ fn analyze(args: &AnalyzeArgs) -> Result<(), String> {
     let mut json = serde_json::to_vec_pretty(&analysis).map_err(|e| e.to_string())?;
     json.push(b'\n');
     write_out(&None, &json)
+}
+
+/// `gripmap simulate`: the request body from the options, simulated as the service
+/// would.
+fn simulate(args: &SimulateArgs) -> Result<(), String> {
+    let options = gripmap::cli::SimulateOptions {
+        u: args.u,
+        delta_deg: args.delta_deg,
+        manoeuvre: args.manoeuvre.clone(),
+        duration_s: args.duration_s,
+        output_step_s: args.output_step_s,
+        rtol: args.rtol,
+        longitudinal_acceleration: args.longitudinal_acceleration,
+    };
+    let body = gripmap::cli::simulate_body(car(&args.preset, &args.setup)?, &options)?;
+    let v = body.validate().map_err(|e| describe(&e))?;
+    let result = gripmap::simulate::simulate(&v.setup, &v.simulation, &|| false)
+        .map_err(|e| e.to_string())?;
+    let bytes = match args.format {
+        Format::Json => {
+            let mut json = serde_json::to_vec(&result).map_err(|e| e.to_string())?;
+            json.push(b'\n');
+            json
+        }
+        Format::Csv => gripmap::simulate::csv::to_csv(&result).into_bytes(),
+    };
+    write_out(&args.out, &bytes)
 }
 
 /// `gripmap kinematics`: the channels of a CSV log, as CSV.

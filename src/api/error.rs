@@ -173,8 +173,15 @@ impl ErrorCode {
                  before computing"
             }
             Self::OutputTooLarge => "the answer would have more values than allowed",
-            Self::BeyondLimit => "`/v1/solve` past the line's limit (the limit in the message)",
-            Self::NoSolution => "`/v1/solve` found no steady state on the primary branch",
+            Self::BeyondLimit => {
+                "`/v1/solve` (or the starting point of `/v1/simulate`, \
+                 `/v1/frequency-response`) past the line's limit (the limit in the message)"
+            }
+            Self::NoSolution => {
+                "no steady state on the primary branch (`/v1/solve`, the starting point of \
+                 `/v1/simulate` or `/v1/frequency-response`), or a simulation could not \
+                 continue"
+            }
             Self::Internal => "a bug of the service",
             Self::QueueFull => "the compute queue is full; retry after `Retry-After` seconds",
             Self::DeadlineExceeded => "the computation passed the deadline and was stopped",
@@ -506,6 +513,14 @@ error_set!(
 error_set!(
     /// Errors of `/v1/solve`.
     SolveErrors = [
+        MalformedJson, UnreadableBody, CrossSiteRequest, HostNotAllowed, UnknownPreset,
+        BodyTooLarge, UnsupportedMediaType, InvalidInput, BeyondLimit, NoSolution, Internal,
+        QueueFull, DeadlineExceeded, Cancelled,
+    ]
+);
+error_set!(
+    /// Errors of `/v1/simulate` and `/v1/frequency-response`.
+    SimulateErrors = [
         MalformedJson, UnreadableBody, CrossSiteRequest, HostNotAllowed, UnknownPreset,
         BodyTooLarge, UnsupportedMediaType, InvalidInput, BeyondLimit, NoSolution, Internal,
         QueueFull, DeadlineExceeded, Cancelled,

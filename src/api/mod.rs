@@ -17,6 +17,7 @@ pub mod openapi;
 pub mod pool;
 pub mod presets;
 pub mod server;
+pub mod simulate;
 pub mod solve;
 pub mod stream;
 pub mod sweep;
@@ -53,7 +54,8 @@ pub struct Config {
     /// Origins allowed by CORS (and to POST cross-site); `*` allows any origin (without
     /// credentials); empty (the default) sends no CORS headers.
     pub cors_origins: Vec<String>,
-    /// Largest number of values (rows × channels) a `/v1/kinematics` answer may have
+    /// Largest number of values (rows × channels) a `/v1/kinematics` or `/v1/simulate`
+    /// answer may have
     /// (422 `output_too_large` above, before computing).
     pub max_output_values: u64,
     /// Streams (`/v1/map/stream`, `/v1/compare/stream`) open at once; more get 503
@@ -164,6 +166,8 @@ fn routes() -> OpenApiRouter<AppState> {
         .routes(routes!(compare::post_compare_stream))
         .routes(routes!(sweep::post_sweep))
         .routes(routes!(sweep::post_sweep_stream))
+        .routes(routes!(simulate::post_simulate))
+        .routes(routes!(simulate::post_frequency_response))
         .routes(routes!(analysis::post_analyze))
         .routes(routes!(analysis::post_kinematics))
 }

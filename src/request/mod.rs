@@ -12,8 +12,8 @@
 //!   beside their bodies), and how they are written into the OpenAPI document.
 //! - [`validate`](mod@validate): set-up and grid validation, every violation reported.
 //! - [`body`]: what every body shares (reading, the car, the grid ranges).
-//! - [`map`], [`compare`], [`solve`], [`analyze`], [`kinematics`], [`sweep`]: one body
-//!   each.
+//! - [`map`], [`compare`], [`solve`], [`analyze`], [`kinematics`], [`sweep`],
+//!   [`simulate`](mod@simulate) (two bodies): one body each.
 //! - [`parse`]: JSON → validated [`crate::setup::SetUp`], with paths for structural
 //!   errors; [`patch`]: JSON Merge Patch; [`error`]: why a request is refused.
 
@@ -27,6 +27,7 @@ pub mod parse;
 pub mod patch;
 pub mod rules;
 pub mod setup_rules;
+pub mod simulate;
 pub mod solve;
 pub mod sweep;
 pub mod tyre;
@@ -57,6 +58,11 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
     apply::<analyze::AnalyzeBody>(doc);
     apply::<kinematics::KinematicsBody>(doc);
     sweep::apply_bounds(doc);
+    apply::<simulate::SimulateBody>(doc);
+    apply::<simulate::InitialState>(doc);
+    apply::<simulate::FrequencyResponseBody>(doc);
+    apply::<simulate::FrequencyRange>(doc);
+    apply::<crate::simulate::Manoeuvre>(doc);
     let Some(components) = doc.components.as_mut() else {
         return;
     };
@@ -82,6 +88,8 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
         "AnalyzeBody",
         "CompareEntry",
         "SweepBody",
+        "SimulateBody",
+        "FrequencyResponseBody",
     ] {
         if let Some(RefOr::T(Schema::Object(body))) = components.schemas.get_mut(component)
             && let Some(RefOr::T(Schema::Object(preset))) = body.properties.get_mut("preset")

@@ -184,7 +184,10 @@ pub fn log_spaced(from: f64, to: f64, points: usize) -> Vec<f64> {
     let (a, b) = (from.ln(), to.ln());
     (0..points)
         .map(|k| {
-            if k + 1 == points {
+            // The ends exactly as asked.
+            if k == 0 {
+                from
+            } else if k + 1 == points {
                 to
             } else {
                 (a + (b - a) * k as f64 / (points - 1) as f64).exp()

@@ -5,6 +5,7 @@
 //! steady-state frequency response of the linearisations of section 13
 //! ([`frequency`]).
 
+pub mod csv;
 pub mod frequency;
 pub mod manoeuvre;
 pub mod sdirk;
@@ -26,6 +27,9 @@ use sdirk::{Counters, Dae, IntegrationError, Step, Tolerances, W, Y};
 pub const MAX_OUTPUT_POINTS: usize = 100_000;
 /// Most integration steps (accepted and rejected) of one simulation.
 pub const MAX_STEPS: usize = 1_000_000;
+/// Values per output sample of an answer: the series' 27 columns and the
+/// trajectory's 3.
+pub const COLUMNS: u64 = 30;
 /// Default relative tolerance of the local error.
 pub const DEFAULT_RTOL: f64 = 1e-6;
 

@@ -266,3 +266,39 @@ fn state_space_shares_the_stability_matrices() {
         c.b
     );
 }
+
+#[test]
+fn columns_counts_the_answer_per_sample() {
+    let result = ramp(20.0, DEFAULT_RTOL);
+    let json = serde_json::to_value(&result).expect("serialises");
+    let count = |k: &str| json[k].as_object().expect("object").len() as u64;
+    assert_eq!(count("series") + count("trajectory"), COLUMNS);
+    let n = result.series.t.len();
+    for (name, column) in json["series"].as_object().expect("object") {
+        assert_eq!(column.as_array().expect("array").len(), n, "{name}");
+    }
+}
+
+#[test]
+fn csv_has_every_column_and_row() {
+    let result = ramp(20.0, DEFAULT_RTOL);
+    let text = csv::to_csv(&result);
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().expect("header").split(',').collect();
+    assert_eq!(header.len() as u64, COLUMNS);
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), result.series.t.len());
+    let col = |name: &str| header.iter().position(|h| *h == name).expect(name);
+    let end = rows.last().expect("rows");
+    assert_eq!(end[col("t")].parse::<f64>().expect("t"), 20.0);
+    assert_eq!(
+        end[col("r")].parse::<f64>().expect("r"),
+        last(&result.series.r)
+    );
+    assert_eq!(
+        end[col("x")].parse::<f64>().expect("x"),
+        last(&result.trajectory.x)
+    );
+    // Straight running at t = 0: radius empty.
+    assert_eq!(rows[0][col("radius")], "");
+}

@@ -13,5 +13,6 @@ mod patch;
 mod robustness;
 mod schema_bounds;
 mod service;
+mod simulate;
 mod sweep;
 mod tyres;
