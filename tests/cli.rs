@@ -347,3 +347,65 @@ async fn map_with_a_tir_file_writes_what_the_server_answers() {
         );
     }
 }
+
+#[tokio::test(flavor = "multi_thread")]
+async fn simulate_writes_what_the_server_answers_and_csv() {
+    let manoeuvre = json!({"type": "ramp_steer", "to_deg": 2, "ramp_s": 2});
+    let served = served(
+        "/v1/simulate",
+        &json!({"preset": "formula", "initial": {"u": 40}, "manoeuvre": manoeuvre,
+            "duration_s": 3, "output_step_s": 0.5}),
+    )
+    .await;
+    let args = [
+        "simulate",
+        "--preset",
+        "formula",
+        "--u",
+        "40",
+        "--manoeuvre",
+        &manoeuvre.to_string(),
+        "--duration-s",
+        "3",
+        "--output-step-s",
+        "0.5",
+    ];
+    let out = gripmap(&args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let written: Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(without_time(written), without_time(served.clone()));
+    let mut csv_args = args.to_vec();
+    csv_args.extend(["--format", "csv"]);
+    let out = gripmap(&csv_args);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).expect("UTF-8");
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 8, "a header and 7 samples");
+    let header: Vec<&str> = lines[0].split(',').collect();
+    let r = header.iter().position(|h| *h == "r").expect("r column");
+    let last: f64 = lines[7]
+        .split(',')
+        .nth(r)
+        .expect("r")
+        .parse()
+        .expect("number");
+    assert_eq!(json!(last), served["series"]["r"][6]);
+    // A refusal names the field and exits 2.
+    let out = gripmap(&[
+        "simulate",
+        "--preset",
+        "formula",
+        "--u",
+        "40",
+        "--manoeuvre",
+        &manoeuvre.to_string(),
+        "--duration-s",
+        "-1",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("duration_s: must be greater than 0"));
+}

@@ -287,16 +287,15 @@ pub fn simulate(
     let on_step = |step: &Step, counters: &mut Counters| {
         while next < times.len() && times[next] <= step.t[1] {
             let t = times[next];
-            let (y, w) = if t == step.t[1] {
-                (step.y[1], step.w[1])
+            let y = if t == step.t[1] {
+                step.y[1]
             } else {
-                let y = step.interpolate(t);
-                let (w, k) = sdirk::interior_w(&dae, step, t, &y)
-                    .or_else(|| sdirk::consistent(&dae, t, &y, step.w[1]))
-                    .ok_or(IntegrationError::Algebraic { t })?;
-                counters.newton_iterations += k;
-                (y, w)
+                step.interpolate(t)
             };
+            let (w, k) = sdirk::output_w(&dae, step, t, &y)
+                .or_else(|| sdirk::consistent(&dae, t, &y, step.w[1]))
+                .ok_or(IntegrationError::Algebraic { t })?;
+            counters.newton_iterations += k;
             samples.push(sample(t, y, w));
             next += 1;
         }

@@ -78,7 +78,7 @@ pub struct Counters {
     pub rejected_steps: usize,
     /// Newton iterations over all stages and output points.
     pub newton_iterations: usize,
-    /// Jacobian evaluations (one per attempted step).
+    /// Jacobian evaluations (one per accepted step, and the first).
     pub jacobians: usize,
 }
 
@@ -118,9 +118,12 @@ pub struct Step {
     pub y: [Y; 2],
     /// w at both ends (w[0..3] = y').
     pub w: [W; 2],
-    /// ∂G/∂w at the start, for Newton at interior points.
-    pub g_w: SMatrix<f64, 5, 5>,
+    /// LU of ∂G/∂w at the start and at the end, for Newton at interior points.
+    pub g_w: [Lu; 2],
 }
+
+/// The LU factors of a 5 × 5 matrix.
+pub type Lu = nalgebra::LU<f64, nalgebra::Const<5>, nalgebra::Const<5>>;
 
 impl Step {
     /// y at `t` in [t0, t1] by cubic Hermite interpolation of the ends' values and
@@ -144,13 +147,7 @@ impl Step {
 /// until the scaled increment is below `tol`. Returns the iterations taken, or `None`
 /// when it diverges, fails to reach `tol` in `MAX_NEWTON` iterations or meets a
 /// non-finite value.
-fn newton(
-    f: impl Fn(&W) -> W,
-    lu: &nalgebra::LU<f64, nalgebra::Const<5>, nalgebra::Const<5>>,
-    w: &mut W,
-    scale: &W,
-    tol: f64,
-) -> Option<usize> {
+fn newton(f: impl Fn(&W) -> W, lu: &Lu, w: &mut W, scale: &W, tol: f64) -> Option<usize> {
     let mut previous = f64::INFINITY;
     for k in 1..=MAX_NEWTON {
         let dw = lu.solve(&f(w))?;
@@ -163,9 +160,16 @@ fn newton(
         if size <= tol || size <= 1e-14 {
             return Some(k);
         }
-        // Diverging: a contraction rate of at least 0.9 will not do.
-        if k > 1 && size > 0.9 * previous {
-            return None;
+        if k > 1 {
+            // Diverging: a contraction rate of at least 0.9 will not do.
+            let rate = size / previous;
+            if rate > 0.9 {
+                return None;
+            }
+            // The error left after this iteration, from the contraction rate.
+            if size * rate / (1.0 - rate) <= tol {
+                return Some(k);
+            }
         }
         previous = size;
     }
@@ -198,20 +202,31 @@ pub fn consistent<D: Dae>(dae: &D, t: f64, y: &Y, mut w: W) -> Option<(W, usize)
     None
 }
 
-/// w at an interior time of `step` (y interpolated), by Newton from the linear
-/// interpolation of the ends' w.
-pub fn interior_w<D: Dae>(dae: &D, step: &Step, t: f64, y: &Y) -> Option<(W, usize)> {
+/// Largest scaled residual of the unknowns reported at an output sample (a tenth of
+/// the steady state's acceptance, model.md section 3).
+pub const OUTPUT_RESIDUAL: f64 = 1e-10;
+
+/// w at a time `t` of `step` where y is `y` (interpolated, or the end's), by Newton
+/// from the linear interpolation of the ends' w with the Jacobian of the nearer end,
+/// until the scaled residual is at most [`OUTPUT_RESIDUAL`] (the stages stop on the
+/// increment, which for a stiff law such as a limited slip with a large χ can leave
+/// more). Returns w and the iterations, or `None` if it does not get there.
+pub fn output_w<D: Dae>(dae: &D, step: &Step, t: f64, y: &Y) -> Option<(W, usize)> {
     let s = (t - step.t[0]) / (step.t[1] - step.t[0]);
     let mut w = step.w[0] * (1.0 - s) + step.w[1] * s;
-    let lu = step.g_w.lu();
-    let k = newton(
-        |w| dae.residual(t, y, w),
-        &lu,
-        &mut w,
-        &dae.w_scale(),
-        1e-12,
-    )?;
-    Some((w, k))
+    let lu = &step.g_w[usize::from(s > 0.5)];
+    for k in 0..2 * MAX_NEWTON {
+        let r = dae.residual(t, y, &w);
+        let size = r.amax();
+        if !size.is_finite() {
+            return None;
+        }
+        if size <= OUTPUT_RESIDUAL {
+            return Some((w, k));
+        }
+        w -= lu.solve(&r)?;
+    }
+    None
 }
 
 /// Integrates from `(t0, y0, w0)` (w0 consistent) to `t_end`, stopping exactly at
@@ -236,6 +251,10 @@ pub fn integrate<D: Dae>(
     // Newton stops when the stage's increment is well below the local error allowed.
     let newton_tol = (1e-3 * tol.rtol).max(1e-13);
     let (mut t, mut y, mut w) = (t0, y0, w0);
+    // The Jacobian at the current point: once per accepted step (a rejected step
+    // starts from the same point), which is also the end of the step before.
+    counters.jacobians += 1;
+    let mut jacobian = dae.jacobian(t, &y, &w);
     let mut h = (1e-3 * (t_end - t0)).clamp(1e-6, tol.max_step).min(1e-2);
     let mut next_break = breakpoints.iter().copied().filter(|&b| b > t0).peekable();
     let mut last_rejected = false;
@@ -258,8 +277,7 @@ pub fn integrate<D: Dae>(
         if h_try <= 1e-14 * t.abs().max(1.0) {
             return Err(IntegrationError::StepTooSmall { t, h: h_try });
         }
-        counters.jacobians += 1;
-        let (g_y, g_w) = dae.jacobian(t, &y, &w);
+        let (g_y, g_w) = jacobian;
         // dG/dW_i = G_w + h γ G_y [I 0]: the same for every stage.
         let mut matrix = g_w;
         matrix
@@ -312,12 +330,15 @@ pub fn integrate<D: Dae>(
             last_rejected = true;
             continue;
         }
+        counters.jacobians += 1;
+        let next_jacobian = dae.jacobian(t_next, &y_new, &stages[4]);
         let step = Step {
             t: [t, t_next],
             y: [y, y_new],
             w: [w, stages[4]],
-            g_w,
+            g_w: [g_w.lu(), next_jacobian.1.lu()],
         };
+        jacobian = next_jacobian;
         counters.steps += 1;
         on_step(&step, &mut counters)?;
         (t, y, w) = (t_next, y_new, stages[4]);
@@ -348,7 +369,7 @@ fn attempt_step<D: Dae>(
     y: &Y,
     w: &W,
     h: f64,
-    lu: &nalgebra::LU<f64, nalgebra::Const<5>, nalgebra::Const<5>>,
+    lu: &Lu,
     scale: &W,
     newton_tol: f64,
 ) -> Option<([W; 5], usize)> {

@@ -44,6 +44,13 @@ fn ramp_of_20_s_lags_the_steady_state_as_radau_does() {
     assert!((u - 39.92779).abs() < 1e-4, "u(20 s) = {u}");
     assert_eq!(last(&result.series.t), 20.0);
     assert_eq!(result.series.t.len(), 201);
+    // Every sample satisfies R1–R5 (the algebraic unknowns solved at the sample).
+    let worst = result
+        .series
+        .residual
+        .iter()
+        .fold(0.0, |a: f64, &b| a.max(b));
+    assert!(worst <= sdirk::OUTPUT_RESIDUAL, "residual {worst:e}");
 }
 
 #[test]

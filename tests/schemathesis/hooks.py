@@ -54,6 +54,12 @@ DOCUMENTED_CODES = [
     ("solve budget", {"POST /v1/map", "POST /v1/map/stream", "POST /v1/compare",
                       "POST /v1/compare/stream"}, "too_many_solves"),
     ("beyond the limit", {"POST /v1/solve"}, "beyond_limit"),
+    # issue 12: the starting steady state of a simulation or frequency response is
+    # computed as `/v1/solve`'s, and whether the car can follow a manoeuvre (or the
+    # linearisation is defined there) is what the endpoint computes
+    ("beyond the limit", {"POST /v1/simulate", "POST /v1/frequency-response"}, "beyond_limit"),
+    ("no steady state or the simulation stopped", {"POST /v1/simulate", "POST /v1/frequency-response"},
+     "no_solution"),
 ]
 
 # `invalid_input` answers are documented when every field error is one of these,
@@ -95,6 +101,18 @@ FIELD_RULES = [
      r"^(the set-up has no field `|`.*` is not a number of the set-up$|sweep two different fields$)"),
     ("a sweep's paths and counts", {"POST /v1/sweep", "POST /v1/sweep/stream"},
      r"^(fields|speeds)$", r"^at most \d+ (combinations of values|lines of combinations × speeds) \(got "),
+    # issue 12 (model.md section 17): a manoeuvre table's times increase from 0, its
+    # columns are as long as `t`, it starts at the initial steer; a step or sine keeps
+    # δ_0 + its angle within the steer range; the output samples are duration/step;
+    # a frequency range's `to` is at least its `from`
+    ("a manoeuvre relating its members or the initial steer", {"POST /v1/simulate"},
+     r"^manoeuvre\.(t\[\d+\]|delta_deg(\[0\])?|omega_h|amplitude_deg)$",
+     r"^(must be 0 \(got |times must increase: |must have as many items as t |"
+     r"a table starts at the initial steer |takes the steer to )"),
+    ("too many output samples for the duration", {"POST /v1/simulate"},
+     r"^output_step_s$", r"^gives \d+ output samples \(duration_s/output_step_s \+ 1\), more than "),
+    ("a member bounded by another", {"POST /v1/frequency-response"},
+     r"^frequencies_hz\.to$", r"^must be at least from = "),
 ]
 FIELD_RULES = [(c, ops, re.compile(p), re.compile(m)) for c, ops, p, m in FIELD_RULES]
 POSTED_FILE = "a posted .tir file's own rules (its text, hash, pressure range)"
