@@ -2,7 +2,9 @@
 //! error estimate (Hairer & Wanner, *Solving ODEs II*, section IV.6, "SDIRK4"),
 //! applied directly to a semi-explicit index-1 DAE written in its derivatives:
 //!
-//!     y' = w[0..3],   0 = G(t, y, w),
+//! ```text
+//! y' = w[0..3],   0 = G(t, y, w),
+//! ```
 //!
 //! with y the three differential unknowns and w the five unknowns the residual
 //! determines (the three derivatives and two algebraic unknowns). Each stage solves
@@ -15,7 +17,8 @@
 //! product interface and its own operator traits; here the whole Newton system is a
 //! 5 × 5 static matrix whose Jacobian comes from one dual-number pass through the
 //! generic residual, and the method is a Butcher table and a step-size rule. Written
-//! out, a 20 s manoeuvre takes about a millisecond (see `benches/simulate.rs`).
+//! out, the 20 s ramp of `benches/simulate.rs` is 83 steps and takes 16 ms with
+//! 2001 output samples.
 
 use nalgebra::{SMatrix, SVector};
 
