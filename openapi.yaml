@@ -3090,6 +3090,7 @@ components:
             type: string
             enum:
             - ramp_steer
+        additionalProperties: false
       - type: object
         description: |-
           δ raised by `delta_deg` (added to the initial δ) linearly from `at_s` over
@@ -3122,6 +3123,7 @@ components:
             type: string
             enum:
             - step_steer
+        additionalProperties: false
       - type: object
         description: δ = δ_0 + A sin(2π f t) for `cycles` periods, then δ_0.
         required:
@@ -3152,6 +3154,7 @@ components:
             type: string
             enum:
             - sine_steer
+        additionalProperties: false
       - type: object
         description: |-
           Piecewise linear δ (absolute, starting at the initial δ) and optionally ω_h
@@ -3200,6 +3203,7 @@ components:
             type: string
             enum:
             - table
+        additionalProperties: false
       description: |-
         A manoeuvre: steer angles are road-wheel δ in degrees; ω_h is held at the initial
         steady state's unless a `table` gives it.
@@ -4411,7 +4415,7 @@ components:
             format: double
             description: Simulated time, s (required).
             maximum: 3600
-            exclusiveMinimum: 0
+            minimum: 0.001
           initial:
             $ref: '#/components/schemas/InitialState'
             description: The initial steady state (required).
@@ -4431,7 +4435,7 @@ components:
             format: double
             description: Output step, s (required); the end time is always a sample.
             maximum: 3600
-            exclusiveMinimum: 0
+            minimum: 0.0001
           patch:
             oneOf:
             - $ref: '#/components/schemas/SetUpPatch'

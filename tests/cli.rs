@@ -407,5 +407,8 @@ async fn simulate_writes_what_the_server_answers_and_csv() {
         "-1",
     ]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("duration_s: must be greater than 0"));
+    assert!(
+        String::from_utf8_lossy(&out.stderr)
+            .contains("duration_s: must be between 0.001 and 3600 s")
+    );
 }

@@ -63,6 +63,7 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
     apply::<simulate::FrequencyResponseBody>(doc);
     apply::<simulate::FrequencyRange>(doc);
     apply::<crate::simulate::Manoeuvre>(doc);
+    simulate::close_manoeuvre_variants(doc);
     let Some(components) = doc.components.as_mut() else {
         return;
     };

@@ -17,8 +17,10 @@ use crate::simulate::{
     DEFAULT_RTOL, Linearisation, MAX_OUTPUT_POINTS, Manoeuvre, Simulation, output_points,
 };
 
-/// Simulated time and output step, s.
-pub const DURATION: Range = Range::above_to(0.0, 3600.0, "s");
+/// Simulated time, s.
+pub const DURATION: Range = Range::between(0.001, 3600.0, "s");
+/// Output step, s.
+pub const OUTPUT_STEP: Range = Range::between(1e-4, 3600.0, "s");
 /// A time within a manoeuvre, s.
 pub const TIME: Range = Range::between(0.0, 3600.0, "s");
 /// Duration of a ramp or a step's rise, s.
@@ -93,7 +95,7 @@ impl Ruled for SimulateBody {
         },
         FieldRule {
             name: "output_step_s",
-            range: DURATION,
+            range: OUTPUT_STEP,
             get: |b| b.output_step_s,
         },
         FieldRule {
@@ -363,7 +365,7 @@ impl SimulateBody {
         }
         if let (Some(d), Some(s)) = (self.duration_s, self.output_step_s)
             && DURATION.contains(d)
-            && DURATION.contains(s)
+            && OUTPUT_STEP.contains(s)
         {
             let n = output_points(d, s);
             if n > MAX_OUTPUT_POINTS {
@@ -441,7 +443,8 @@ pub struct FrequencyRange {
     /// Highest frequency, Hz (at least `from`).
     pub to: f64,
     /// Number of frequencies (1 to 10000; 1 gives `from` only).
-    pub points: u32,
+    #[schema(value_type = u32)]
+    pub points: f64,
 }
 
 impl Ruled for FrequencyResponseBody {
@@ -481,7 +484,7 @@ impl Ruled for FrequencyRange {
         FieldRule {
             name: "points",
             range: FREQUENCY_POINTS,
-            get: |b| Some(f64::from(b.points)),
+            get: |b| Some(b.points),
         },
     ];
 }
@@ -532,6 +535,12 @@ impl FrequencyResponseBody {
             Some(range) => {
                 let before = report.len();
                 report.rules("frequencies_hz", range);
+                if range.points.fract() != 0.0 {
+                    report.push(
+                        "frequencies_hz.points",
+                        format!("must be a whole number (got {})", range.points),
+                    );
+                }
                 if report.len() == before && range.to < range.from {
                     report.push(
                         "frequencies_hz.to",
@@ -555,7 +564,26 @@ impl FrequencyResponseBody {
             delta_deg: self.delta_deg.unwrap_or(0.0),
             ax_pseudo: self.ax_pseudo.unwrap_or(0.0),
             linearisation: self.linearisation.unwrap_or_default(),
+            // A whole number from 1 to 10000 (checked above).
             frequencies_hz: log_spaced(range.from, range.to, range.points as usize),
         })
+    }
+}
+
+/// Every variant of the manoeuvre takes only its own members (the server refuses
+/// others): `additionalProperties: false` on each.
+pub fn close_manoeuvre_variants(doc: &mut utoipa::openapi::OpenApi) {
+    use utoipa::openapi::RefOr;
+    use utoipa::openapi::schema::{AdditionalProperties, Schema};
+    let Some(components) = doc.components.as_mut() else {
+        return;
+    };
+    if let Some(RefOr::T(Schema::OneOf(one_of))) = components.schemas.get_mut("Manoeuvre") {
+        for item in &mut one_of.items {
+            if let RefOr::T(Schema::Object(variant)) = item {
+                variant.additional_properties =
+                    Some(Box::new(AdditionalProperties::FreeForm(false)));
+            }
+        }
     }
 }

@@ -258,7 +258,8 @@ pub fn integrate<D: Dae>(
     // starts from the same point), which is also the end of the step before.
     counters.jacobians += 1;
     let mut jacobian = dae.jacobian(t, &y, &w);
-    let mut h = (1e-3 * (t_end - t0)).clamp(1e-6, tol.max_step).min(1e-2);
+    // A first step of 1e-3 of the span, within [1e-6 s, 1e-2 s] and the largest step.
+    let mut h = (1e-3 * (t_end - t0)).clamp(1e-6, 1e-2).min(tol.max_step);
     let mut next_break = breakpoints.iter().copied().filter(|&b| b > t0).peekable();
     let mut last_rejected = false;
     // Stop times are hit exactly: a step ending within this of one is stretched to it.

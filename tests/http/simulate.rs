@@ -203,6 +203,33 @@ async fn bad_input_is_refused_naming_the_fields() {
     .await;
     assert_eq!(status, 422);
     assert_eq!(paths(&body), ["frequencies_hz.to"]);
+    // What schemathesis found: a subnormal duration and step (they panicked the step
+    // size's clamp) are refused; a count written 3.0 is a count.
+    let (status, body) = post_json(
+        &base,
+        "/v1/simulate",
+        &json!({"preset": "gp2", "initial": {"u": 149},
+            "manoeuvre": {"type": "sine_steer", "amplitude_deg": 0, "cycles": 5e-324, "frequency_hz": 5e-324},
+            "duration_s": 5e-324, "output_step_s": 5e-324, "rtol": 1e-10}),
+    )
+    .await;
+    assert_eq!(status, 422, "{body}");
+    assert_eq!(paths(&body), ["duration_s", "output_step_s"]);
+    let (status, body) = post_json(
+        &base,
+        "/v1/frequency-response",
+        &json!({"preset": "formula", "u": 40, "frequencies_hz": {"from": 1, "to": 2, "points": 3.0}}),
+    )
+    .await;
+    assert_eq!(status, 200, "{body}");
+    let (status, body) = post_json(
+        &base,
+        "/v1/frequency-response",
+        &json!({"preset": "formula", "u": 40, "frequencies_hz": {"from": 1, "to": 2, "points": 2.5}}),
+    )
+    .await;
+    assert_eq!(status, 422);
+    assert_eq!(paths(&body), ["frequencies_hz.points"]);
     // Past the limit: the initial steady state does not exist.
     let (status, body) = post_json(
         &base,
