@@ -25,8 +25,10 @@ use sdirk::{Counters, Dae, IntegrationError, Step, Tolerances, W, Y};
 
 /// Most output samples of one simulation.
 pub const MAX_OUTPUT_POINTS: usize = 100_000;
-/// Most integration steps (accepted and rejected) of one simulation.
-pub const MAX_STEPS: usize = 1_000_000;
+/// Most integration steps (accepted and rejected) of one simulation: a few seconds
+/// of work, bounding a request such as a 970 Hz sine over 780 s (schemathesis'
+/// case), which ends as 422 `no_solution` ("more than 200000 steps").
+pub const MAX_STEPS: usize = 200_000;
 /// Values per output sample of an answer: the series' 27 columns and the
 /// trajectory's 3.
 pub const COLUMNS: u64 = 30;
