@@ -10,6 +10,8 @@
 //! - [`ymd`]: the yaw moment diagram (section 16) at one speed.
 //! - [`analysis`]: closed-form set-up analysis (section 9) and telemetry channels (section 10).
 //! - [`library`]: the set-up library: saved, versioned set-ups in SQLite or PostgreSQL.
+//! - [`simulate`]: transient manoeuvres of the full model and the frequency response
+//!   (section 17).
 //! - [`cli`]: the command line's option parsing into request bodies.
 //! - [`api`]: the HTTP service (axum router, JSON errors, compute pool, streaming).
 
@@ -21,5 +23,6 @@ pub mod map;
 pub mod model;
 pub mod request;
 pub mod setup;
+pub mod simulate;
 pub mod solve;
 pub mod ymd;

@@ -20,6 +20,7 @@ pub mod pool;
 pub mod presets;
 pub mod sensitivity;
 pub mod server;
+pub mod simulate;
 pub mod solve;
 pub mod stream;
 pub mod sweep;
@@ -57,7 +58,8 @@ pub struct Config {
     /// Origins allowed by CORS (and to POST cross-site); `*` allows any origin (without
     /// credentials); empty (the default) sends no CORS headers.
     pub cors_origins: Vec<String>,
-    /// Largest number of values (rows × channels) a `/v1/kinematics` answer may have
+    /// Largest number of values (rows × channels) a `/v1/kinematics` or `/v1/simulate`
+    /// answer may have
     /// (422 `output_too_large` above, before computing).
     pub max_output_values: u64,
     /// Streams (`/v1/map/stream`, `/v1/compare/stream`) open at once; more get 503
@@ -183,6 +185,8 @@ fn routes() -> OpenApiRouter<AppState> {
         .routes(routes!(sweep::post_sweep_stream))
         .routes(routes!(ymd::post_ymd))
         .routes(routes!(ymd::post_ymd_stream))
+        .routes(routes!(simulate::post_simulate))
+        .routes(routes!(simulate::post_frequency_response))
         .routes(routes!(analysis::post_analyze))
         .routes(routes!(analysis::post_kinematics))
         .routes(routes!(library::list))

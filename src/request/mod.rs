@@ -13,7 +13,7 @@
 //! - [`validate`](mod@validate): set-up and grid validation, every violation reported.
 //! - [`body`]: what every body shares (reading, the car, the grid ranges).
 //! - [`map`], [`compare`], [`solve`], [`analyze`], [`kinematics`], [`sweep`],
-//!   [`ymd`](mod@ymd): one body each.
+//!   [`ymd`](mod@ymd), [`simulate`](mod@simulate) (two bodies): one body each.
 //! - [`parse`]: JSON → validated [`crate::setup::SetUp`], with paths for structural
 //!   errors; [`patch`]: JSON Merge Patch; [`error`]: why a request is refused.
 
@@ -29,6 +29,7 @@ pub mod patch;
 pub mod rules;
 pub mod sensitivity;
 pub mod setup_rules;
+pub mod simulate;
 pub mod solve;
 pub mod sweep;
 pub mod tyre;
@@ -64,6 +65,12 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
     apply::<sensitivity::SensitivityBody>(doc);
     apply::<sensitivity::SensitivityPoint>(doc);
     sensitivity::apply_bounds(doc);
+    apply::<simulate::SimulateBody>(doc);
+    apply::<simulate::InitialState>(doc);
+    apply::<simulate::FrequencyResponseBody>(doc);
+    apply::<simulate::FrequencyRange>(doc);
+    apply::<crate::simulate::Manoeuvre>(doc);
+    simulate::close_manoeuvre_variants(doc);
     let Some(components) = doc.components.as_mut() else {
         return;
     };
@@ -91,6 +98,8 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
         "SweepBody",
         "YmdBody",
         "SensitivityBody",
+        "SimulateBody",
+        "FrequencyResponseBody",
     ] {
         if let Some(RefOr::T(Schema::Object(body))) = components.schemas.get_mut(component)
             && let Some(RefOr::T(Schema::Object(preset))) = body.properties.get_mut("preset")

@@ -15,6 +15,7 @@ mod robustness;
 mod schema_bounds;
 mod sensitivity;
 mod service;
+mod simulate;
 mod sweep;
 mod tyres;
 mod ymd;
