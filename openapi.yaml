@@ -751,7 +751,10 @@ paths:
         description: Only set-ups with this tag.
         required: false
         schema:
-          type: string
+          type:
+          - string
+          - 'null'
+          pattern: ^[A-Za-z0-9._:-]{1,50}$
       - name: prefix
         in: query
         description: Only names starting with this, regardless of case.
@@ -763,9 +766,12 @@ paths:
         description: Set-ups per page, 1–100; default 100.
         required: false
         schema:
-          type: integer
+          type:
+          - integer
+          - 'null'
           format: int32
-          minimum: 0
+          maximum: 100
+          minimum: 1
       - name: cursor
         in: query
         description: The `next_cursor` of the previous page.
@@ -966,6 +972,7 @@ paths:
         required: true
         schema:
           type: string
+          pattern: ^[A-Za-z0-9._ -]{1,100}$
       responses:
         '200':
           description: The latest version
@@ -1071,14 +1078,14 @@ paths:
         required: true
         schema:
           type: string
+          pattern: ^[A-Za-z0-9._ -]{1,100}$
       - name: If-Match
         in: header
         description: The latest version's ETag (required once the set-up exists)
         required: false
         schema:
-          type:
-          - string
-          - 'null'
+          type: string
+          pattern: ^"[1-9][0-9]{0,17}-[0-9a-f]{16}"$
       requestBody:
         content:
           application/json:
@@ -1205,6 +1212,7 @@ paths:
         required: true
         schema:
           type: string
+          pattern: ^[A-Za-z0-9._ -]{1,100}$
       responses:
         '204':
           description: Deleted
@@ -1250,6 +1258,12 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '429':
           description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
           headers:
@@ -1286,6 +1300,7 @@ paths:
         required: true
         schema:
           type: string
+          pattern: ^[A-Za-z0-9._ -]{1,100}$
       responses:
         '200':
           description: 'Restored: its latest version'
@@ -1335,6 +1350,12 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '429':
           description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
           headers:
@@ -1371,6 +1392,7 @@ paths:
         required: true
         schema:
           type: string
+          pattern: ^[A-Za-z0-9._ -]{1,100}$
       requestBody:
         content:
           application/json:
@@ -1491,6 +1513,7 @@ paths:
         required: true
         schema:
           type: string
+          pattern: ^[A-Za-z0-9._ -]{1,100}$
       responses:
         '200':
           description: The versions
@@ -1587,6 +1610,7 @@ paths:
         required: true
         schema:
           type: string
+          pattern: ^[A-Za-z0-9._ -]{1,100}$
       - name: version
         in: path
         description: The version, from 1
@@ -3130,11 +3154,13 @@ components:
           oneOf:
           - type: string
             description: 'A saved version: `name@3`, or `name` for the latest'
+            pattern: ^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$
           - $ref: '#/components/schemas/SetUp'
         b:
           oneOf:
           - type: string
             description: 'A saved version: `name@3`, or `name` for the latest'
+            pattern: ^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$
           - $ref: '#/components/schemas/SetUp'
       additionalProperties: false
     Difference:
@@ -5491,42 +5517,81 @@ components:
           type: string
           description: The gripmap version.
     PutSetupBody:
-      type: object
+      allOf:
+      - type: object
+        properties:
+          note:
+            type:
+            - string
+            - 'null'
+            description: Why this version (at most 2000 characters), e.g. "+2 clicks rear wing after FP2".
+          patch:
+            oneOf:
+            - $ref: '#/components/schemas/SetUpPatch'
+              description: 'With `preset` only: a JSON Merge Patch of the preset''s set-up.'
+            - type: 'null'
+          preset:
+            type:
+            - string
+            - 'null'
+            description: 'A preset id: its set-up (with `patch` merged) is what is saved.'
+            enum:
+            - formula
+            - gp2
+            - fsae
+            - road
+            - formula-mf
+            - gp2-mf
+            - fsae-mf
+            - null
+          setup:
+            oneOf:
+            - $ref: '#/components/schemas/SetUp'
+              description: A complete set-up.
+            - type: 'null'
+          tags:
+            type:
+            - array
+            - 'null'
+            items:
+              type: string
+              pattern: ^[A-Za-z0-9._:-]{1,50}$
+            description: The set-up's tags from now on (each 1–50 characters of ASCII letters, digits and `-_.:`; at most 32); absent keeps them.
+            maxItems: 32
+        additionalProperties: false
+      - oneOf:
+        - type: object
+          title: a set-up
+          required:
+          - setup
+          properties:
+            patch:
+              type: 'null'
+            preset:
+              type: 'null'
+            setup:
+              $ref: '#/components/schemas/SetUp'
+        - type: object
+          title: a preset
+          required:
+          - preset
+          properties:
+            preset:
+              type: string
+              enum:
+              - formula
+              - gp2
+              - fsae
+              - road
+              - formula-mf
+              - gp2-mf
+              - fsae-mf
+            setup:
+              type: 'null'
       description: |-
         Body of `PUT /v1/setups/{name}`: the set-up (exactly one of `setup` and `preset`,
         the preset optionally with a `patch`, as for `/v1/map`), an optional note and,
         optionally, the set-up's tags from this version on.
-      properties:
-        note:
-          type:
-          - string
-          - 'null'
-          description: Why this version (at most 2000 characters), e.g. "+2 clicks rear wing after FP2".
-        patch:
-          oneOf:
-          - $ref: '#/components/schemas/SetUpPatch'
-            description: 'With `preset` only: a JSON Merge Patch of the preset''s set-up.'
-          - type: 'null'
-        preset:
-          type:
-          - string
-          - 'null'
-          description: 'A preset id: its set-up (with `patch` merged) is what is saved.'
-        setup:
-          oneOf:
-          - $ref: '#/components/schemas/SetUp'
-            description: A complete set-up.
-          - type: 'null'
-        tags:
-          type:
-          - array
-          - 'null'
-          items:
-            type: string
-          description: |-
-            The set-up's tags from now on (each 1–50 characters of ASCII letters, digits
-            and `-_.:`; at most 32); absent keeps them.
-      additionalProperties: false
     ReachedByAll:
       type: object
       description: The largest ã_y that every constant-speed line reaches.
@@ -7056,12 +7121,14 @@ components:
           type: array
           items:
             type: string
+            pattern: ^[A-Za-z0-9._:-]{1,50}$
           description: Tags to add (each 1–50 characters of ASCII letters, digits and `-_.:`).
         remove:
           type: array
           items:
             type: string
-          description: Tags to remove (absent ones are ignored).
+            pattern: ^[A-Za-z0-9._:-]{1,50}$
+          description: Tags to remove (each 1–50 characters of ASCII letters, digits and `-_.:`).
       additionalProperties: false
     TheoreticalSlipTag:
       type: string

@@ -681,7 +681,7 @@ error_set!(
 error_set!(
     /// Errors of the library's admin endpoints (delete, restore).
     LibraryAdminErrors = [
-        InvalidPath, CrossSiteRequest, HostNotAllowed, UnsupportedMediaType, Unauthorized,
+        InvalidPath, InvalidInput, CrossSiteRequest, HostNotAllowed, UnsupportedMediaType, Unauthorized,
         InsufficientRole, LibraryLocked, SetupNotFound, SetupNotDeleted, SetupGone,
         TooManyFailedAuthentications, Internal, LibraryUnavailable,
     ]

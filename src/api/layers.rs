@@ -205,7 +205,10 @@ async fn guard(State(state): State<AppState>, request: Request, next: Next) -> R
     }
     let path = request.uri().path();
     let csv_allowed = path == "/v1/kinematics";
-    if request.method() != Method::DELETE && !content_type_ok(headers, csv_allowed) {
+    // A DELETE and a restore carry no body.
+    let bodyless = request.method() == Method::DELETE
+        || (path.starts_with("/v1/setups/") && path.ends_with("/restore"));
+    if !bodyless && !content_type_ok(headers, csv_allowed) {
         let expected = if csv_allowed {
             "application/json or text/csv"
         } else {

@@ -343,3 +343,123 @@ mod tests {
         assert_eq!(ListParams::default().validate().unwrap().limit, 100);
     }
 }
+
+/// What no derive states of the library's operations, written into the document: the
+/// rules of `name`, `version`, `limit`, `tag` and `If-Match` parameters, of the tags
+/// in a tags body and of a diff side's address, as patterns and bounds (the server's
+/// refusals of them are then ones a schema-driven client never provokes). The test
+/// `the_library_rules_are_in_the_document` checks that they are there.
+pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
+    use serde_json::json;
+    use utoipa::openapi::path::ParameterIn;
+    use utoipa::openapi::schema::Schema;
+    use utoipa::openapi::{RefOr, path::Operation};
+    let schema = |v: Value| serde_json::from_value::<RefOr<Schema>>(v).ok();
+    let max_name = crate::library::name::MAX_NAME_CHARS;
+    let name = format!("^[A-Za-z0-9._ -]{{1,{max_name}}}$");
+    let tag = format!(
+        "^[A-Za-z0-9._:-]{{1,{}}}$",
+        crate::library::name::MAX_TAG_CHARS
+    );
+    let address = format!("^[A-Za-z0-9._ -]{{1,{max_name}}}(@[1-9][0-9]{{0,17}})?$");
+    for (path, item) in doc.paths.paths.iter_mut() {
+        if !path.starts_with("/v1/setups") {
+            continue;
+        }
+        let operations: [&mut Option<Operation>; 4] = [
+            &mut item.get,
+            &mut item.put,
+            &mut item.post,
+            &mut item.delete,
+        ];
+        for op in operations.into_iter().flatten() {
+            for param in op.parameters.iter_mut().flatten() {
+                let RefOr::T(param) = param else {
+                    continue;
+                };
+                let rule = match (param.name.as_str(), &param.parameter_in) {
+                    ("name", ParameterIn::Path) => json!({"type": "string", "pattern": name}),
+                    ("version", ParameterIn::Path) => {
+                        json!({"type": "integer", "format": "int64", "minimum": 1})
+                    }
+                    ("limit", ParameterIn::Query) => json!({"type": ["integer", "null"],
+                        "format": "int32", "minimum": 1, "maximum": MAX_PAGE}),
+                    ("tag", ParameterIn::Query) => {
+                        json!({"type": ["string", "null"], "pattern": tag})
+                    }
+                    ("If-Match", ParameterIn::Header) => json!({"type": "string",
+                        "pattern": "^\"[1-9][0-9]{0,17}-[0-9a-f]{16}\"$"}),
+                    _ => continue,
+                };
+                if let Some(rule) = schema(rule) {
+                    param.schema = Some(rule);
+                }
+            }
+        }
+    }
+    let Some(components) = doc.components.as_mut() else {
+        return;
+    };
+    if let Some(RefOr::T(Schema::Object(body))) = components.schemas.get_mut("TagsBody") {
+        for (list, words) in [("add", "Tags to add"), ("remove", "Tags to remove")] {
+            let rule = json!({"type": "array", "items": {"type": "string", "pattern": tag},
+                "description": format!("{words} (each 1–50 characters of ASCII letters, digits and `-_.:`).")});
+            if let (Some(rule), true) = (schema(rule), body.properties.contains_key(list)) {
+                body.properties.insert(list.to_owned(), rule);
+            }
+        }
+    }
+    // The tags of a PUT: the same rule (the body is a car choice, an allOf whose
+    // first member holds the properties).
+    if let Some(RefOr::T(Schema::AllOf(all))) = components.schemas.get_mut("PutSetupBody")
+        && let Some(RefOr::T(Schema::Object(body))) = all.items.first_mut()
+        && body.properties.contains_key("tags")
+        && let Some(rule) = schema(json!({"type": ["array", "null"],
+            "items": {"type": "string", "pattern": tag}, "maxItems": MAX_TAGS,
+            "description": "The set-up's tags from now on (each 1–50 characters of ASCII \
+                letters, digits and `-_.:`; at most 32); absent keeps them."}))
+    {
+        body.properties.insert("tags".to_owned(), rule);
+    }
+    if let Some(RefOr::T(Schema::Object(body))) = components.schemas.get_mut("DiffBody") {
+        for side in ["a", "b"] {
+            let rule = json!({"oneOf": [
+                {"type": "string", "pattern": address,
+                 "description": "A saved version: `name@3`, or `name` for the latest"},
+                {"$ref": "#/components/schemas/SetUp"}]});
+            if let Some(rule) = schema(rule) {
+                body.properties.insert(side.to_owned(), rule);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod document_tests {
+    #[test]
+    fn the_library_rules_are_in_the_document() {
+        let doc = serde_json::to_value(crate::api::openapi::document()).expect("JSON");
+        let param = |path: &str, method: &str, name: &str| {
+            doc["paths"][path][method]["parameters"]
+                .as_array()
+                .and_then(|ps| ps.iter().find(|p| p["name"] == name))
+                .map(|p| p["schema"].clone())
+                .unwrap_or_default()
+        };
+        assert!(param("/v1/setups/{name}", "get", "name")["pattern"].is_string());
+        assert!(param("/v1/setups/{name}", "put", "If-Match")["pattern"].is_string());
+        assert_eq!(param("/v1/setups", "get", "limit")["minimum"], 1);
+        assert!(param("/v1/setups", "get", "tag")["pattern"].is_string());
+        assert_eq!(
+            param("/v1/setups/{name}/versions/{version}", "get", "version")["minimum"],
+            1
+        );
+        let schemas = &doc["components"]["schemas"];
+        assert!(schemas["TagsBody"]["properties"]["add"]["items"]["pattern"].is_string());
+        assert!(
+            schemas["PutSetupBody"]["allOf"][0]["properties"]["tags"]["items"]["pattern"]
+                .is_string()
+        );
+        assert!(schemas["DiffBody"]["properties"]["a"]["oneOf"][0]["pattern"].is_string());
+    }
+}

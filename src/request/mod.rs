@@ -100,6 +100,7 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
         "SensitivityBody",
         "SimulateBody",
         "FrequencyResponseBody",
+        "PutSetupBody",
     ] {
         if let Some(RefOr::T(Schema::Object(body))) = components.schemas.get_mut(component)
             && let Some(RefOr::T(Schema::Object(preset))) = body.properties.get_mut("preset")
@@ -124,6 +125,8 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
     );
     preset_path_ids(doc, &presets);
     query_bounds(doc);
+    // After the car choices: it writes into PutSetupBody's allOf.
+    library::apply_bounds(doc);
 }
 
 /// The bounds of `/v1/kinematics`' query parameters, from [`kinematics::KinematicsQuery`]'s

@@ -62,6 +62,17 @@ DOCUMENTED_CODES = [
     ("no steady state or the simulation stopped", {"POST /v1/simulate", "POST /v1/frequency-response"},
      "no_solution"),
 ]
+# issue 13: what the library holds is state, not part of a request: a name may be
+# taken (428 without If-Match), deleted (410, 409), not deleted (409 on restore), or at
+# another version than If-Match names (412)
+DOCUMENTED_CODES += [
+    ("the library's state", {"GET /v1/setups/{name}", "GET /v1/setups/{name}/versions",
+                             "GET /v1/setups/{name}/versions/{version}", "PUT /v1/setups/{name}",
+                             "DELETE /v1/setups/{name}", "POST /v1/setups/{name}/restore",
+                             "POST /v1/setups/{name}/tags", "POST /v1/setups/diff"}, code)
+    for code in ["setup_gone", "setup_deleted", "setup_not_deleted", "precondition_failed",
+                 "precondition_required"]
+]
 
 # `invalid_input` answers are documented when every field error is one of these,
 # each a rule that relates a value to another value or to a text, which JSON Schema
@@ -122,6 +133,8 @@ FIELD_RULES = [
      r"^frequencies_hz\.to$", r"^must be at least from = "),
 ]
 FIELD_RULES = [(c, ops, re.compile(p), re.compile(m)) for c, ops, p, m in FIELD_RULES]
+NAME_PATTERN = r"[A-Za-z0-9._ -]{1,100}"
+GENERATED_NAME = "a set-up name outside the documented pattern (not schema-valid)"
 POSTED_FILE = "a posted .tir file's own rules (its text, hash, pressure range)"
 # A CSV telemetry upload is a string to the schema: every rule of its text (the header
 # names the columns, each cell a number, the section 10 rules on the samples) is one
@@ -166,7 +179,7 @@ def _field_category(label, body, error, csv):
 def documented_refusal(case, response):
     """The categories of the documented refusal `response` is (a non-empty set), or
     None."""
-    if response.status_code not in (400, 422):
+    if response.status_code not in (400, 409, 410, 412, 422, 428):
         return None
     try:
         error = response.json()["error"]
@@ -177,16 +190,23 @@ def documented_refusal(case, response):
     csv = label == "POST /v1/kinematics" and (case.media_type or "").startswith("text/csv")
     if csv and code == "malformed_csv":
         return {CSV}
-    if response.status_code != 422:
-        return None
     for category, operations, documented in DOCUMENTED_CODES:
         if label in operations and code == documented:
             return {category}
+    if response.status_code != 422:
+        return None
     # With `more_fields`, the 20 listed errors stand for the rest (a 10 000-speed list
     # of equal values lists 20 of its 9 999 "must increase" errors).
     fields = error.get("fields") or []
     if code != "invalid_input" or not fields:
         return None
+    # A set-up name the server refuses for a character outside the documented pattern
+    # (the coverage phase has produced C1 control characters such as U+0084 for it):
+    # the request was not schema-valid after all.
+    name = (case.path_parameters or {}).get("name")
+    if (name is not None and not re.fullmatch(NAME_PATTERN, name)
+            and all(e.get("path") == "name" for e in fields)):
+        return {GENERATED_NAME}
     body = case.body if isinstance(case.body, (dict, list)) else {}
     categories = {_field_category(label, body, e, csv) for e in fields}
     return None if None in categories else categories
