@@ -87,27 +87,7 @@ pub fn constant_speed_matrix<T: Tyre>(
     x: [f64; 5],
     delta: f64,
 ) -> Result<SMatrix<f64, 2, 2>, StabilityError> {
-    // z = (v, r | v̇, ṙ, ω_h, Δω, N_X); the residuals scaled as the solver scales them.
-    let [v, r, omega_h, delta_omega, n_x] = x;
-    let z = SVector::<f64, 7>::from([v, r, 0.0, 0.0, omega_h, delta_omega, n_x]);
-    let (_, jac) = jacobian(
-        |z: SVector<DualSVec64<7>, 7>| {
-            let rates = Rates {
-                u_dot: 0.0.into(),
-                v_dot: z[2],
-                r_dot: z[3],
-            };
-            SVector::from(vehicle.scaled_transient(
-                u.into(),
-                ax_pseudo,
-                [z[0], z[1], z[4], z[5], z[6]],
-                delta.into(),
-                rates,
-            ))
-        },
-        &z,
-    );
-    state_matrix::<2, 7>(&jac)
+    Ok(constant_speed_system(vehicle, u, ax_pseudo, x, delta)?.a)
 }
 
 /// The state matrix of a linearised transient whose Jacobian `jac` (5 × Z) has the
@@ -161,27 +141,7 @@ pub fn housing_speed_matrix<T: Tyre>(
     x: [f64; 5],
     delta: f64,
 ) -> Result<SMatrix<f64, 3, 3>, StabilityError> {
-    // z = (u, v, r | u̇, v̇, ṙ, Δω, N_X).
-    let [v, r, omega_h, delta_omega, n_x] = x;
-    let z = SVector::<f64, 8>::from([u, v, r, 0.0, 0.0, 0.0, delta_omega, n_x]);
-    let (_, jac) = jacobian(
-        |z: SVector<DualSVec64<8>, 8>| {
-            let rates = Rates {
-                u_dot: z[3],
-                v_dot: z[4],
-                r_dot: z[5],
-            };
-            SVector::from(vehicle.scaled_transient(
-                z[0],
-                ax_pseudo,
-                [z[1], z[2], omega_h.into(), z[6], z[7]],
-                delta.into(),
-                rates,
-            ))
-        },
-        &z,
-    );
-    state_matrix::<3, 8>(&jac)
+    Ok(housing_speed_system(vehicle, u, ax_pseudo, x, delta)?.a)
 }
 
 /// The three modes with the housing speed held (arguments as
