@@ -18,8 +18,20 @@ export function isDark() {
   return window.matchMedia('(prefers-color-scheme: dark)').matches;
 }
 
-/** The theme colours the CSS defines. */
+const themes = new Map();
+
+/**
+ * The theme colours the CSS defines, for the colour scheme in use (read once per
+ * scheme: reading computed styles makes the browser restyle a page just changed,
+ * and every figure asks).
+ */
 export function theme() {
+  const dark = isDark();
+  if (!themes.has(dark)) themes.set(dark, readTheme(dark));
+  return themes.get(dark);
+}
+
+function readTheme(dark) {
   const css = getComputedStyle(document.documentElement);
   const v = (name) => css.getPropertyValue(name).trim();
   return {
@@ -31,7 +43,7 @@ export function theme() {
     ayLine: v('--ay-line'),
     steerLine: v('--steer-line'),
     accent: v('--accent'),
-    dark: isDark(),
+    dark,
   };
 }
 

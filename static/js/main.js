@@ -540,12 +540,24 @@ function showTab(tab) {
   // The steady-state panel explains a MAP point: it does not stay over another tab.
   panel.close();
   if (tab === 'map') view.shown();
-  // Plotly sizes its figures on the window's resize event (those drawn while hidden too).
-  else requestAnimationFrame(() => window.dispatchEvent(new Event('resize')));
+  // The tab's figures drawn while it was hidden take their size now. Only its own: a
+  // window resize event would have Plotly resize the MAP's figures too, which another
+  // tab keeps laid out (content-visibility), at the size of their empty cards.
+  else requestAnimationFrame(() => resizeFigures(document.querySelector(`.tab-page[data-page="${tab}"]`)));
   if (tab === 'analysis') analysis.shown();
   if (tab === 'telemetry') telemetry.shown();
   if (tab === 'tyres') tyres.shown();
   if (tab === 'ymd') ymd.shown();
+}
+
+/** Fits the Plotly figures inside `page` to their boxes. */
+function resizeFigures(page) {
+  const figures = page ? [...page.querySelectorAll('.js-plotly-plot')] : [];
+  if (!figures.length) return;
+  plotly2d()
+    .then((P) => Promise.all(figures.map((el) => P.Plots.resize(el))))
+    // Plotly refuses a figure hidden again meanwhile (the tab changed): it is fitted when shown.
+    .catch((err) => console.warn(`figure not fitted: ${err.message}`));
 }
 
 /** The set-up the form holds changed (or another one is selected). */

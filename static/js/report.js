@@ -23,6 +23,20 @@ function image(url) {
   });
 }
 
+/**
+ * The text of `el` as the page shows it: the words CSS puts in (which subplot is
+ * "left" or "top" depends on the screen) included.
+ */
+function shownText(el) {
+  if (!el) return '';
+  const copy = el.cloneNode(true);
+  const shown = el.querySelectorAll('.side-first, .side-second');
+  copy.querySelectorAll('.side-first, .side-second').forEach((s, k) => {
+    s.textContent = getComputedStyle(shown[k], '::before').content.replace(/^"|"$/g, '');
+  });
+  return copy.textContent;
+}
+
 /** The figures on the MAP tab with a result drawn: `{title, img, bars, wide}`; one that cannot be drawn says so. */
 async function figureImages() {
   const out = [];
@@ -33,7 +47,7 @@ async function figureImages() {
     if (!ids.has(id)) continue;
     const card = el.closest('.card');
     if (!el._fullLayout || card.hidden) continue;
-    const title = `${card.querySelector('h2').textContent} · ${card.querySelector('.ref')?.textContent ?? ''}`;
+    const title = `${card.querySelector('h2').textContent} · ${shownText(card.querySelector('.ref'))}`;
     const { width, height } = el._fullLayout;
     try {
       const Plotly = id === 'fig-surface' ? await plotly3d() : await plotly2d();

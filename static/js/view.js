@@ -7,7 +7,7 @@ import * as U from './units.js';
 import { ENTRY_DASHARRAY, SpeedScale, theme } from './colors.js';
 import { renderDifferences } from './compare.js';
 import { condition } from './entries.js';
-import { onPointClick } from './figures/common.js';
+import { onPointClick, STACKED } from './figures/common.js';
 import { plotly2d, plotly3d } from './figures/plotly.js';
 import * as rhoDelta from './figures/rho-delta.js';
 import * as betaRho from './figures/beta-rho.js';
@@ -29,7 +29,14 @@ export const FIGURES = [
   ['fig-yaw', yaw, true],
 ];
 
-const nextFrame = () => new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
+/**
+ * When the browser has painted and has nothing more urgent to do: the figures off
+ * screen are drawn then, after the frame that shows those on screen (or a click).
+ */
+const idle = () => new Promise((resolve) => {
+  if (window.requestIdleCallback) requestIdleCallback(() => resolve(), { timeout: 500 });
+  else requestAnimationFrame(() => setTimeout(resolve, 0));
+});
 
 /** Pixels beyond the window within which a figure counts as on screen. */
 const MARGIN = 120;
@@ -87,6 +94,11 @@ export class View {
       const ids = seen.filter((s) => s.isIntersecting && this.stale.has(s.target.id)).map((s) => s.target.id);
       if (ids.length) this.drawQueued(ids, this.generation);
     }, { rootMargin: `${MARGIN}px` });
+    // The figures of two subplots stack them on a narrow screen: lay them out again
+    // when the window crosses that width (a rotated tablet, a resized window).
+    window.matchMedia(STACKED).addEventListener('change', () => {
+      if (this.result) this.redraw(['fig-handling', 'fig-understeer', 'fig-yaw']);
+    });
     for (const [id] of FIGURES) this.observer.observe(document.getElementById(id));
   }
 
@@ -106,21 +118,22 @@ export class View {
    * Draws the figures `ids` (those still stale) one after the other, unless a newer
    * draw began. `together`: without waiting for a frame between them (the figures on
    * screen: each frame between would paint the figures drawn so far, which in a
-   * software-rendered browser costs as much as drawing one); else a frame each, so the
-   * page stays responsive while figures off screen are drawn.
+   * software-rendered browser costs as much as drawing one); else each when the
+   * browser is idle, so the page stays responsive while figures off screen are drawn.
    */
   drawQueued(ids, generation, { together = false } = {}) {
     const run = async () => {
-      let first = true;
       for (const [id, module, clickable] of FIGURES) {
         if (!ids.includes(id) || !this.stale.has(id)) continue;
-        if (first || !together) await nextFrame();
-        first = false;
+        // Together: at once (a frame first would paint the page's other changes, as
+        // costly as drawing a figure); else each when the browser is idle.
+        if (!together) await idle();
         if (generation !== this.generation) return false; // a newer draw took over
         const el = document.getElementById(id);
         // Not while another tab hides it: Plotly would lay it out at a default size,
         // and the MAP tab would have to lay it out again (shown() draws it then).
-        if (el.getBoundingClientRect().width === 0) continue;
+        // (checkVisibility needs the styles only, not the page laid out.)
+        if (el.checkVisibility ? !el.checkVisibility() : el.getBoundingClientRect().width === 0) continue;
         this.stale.delete(id);
         const started = performance.now();
         await module.render(el, this.context());
@@ -159,8 +172,8 @@ export class View {
    */
   async shown() {
     const started = this.generation;
+    // getBoundingClientRect lays the tab out: no frame needs to pass first.
     const visible = FIGURES.map(([id]) => id).filter((id) => onScreen(document.getElementById(id)));
-    await nextFrame();
     // Only those whose size changed while hidden (a resize lays the figure out again).
     const resized = (el) => {
       const r = el.getBoundingClientRect();
@@ -190,9 +203,13 @@ export class View {
     this.scale = new SpeedScale(speedsOf(result));
     this.summary();
     this.key();
-    this.table();
     this.surfaceOptions();
-    return this.redraw();
+    const drawn = await this.redraw();
+    // After the figures on screen: rewriting the table of differences (thousands of
+    // cells) makes the browser restyle them all, as long as drawing two figures. Its
+    // state is the view's, so it is right even when a newer draw took over.
+    this.table();
+    return drawn;
   }
 
   summary() {

@@ -4,6 +4,7 @@
 // provoke on purpose.
 //
 //   GRIPMAP_URL=http://127.0.0.1:8080 node tests/browser/page.test.mjs
+//   GRIPMAP_URL=... STEPS='first visit|comparison|units' node tests/browser/page.test.mjs
 
 import { mkdirSync } from 'node:fs';
 import { readFile } from 'node:fs/promises';
@@ -44,6 +45,9 @@ function check(condition, message) {
 }
 
 async function step(name, body) {
+  // `STEPS=regex`: only the steps whose names match (a developer's shortcut; a step
+  // may need what an earlier one left on the page).
+  if (process.env.STEPS && !new RegExp(process.env.STEPS).test(name)) return;
   const started = Date.now();
   try {
     await body();
@@ -508,16 +512,23 @@ function timedRedraw(selector) {
   return page.evaluate(async (sel) => {
     const maps = () => performance.getEntriesByType('resource').filter((e) => /\/v1\/(map|compare)/.test(e.name)).length;
     const before = maps();
+    performance.clearMeasures();
     const t0 = performance.now();
     document.querySelector(sel).click();
     while (!(window.gripmap.view.drawnAt > t0)) await new Promise((r) => requestAnimationFrame(r));
-    return { ms: Math.round(window.gripmap.view.drawnAt - t0), requests: maps() - before };
+    // Until the user sees it: the frame after the last figure drawn, painted (a task
+    // queued from a frame's callback runs once that frame is painted).
+    await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
+    const ms = Math.round(performance.now() - t0);
+    // Where the time went: each figure's draw, from the click.
+    const draws = performance.getEntriesByType('measure').filter((e) => e.name.startsWith('draw ')).map((e) => `${e.name.slice(5)} ${Math.round(e.startTime - t0)}+${Math.round(e.duration)}`);
+    return { ms, requests: maps() - before, draws };
   }, selector);
 }
 
 async function checkRedraw(what, selector) {
-  const { ms, requests } = await timedRedraw(selector);
-  console.log(`     ${what}: figures on screen redrawn in ${ms} ms (goal ${REDRAW_GOAL_MS} ms)`);
+  const { ms, requests, draws } = await timedRedraw(selector);
+  console.log(`     ${what}: figures on screen redrawn in ${ms} ms (goal ${REDRAW_GOAL_MS} ms; ${draws.join(', ') || 'none drawn'}; ms from the click + ms drawing)`);
   check(requests === 0, `${what} recomputed (${requests} requests)`);
   // Timings on a shared machine are noisy: fail only far beyond the goal.
   check(ms <= 5 * REDRAW_GOAL_MS, `${what} took ${ms} ms`);
@@ -767,6 +778,22 @@ await step('layout at 1600×1000, 1024×768 and 390×844: nothing scrolls sidewa
     await page.locator('#figures').evaluate((el) => el.scrollTo(0, 0));
     const sideways = await page.evaluate(() => [document.documentElement, document.body, document.getElementById('figures')].filter((el) => el.scrollWidth > el.clientWidth).map((el) => `${el.id || el.tagName}: ${el.scrollWidth} > ${el.clientWidth}`));
     check(sideways.length === 0, `${width}×${height} scrolls sideways: ${sideways.join(', ')}`);
+    // The figures of two subplots: side by side, or on a phone one above the other,
+    // each the full width (side by side they would be too narrow to read).
+    const twoPanels = await page.evaluate(() => ['fig-handling', 'fig-understeer', 'fig-yaw'].map((id) => {
+      const fl = document.getElementById(id)._fullLayout;
+      return { id, x: fl.xaxis.domain, y: fl.yaxis.domain, x2: fl.xaxis2.domain, y2: fl.yaxis2.domain, height: fl.height };
+    }));
+    for (const f of twoPanels) {
+      const stacked = f.y[0] > f.y2[1] && f.x[0] === 0 && f.x[1] === 1 && f.x2[0] === 0 && f.x2[1] === 1;
+      const beside = f.x[1] < f.x2[0] && f.y[0] === f.y2[0];
+      check(width < 700 ? stacked && f.height >= 600 : beside, `${width}: ${f.id} subplots ${JSON.stringify(f)}`);
+    }
+    if (width < 700) {
+      await page.locator('#card-understeer').scrollIntoViewIfNeeded();
+      await shot(`11-layout-${width}x${height}-understeer`);
+      await page.locator('#figures').evaluate((el) => el.scrollTo(0, 0));
+    }
     const figures = await page.$eval('#figures', (el) => el.getBoundingClientRect().width);
     if (width <= 1100) {
       check(!(await page.isVisible('#controls')) && (await page.isVisible('#drawer-toggle')), `${width}: the form is not in a drawer`);

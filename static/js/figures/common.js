@@ -68,6 +68,10 @@ export async function draw(el, name, traces, lay, bars = []) {
   const Plotly = await plotly2d();
   el.classList.toggle('empty', traces.length === 0);
   keepSameArrays(el.data, traces);
+  // The layout too: Plotly compares tick arrays by reference (new ones, equal in
+  // value, draw the axes again). Plotly writes the ranges it found into the layout
+  // it was given, so the old one has members the new lacks and is never taken whole.
+  if (el.layout) reuse(el.layout, lay);
   const started = performance.now();
   const drawn = await Plotly.react(el, traces, lay, config(name));
   performance.measure(`react ${el.id}`, { start: started, end: performance.now() });
@@ -88,24 +92,39 @@ function sameValues(a, b) {
   return true;
 }
 
-/** In `neu` (an object), the arrays equal in value to those of `old` at the same place replaced by `old`'s. */
+/**
+ * In `neu` (an object), each member equal in value to `old`'s member of the same name
+ * replaced by `old`'s: arrays of the same values, and objects (a trace's `line`,
+ * `marker`, `meta`, ...) whose members are all the same. Answers whether every member
+ * of `neu` is now `old`'s (and `old` has no other), so the caller can take `old` whole.
+ */
 function reuse(old, neu) {
+  let same = Object.keys(old).length === Object.keys(neu).length;
   for (const [k, v] of Object.entries(neu)) {
     const before = old[k];
-    if (v === before || before == null || typeof v !== 'object') continue;
-    if (Array.isArray(v)) {
-      if (sameValues(v, before)) neu[k] = before;
-    } else if (typeof before === 'object' && !Array.isArray(before)) {
-      reuse(before, v);
+    if (v === before) continue;
+    if (before != null && typeof v === 'object' && v !== null) {
+      if (Array.isArray(v)) {
+        if (sameValues(v, before)) {
+          neu[k] = before;
+          continue;
+        }
+      } else if (typeof before === 'object' && !Array.isArray(before) && reuse(before, v)) {
+        neu[k] = before;
+        continue;
+      }
     }
+    same = false;
   }
+  return same;
 }
 
 /**
- * Hands the arrays of the traces drawn before (`old`) to the new `traces` where they
- * hold the same values: Plotly.react compares arrays by reference, so it then sees the
- * data unchanged and does not compute it again (a change of units changes hover texts,
- * names and ticks only).
+ * Hands the arrays and objects of the traces drawn before (`old`) to the new `traces`
+ * where they hold the same values: Plotly.react compares them by reference, and a new
+ * `meta` or `line` object, even one equal in value, makes it draw the trace again; so
+ * it sees unchanged what is unchanged (a change of units changes hover texts, names
+ * and ticks only), and does not compute or draw it again.
  */
 export function keepSameArrays(old, traces) {
   if (!Array.isArray(old) || old.length !== traces.length) return;
@@ -493,36 +512,48 @@ export function limitMarkers(entry, scale, x, y, units) {
   };
 }
 
+const labelPlaces = new WeakMap();
+
 /**
  * Labels of the constant-ã_y lines at their low-speed end, skipping a label that
- * would sit on one already placed (within 4 % of both axis spans): a text trace (not
- * annotations, whose change of text redraws the whole figure).
+ * would sit on one already placed (within 4 % of both axis spans): text traces (not
+ * annotations, whose change of text redraws the whole figure). Two of them, the
+ * levels in m/s² and in g, the one not shown in transparent ink: a change of units
+ * then changes a colour only, which Plotly restyles without computing the figure
+ * again (a new `text` would make it compute and draw every trace).
  */
 export function ayLabels(entry, x, y, units) {
-  const t = theme();
-  const lines = entry.map.lines.constant_ay.filter((l) => l.points.u.length > 0);
-  const [sx, sy] = spanOf(entry, x, y);
-  const placed = [];
-  const levels = [];
-  for (const l of lines) {
-    const px = l.points[x][0];
-    const py = l.points[y][0];
-    if (placed.some(([qx, qy]) => Math.abs(px - qx) < 0.04 * sx && Math.abs(py - qy) < 0.04 * sy)) continue;
-    placed.push([px, py]);
-    levels.push(l.ay);
+  let byKey = labelPlaces.get(entry.map);
+  if (!byKey) labelPlaces.set(entry.map, (byKey = new Map()));
+  const key = `${x}|${y}`;
+  if (!byKey.has(key)) {
+    const lines = entry.map.lines.constant_ay.filter((l) => l.points.u.length > 0);
+    const [sx, sy] = spanOf(entry, x, y);
+    const placed = [];
+    const levels = [];
+    for (const l of lines) {
+      const px = l.points[x][0];
+      const py = l.points[y][0];
+      if (placed.some(([qx, qy]) => Math.abs(px - qx) < 0.04 * sx && Math.abs(py - qy) < 0.04 * sy)) continue;
+      placed.push([px, py]);
+      levels.push(l.ay);
+    }
+    byKey.set(key, { x: placed.map((p) => p[0]), y: placed.map((p) => p[1]), levels });
   }
-  return {
+  const d = byKey.get(key);
+  const t = theme();
+  return ['ms2', 'g'].map((acc) => ({
     type: 'scatter',
     mode: 'text',
-    x: placed.map((p) => p[0]),
-    y: placed.map((p) => p[1]),
-    text: cachedText(levels, units.accUnit === 'g' ? 2 : 0, units),
+    x: d.x,
+    y: d.y,
+    text: cachedText(d.levels, acc === 'g' ? 2 : 0, new Units({ acc })),
     textposition: 'top right',
-    textfont: { size: 9, color: t.ayLine },
+    textfont: { size: 9, color: acc === units.accUnit ? t.ayLine : 'rgba(0,0,0,0)' },
     hoverinfo: 'skip',
     cliponaxis: false,
-    meta: { role: 'ay_labels' },
-  };
+    meta: { role: 'ay_labels', unit: acc },
+  }));
 }
 
 /** Constant-steer lines of an entry, coloured by δ. */
@@ -546,6 +577,40 @@ export function steerLines(entry, x, y, hoverExtra, units) {
 
 /** Moves a trace onto the second subplot. */
 export const right = (t) => ({ ...t, xaxis: 'x2', yaxis: 'y2' });
+
+/**
+ * Screens on which a figure of two subplots puts the second below the first (side by
+ * side, each would be too narrow to read, and one's axis title runs into the other's);
+ * the CSS makes those figures taller there (`.plot.two-panel`).
+ */
+export const STACKED = '(max-width: 699px)';
+
+/**
+ * The axes' places of a figure of two subplots: side by side, or (on a narrow screen,
+ * STACKED) the first above the second, each the full width; merged into the axes of
+ * `x`, `y` (first) and `x2`, `y2` (second). `bar(k)`: the `{y, len}` of a colour bar
+ * beside subplot k (0 the first), or beside both when stacked is false and k is null.
+ */
+export function panels(split = [0.46, 0.54]) {
+  if (window.matchMedia(STACKED).matches) {
+    return {
+      stacked: true,
+      x: { domain: [0, 1], anchor: 'y' },
+      y: { domain: [0.6, 1], anchor: 'x' },
+      x2: { domain: [0, 1], anchor: 'y2' },
+      y2: { domain: [0, 0.4], anchor: 'x2' },
+      bar: (k) => (k === 1 ? { y: 0, len: 0.4 } : { y: 0.6, len: 0.4 }),
+    };
+  }
+  return {
+    stacked: false,
+    x: { domain: [0, split[0]] },
+    y: {},
+    x2: { domain: [split[1], 1] },
+    y2: { anchor: 'x2' },
+    bar: () => ({ y: 0, len: 1 }),
+  };
+}
 
 /** The colour bar of the steer lines (see speedColorbar). */
 export function steerColorbar(entries, { len = 1, y = 0 } = {}) {

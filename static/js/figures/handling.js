@@ -2,7 +2,7 @@
 // and from constant-steer tests (right); the two are sections of one surface.
 // Unstable parts dashed and lighter, stability-loss points open diamonds.
 
-import { axis, draw, drawOrder, layout, lossMarkers, markTrace, right, speedColorbar, speedLines, steerColorbar, steerLines, unitTicks } from './common.js';
+import { axis, draw, drawOrder, layout, lossMarkers, markTrace, panels, right, speedColorbar, speedLines, steerColorbar, steerLines, unitTicks } from './common.js';
 
 export function render(el, { entries, scale, mark, units }) {
   const traces = [];
@@ -17,18 +17,21 @@ export function render(el, { entries, scale, mark, units }) {
   // ã_y in m/s² (the ticks say the display unit): a change of units leaves the data as it is.
   const acc = `lateral acceleration ã<sub>y</sub> (${units.accLabel()})`;
   const ticks = (axes) => unitTicks(traces.filter((t) => (t.xaxis || 'x') === axes && t.meta?.role !== 'colorbar').flatMap((t) => t.x), units.accFactor, { toZero: true });
+  const p = panels([0.45, 0.55]);
   const lay = layout({
-    xaxis: axis(acc, { domain: [0, 0.45], rangemode: 'tozero', ...ticks('x') }),
-    yaxis: axis('δ − lρ (deg)'),
-    xaxis2: axis(acc, { domain: [0.55, 1], rangemode: 'tozero', ...ticks('x2') }),
-    yaxis2: axis('δ − lρ (deg)', { anchor: 'x2' }),
+    xaxis: axis(acc, { ...p.x, rangemode: 'tozero', ...ticks('x') }),
+    yaxis: axis('δ − lρ (deg)', p.y),
+    xaxis2: axis(acc, { ...p.x2, rangemode: 'tozero', ...ticks('x2') }),
+    yaxis2: axis('δ − lρ (deg)', p.y2),
     annotations: [
       { text: 'constant-speed tests', xref: 'x domain', yref: 'y domain', x: 0.02, y: 0.98, showarrow: false, xanchor: 'left', font: { size: 11 } },
       { text: 'constant-steer tests', xref: 'x2 domain', yref: 'y2 domain', x: 0.02, y: 0.98, showarrow: false, xanchor: 'left', font: { size: 11 } },
     ],
   });
   // Both colour bars at the right, one above the other (between the subplots the
-  // speed bar sat on the right subplot's axis title).
-  const bars = [speedColorbar(scale, units, { len: 0.46, y: 0.54 }), steerColorbar(entries, { len: 0.46, y: 0 })];
+  // speed bar sat on the right subplot's axis title); stacked, each beside its subplot.
+  const bars = p.stacked
+    ? [speedColorbar(scale, units, p.bar(0)), steerColorbar(entries, p.bar(1))]
+    : [speedColorbar(scale, units, { len: 0.46, y: 0.54 }), steerColorbar(entries, { len: 0.46, y: 0 })];
   return draw(el, 'handling-curves', traces, lay, bars);
 }

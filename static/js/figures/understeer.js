@@ -6,7 +6,7 @@
 
 import * as U from '../units.js';
 import { theme } from '../colors.js';
-import { axis, ayLines, cachedText, draw, drawOrder, layout, markTrace, right, speedColorbar, speedLines, unitTicks } from './common.js';
+import { axis, ayLines, cachedText, draw, drawOrder, layout, markTrace, panels, right, speedColorbar, speedLines, unitTicks } from './common.js';
 
 /** The column the figure draws: handling_ay (rad per m/s²) in deg/g. */
 export const COLUMN = 'understeer_deg_g';
@@ -69,23 +69,35 @@ export function summaryWords(entry, units) {
   return words.join(', ');
 }
 
+const levelPlaces = new WeakMap();
+
 /**
  * Labels of the ã_y levels at their high-speed end (at the low-speed end, near that
- * speed's limit, the gradient is beyond the axis), a text trace.
+ * speed's limit, the gradient is beyond the axis): text traces, in m/s² and in g, the
+ * one not shown in transparent ink (see common.js' ayLabels: a change of units is
+ * then a change of colour, which Plotly restyles without drawing the figure again).
  */
 function levelLabels(entry, t, units) {
-  const lines = entry.map.lines.constant_ay.filter((l) => l.points.u.length > 0 && l.points[COLUMN].at(-1) != null);
-  return {
+  if (!levelPlaces.has(entry.map)) {
+    const lines = entry.map.lines.constant_ay.filter((l) => l.points.u.length > 0 && l.points[COLUMN].at(-1) != null);
+    levelPlaces.set(entry.map, {
+      x: lines.map((l) => l.points.u.at(-1)),
+      y: lines.map((l) => l.points[COLUMN].at(-1)),
+      levels: lines.map((l) => l.ay),
+    });
+  }
+  const { x, y, levels } = levelPlaces.get(entry.map);
+  return ['ms2', 'g'].map((acc) => ({
     type: 'scatter',
     mode: 'text',
-    x: lines.map((l) => l.points.u.at(-1)),
-    y: lines.map((l) => l.points[COLUMN].at(-1)),
-    text: cachedText(lines.map((l) => l.ay), units.accUnit === 'g' ? 2 : 0, units),
+    x,
+    y,
+    text: cachedText(levels, acc === 'g' ? 2 : 0, new U.Units({ acc })),
     textposition: 'top left',
-    textfont: { size: 9, color: t.ayLine },
+    textfont: { size: 9, color: acc === units.accUnit ? t.ayLine : 'rgba(0,0,0,0)' },
     hoverinfo: 'skip',
-    meta: { role: 'ay_labels' },
-  };
+    meta: { role: 'ay_labels', unit: acc },
+  }));
 }
 
 /**
@@ -122,7 +134,7 @@ export function render(el, { entries, scale, mark, units }) {
   for (const e of drawOrder(entries).map(prepare)) {
     traces.push(...speedLines(e, scale, 'ay', COLUMN, hover, units));
     traces.push(...ayLines(e, 'u', COLUMN, hover, units).map(right));
-    if (e.index === 0) traces.push(right(levelLabels(e, t, units)));
+    if (e.index === 0) traces.push(...levelLabels(e, t, units).map(right));
     const upTo = 1.5 * Math.max(...e.map.lines.constant_speed.map((l) => l.u));
     const marks = speedMarks(e, units, t, e.index === 0, upTo);
     shapes.push(...marks.shapes);
@@ -137,11 +149,12 @@ export function render(el, { entries, scale, mark, units }) {
   const marked = shapes.map((sh) => sh.x0);
   const range = gradientRange(entries.map(prepare));
   const speeds = onRight.flatMap((tr) => tr.x);
+  const p = panels();
   const lay = layout({
-    xaxis: axis(`lateral acceleration ã<sub>y</sub> (${units.accLabel()})`, { domain: [0, 0.46], rangemode: 'tozero', ...unitTicks(left.flatMap((tr) => tr.x), units.accFactor, { toZero: true }) }),
-    yaxis: axis('understeer gradient (deg/g)', { zeroline: true, range }),
-    xaxis2: axis(`forward speed u (${units.speedLabel()})`, { domain: [0.54, 1], ...unitTicks([...speeds, ...marked], units.speedFactor) }),
-    yaxis2: axis('understeer gradient (deg/g)', { anchor: 'x2', zeroline: true, range }),
+    xaxis: axis(`lateral acceleration ã<sub>y</sub> (${units.accLabel()})`, { ...p.x, rangemode: 'tozero', ...unitTicks(left.flatMap((tr) => tr.x), units.accFactor, { toZero: true }) }),
+    yaxis: axis('understeer gradient (deg/g)', { ...p.y, zeroline: true, range }),
+    xaxis2: axis(`forward speed u (${units.speedLabel()})`, { ...p.x2, ...unitTicks([...speeds, ...marked], units.speedFactor) }),
+    yaxis2: axis('understeer gradient (deg/g)', { ...p.y2, zeroline: true, range }),
     shapes,
     annotations,
   });

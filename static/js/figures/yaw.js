@@ -2,7 +2,7 @@
 // (left) and versus steer δ (right). Zero throughout with an open differential.
 // Unstable parts dashed and lighter, stability-loss points open diamonds.
 
-import { axis, draw, drawOrder, layout, lossMarkers, markTrace, right, speedColorbar, speedLines, unitTicks } from './common.js';
+import { axis, draw, drawOrder, layout, lossMarkers, markTrace, panels, right, speedColorbar, speedLines, unitTicks } from './common.js';
 
 export function render(el, { entries, scale, mark, units }) {
   const traces = [];
@@ -19,12 +19,13 @@ export function render(el, { entries, scale, mark, units }) {
   // With an open differential N_d is numerically zero: do not zoom into the noise.
   const largest = Math.max(0, ...traces.flatMap((t) => (t.meta?.role === 'colorbar' ? [] : t.y.map((v) => Math.abs(v ?? 0)))));
   const flat = largest < 1 ? { range: [-10, 10] } : {};
+  const p = panels();
   const lay = layout({
     // ã_y in m/s² (the ticks say the display unit): a change of units leaves the data as it is.
-    xaxis: axis(`lateral acceleration ã<sub>y</sub> (${units.accLabel()})`, { domain: [0, 0.46], rangemode: 'tozero', ...unitTicks(traces.filter((t) => !t.xaxis && t.meta?.role !== 'colorbar').flatMap((t) => t.x), units.accFactor, { toZero: true }) }),
-    yaxis: axis('yaw moment N<sub>d</sub> (N·m)', flat),
-    xaxis2: axis('steer angle δ (deg)', { domain: [0.54, 1], rangemode: 'tozero' }),
-    yaxis2: axis('yaw moment N<sub>d</sub> (N·m)', { anchor: 'x2', ...flat }),
+    xaxis: axis(`lateral acceleration ã<sub>y</sub> (${units.accLabel()})`, { ...p.x, rangemode: 'tozero', ...unitTicks(traces.filter((t) => !t.xaxis && t.meta?.role !== 'colorbar').flatMap((t) => t.x), units.accFactor, { toZero: true }) }),
+    yaxis: axis('yaw moment N<sub>d</sub> (N·m)', { ...p.y, ...flat }),
+    xaxis2: axis('steer angle δ (deg)', { ...p.x2, rangemode: 'tozero' }),
+    yaxis2: axis('yaw moment N<sub>d</sub> (N·m)', { ...p.y2, ...flat }),
     annotations: open
       ? [{ text: 'open differential: N<sub>d</sub> = 0', xref: 'paper', yref: 'paper', x: 0.5, y: 0.98, showarrow: false, font: { size: 11 } }]
       : [],
