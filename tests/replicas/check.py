@@ -260,7 +260,7 @@ def kill():
 
 def restarted():
     """Replica 1, restarted on the same database, reads every version replica 2 has
-    and writes on top of them."""
+    and writes on top of them; then the failed-authentication limit through nginx."""
     with open(os.environ["STATE"]) as state:
         saved = json.load(state)
     name = saved["name"]
@@ -271,6 +271,26 @@ def restarted():
     status, headers, body = request(R2, "GET", f"/v1/setups/{name}")
     check(status == 200 and body["version"] == latest["version"] + 1, "replica 2 reads it", status)
     check(request(NGINX, "GET", "/healthz", token=None)[0] == 200, "nginx answers /healthz")
+    forged_forwarded_for_is_not_believed()
+
+
+def forged_forwarded_for_is_not_believed():
+    """The replicas run with --trust-proxy and count failed authentications against
+    X-Forwarded-For's first address: through nginx (which sets the header) a client
+    that forges a new one each time is still one client, and gets 429 once both
+    replicas have counted their 10. Last, since it throttles this client for a
+    minute."""
+    statuses = []
+    for i in range(24):
+        forged = f"198.51.100.{i + 1}"
+        status, _, _ = request(
+            NGINX, "GET", "/v1/setups", token="gm_not-a-token", headers={"X-Forwarded-For": forged}
+        )
+        statuses.append(status)
+        if status == 429:
+            break
+    check(set(statuses) <= {401, 429}, "bad tokens through nginx get 401 or 429", statuses)
+    check(statuses[-1] == 429 and len(statuses) <= 22, "a forged X-Forwarded-For does not escape the limit", statuses)
 
 
 if __name__ == "__main__":

@@ -9,7 +9,9 @@
 #     (one 201, one 428);
 #   - SIGKILLs replica 1 under a writer loop through nginx: every acknowledged write
 #     is there, versions consecutive, at most the one in-flight write unacknowledged;
-#   - restarts replica 1 and reads and writes through it again.
+#   - restarts replica 1 and reads and writes through it again;
+#   - sends bad tokens through nginx with forged X-Forwarded-For addresses: the
+#     replicas (--trust-proxy) still see one client and answer 429 past the limit.
 # Uses the PostgreSQL .ci/run started (GRIPMAP_TEST_DATABASE_URL) in a database of its
 # own, or starts one (PORT=54330 .ci/postgres.sh) when run alone. Installs nginx (and
 # postgresql, when it must start one) with apt-get when missing. Fails on any failed
