@@ -213,9 +213,11 @@ def kill():
                     break
             continue
         refusals.append((attempt, status))
-        # 502/504: nginx found no replica for it; 412: nginx replayed on replica 2 a
-        # PUT that replica 1 committed before dying. Anything else is a failure.
-        if status not in (412, 502, 504) or killed_at is None:
+        # After the kill, 502/504: nginx found no replica for it; 412 only for the
+        # write in flight at the kill: nginx replayed on replica 2 a PUT replica 1
+        # had committed before dying. Anything else is a failure.
+        allowed = (502, 504, 412) if attempt == killed_at else (502, 504)
+        if killed_at is None or status not in allowed:
             raise Failed(f"write {attempt}: {status} {body}")
         # Learn the latest version again, as a client would.
         for _ in range(50):
@@ -245,7 +247,14 @@ def kill():
     notes = [v.get("note") for v in stored]
     check(len(set(notes)) == len(notes), "no write is there twice", notes)
     in_doubt = sorted(set(by_version) - set(acked))
-    check(len(in_doubt) <= 1, "at most the one write in flight at the kill lacks an acknowledgement", in_doubt)
+    in_flight = f"write {killed_at}"
+    check(
+        all(by_version[n][1] == in_flight for n in in_doubt),
+        "only the write in flight at the kill may be there unacknowledged",
+        [(n, by_version[n][1]) for n in in_doubt],
+    )
+    if (killed_at, 412) in refusals:
+        check(in_doubt != [], "the write answered 412 after a replay is there", refusals)
     check(acked_after_kill >= after_kill, f"{acked_after_kill} writes acknowledged through nginx after the kill")
     print(
         f"INFO {len(acked)} writes acknowledged ({len(acked) - acked_after_kill} before the kill), "

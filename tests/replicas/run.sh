@@ -177,6 +177,10 @@ python3 tests/replicas/check.py across | tee -a "$results"
 echo "== SIGKILL of replica 1 under a writer loop through nginx"
 R1_PID=${replica_pids[1]} python3 tests/replicas/check.py kill | tee -a "$results"
 wait "${replica_pids[1]}" 2>/dev/null || true # reap it: killed, exit status 137
+# Whether the kill caught a request on its way ("reset ... while reading response
+# header") or the next one found the port closed ("refused ... while connecting").
+grep -oE '[a-z]+\(\) failed \([^)]*\) while [a-z ]+ upstream' "$work/nginx/error.log" \
+  | sort | uniq -c | sed 's/^ */INFO nginx, times: /' || true
 echo "== replica 1 restarted on its port"
 start_replica 1 "${R1##*:}"
 R1=$(wait_listening 1)
