@@ -440,6 +440,13 @@ fn the_autoscaler_scales_the_deployment_on_the_cpu_it_requests() {
             at(container, &format!("resources.{kind}.{resource}"));
         }
     }
+    // One compute thread per CPU of the limit: more would be throttled, fewer idle.
+    let threads = container_env(container)["GRIPMAP_THREADS"].clone();
+    assert_eq!(
+        text(&threads, "value"),
+        text(container, "resources.limits.cpu"),
+        "GRIPMAP_THREADS is the CPU limit"
+    );
 }
 
 #[test]

@@ -57,8 +57,9 @@ spec:
                 secretKeyRef:
                   name: gripmap
                   key: bootstrap-admin-token
-            # One compute thread per CPU of the limit (the pool's default counts the
-            # node's cores).
+            # One compute thread per CPU of the limit, said rather than left to the
+            # default (std's available_parallelism, which reads the cgroup's quota
+            # only where the runtime exposes it).
             - name: GRIPMAP_THREADS
               value: "2"
             - name: GRIPMAP_LOG_FORMAT
