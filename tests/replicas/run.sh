@@ -89,6 +89,9 @@ free_port() { python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1
 # it bound is in $work/r$1.out. Both start on the same fresh database at once, so
 # the migrations and the bootstrap token race as they do in a new cluster.
 start_replica() {
+  # Gone before the start, so the old "listening" line of a restarted replica is
+  # never read as the new one's (the background job makes the file when it runs).
+  rm -f "$work/r$1.out"
   GRIPMAP_DATABASE_URL="$database_url" GRIPMAP_BOOTSTRAP_ADMIN_TOKEN="$ADMIN_TOKEN" \
     "$binary" serve --addr "127.0.0.1:$2" --threads 1 --trust-proxy \
     --allowed-host 127.0.0.1 --shutdown-grace-ms 2000 \
@@ -97,8 +100,10 @@ start_replica() {
 }
 wait_listening() { # replica; prints its base URL
   for _ in $(seq 100); do
-    if grep -q '^gripmap listening on ' "$work/r$1.out" 2>/dev/null; then
-      sed -n 's/^gripmap listening on //p' "$work/r$1.out"
+    local url
+    url=$(sed -n 's/^gripmap listening on \(http:[0-9.:/]*\)$/\1/p' "$work/r$1.out" 2>/dev/null) || true
+    if [ -n "$url" ]; then
+      echo "$url"
       return
     fi
     if ! kill -0 "${replica_pids[$1]}" 2>/dev/null; then
