@@ -15,7 +15,7 @@
 # Uses the PostgreSQL .ci/run started (GRIPMAP_TEST_DATABASE_URL) in a database of its
 # own, or starts one (PORT=54330 .ci/postgres.sh) when run alone. Installs nginx (and
 # postgresql, when it must start one) with apt-get when missing. Fails on any failed
-# check; always stops what it started. About 15 s besides the release build.
+# check; always stops what it started. About 10 s besides the release build.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
