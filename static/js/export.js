@@ -14,6 +14,9 @@ function download(name, type, text) {
   setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
+/** Downloads `text` as a file `name` of MIME type `type`. */
+export const downloadText = download;
+
 const stamp = () => new Date().toISOString().slice(0, 19).replace(/[:T]/g, '-');
 
 export function downloadJSON(raw) {

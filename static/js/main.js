@@ -20,6 +20,7 @@ import { Analysis } from './analysis.js';
 import { Telemetry } from './telemetry.js';
 import { Tyres } from './tyres.js';
 import { Ymd } from './ymd.js';
+import { WhatToChange } from './change.js';
 import { distribute, noErrors } from './errors.js';
 import { esc } from './html.js';
 import { plotly2d } from './figures/plotly.js';
@@ -153,6 +154,7 @@ function subscribeRenders() {
     panel.refresh();
     if (view.result) view.draw();
     ymd.draw();
+    change.draw();
   }));
   store.subscribe(when((s) => [s.entries.map((e) => [e.label, e.base, e.ax, e.setup]), s.active, s.entries.map((e) => hasUnread(s, e)), s.errors.version], (v, s) => fillEntries(s)));
   let selected = null;
@@ -163,6 +165,7 @@ function subscribeRenders() {
   }));
   store.subscribe(when((s) => s.grid, (v, s) => fillGrid(s)));
   store.subscribe(when((s) => [active(s).setup, active(s).ax, active(s).label], () => setupChanged()));
+  store.subscribe(when((s) => s.grid, () => change.setupChanged()));
   store.subscribe(when((s) => S.serialise(s), (v, s) => saveSoon(s)));
   store.subscribe(when((s) => s.errors.version, (v, s) => showErrors(s)));
   store.subscribe(markStale);
@@ -546,6 +549,7 @@ function showTab(tab) {
   if (tab === 'telemetry') telemetry.shown();
   if (tab === 'tyres') tyres.shown();
   if (tab === 'ymd') ymd.shown();
+  if (tab === 'change') change.shown();
 }
 
 /** The set-up the form holds changed (or another one is selected). */
@@ -554,6 +558,7 @@ function setupChanged() {
   telemetry.prefill(active().setup);
   tyres.axles();
   ymd.setupChanged();
+  change.setupChanged();
 }
 
 const analysis = new Analysis({ setup: () => (store.state ? active().setup : null), label: () => (store.state ? active().label : ''), shown: () => currentTab() === 'analysis' });
@@ -586,6 +591,13 @@ const ymd = new Ymd({
   ax: () => (store.state ? active().ax : 0),
   units: () => new U.Units(store.state ? store.state.units : undefined),
   shown: () => currentTab() === 'ymd',
+});
+const change = new WhatToChange({
+  setup: () => (store.state ? active().setup : null),
+  ax: () => (store.state ? active().ax : 0),
+  grid: () => store.state.grid,
+  units: () => new U.Units(store.state ? store.state.units : undefined),
+  shown: () => currentTab() === 'change',
 });
 // The form names the built-in tyres once their list is here.
 tyres.onNames = () => store.state && fillEntry(store.state);
@@ -627,9 +639,10 @@ async function start() {
   S.save(store.state);
   schema.then((doc) => {
     setupForm.setBounds(doc);
+    change.setBounds(doc);
     document.body.dataset.bounds = doc ? 'served' : 'none';
   });
-  window.gripmap = { get state() { return store.state; }, get result() { return view.result; }, view, store };
+  window.gripmap = { get state() { return store.state; }, get result() { return view.result; }, view, store, change };
   await compute(early);
   // The names of the built-in tyres, for the form (after the first MAP: not its cost).
   tyres.loadCatalogue().catch((err) => console.warn('no tyre list:', err.message));
