@@ -1,5 +1,6 @@
 // The page's pure modules under node's test runner (no browser): list parsing of the
-// grid form, set-up differences of the saved state, where API errors go, the CSV.
+// grid form, set-up differences of the saved state, where API errors go, the CSV,
+// the What to change tab's rows and CSV.
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -18,6 +19,7 @@ import { applyLimits, limits, roomFor } from '../../static/js/limits.js';
 import { renderDifferences } from '../../static/js/compare.js';
 import { boundsOf, within } from '../../static/js/bounds.js';
 import { isMagicFormula, tirValue, tyreLabel } from '../../static/js/tyre-label.js';
+import { defaultSweep, fieldRows, fieldWords, perFormUnit, sensitivityCsv, sweepLines, tornadoRows } from '../../static/js/change-data.js';
 
 test('grid lists: from:to:step ranges and comma lists', () => {
   assert.deepEqual(parseList('20:80:2'), { from: 20, to: 80, step: 2 });
@@ -279,4 +281,81 @@ test('tyre labels: theoretical slip by its friction, built-ins by name, an uploa
   assert.equal(tyreLabel({ model: 'magic_formula', tir: '[MODEL]\nFITTYP = \n' }), 'uploaded .tir');
   assert.equal(tirValue("TYRESIDE = 'RIGHT' $ side", 'TYRESIDE'), 'RIGHT');
   assert.ok(isMagicFormula({ model: 'magic_formula' }) && !isMagicFormula({ friction: 1 }) && !isMagicFormula(null));
+});
+
+test('what to change: fields in the form\'s words, the tornado sorted by size, the CSV with a units row', () => {
+  // The form's own words and units, then the tab's for the fields the form lacks.
+  assert.deepEqual(fieldWords('rear.roll_stiffness', 'N m/rad'), { path: 'rear.roll_stiffness', label: 'Rear roll stiffness', unit: 'kN·m/rad', scale: 1e-3, angle: false });
+  assert.equal(fieldWords('front.roll_center_height', 'm').label, 'Front roll centre height');
+  assert.equal(fieldWords('cg_height', 'm').unit, 'mm');
+  assert.deepEqual(fieldWords('some.new_field', 'N'), { path: 'some.new_field', label: 'some.new_field', unit: 'N', scale: 1, angle: false });
+  assert.equal(fieldWords('front.static_camber_deg', 'deg').angle, true);
+  // Derivatives per form unit: per kN·m/rad, and per degree for a field the API differentiates per radian.
+  assert.equal(perFormUnit(2e-6, fieldWords('rear.roll_stiffness')), 2e-3);
+  assert.equal(perFormUnit(180, fieldWords('front.static_camber_deg')), Math.PI);
+
+  const answer = {
+    limits: [{ u: 20, ay: 16, kind: 'maximum' }, { u: 80, ay: 40, kind: 'range' }],
+    fields: [
+      { path: 'mass', value: 700, unit: 'kg', d_limit_ay: [-0.01, -0.02], elasticity: [-0.4, -0.35], one_percent: [-0.07, -0.14] },
+      { path: 'yaw_inertia', value: 1000, unit: 'kg m²', d_limit_ay: [0, -0], elasticity: [0, -0], one_percent: [0, -0] },
+      { path: 'aero.front_downforce_area', value: 1.7, unit: 'm²', d_limit_ay: [1, 9.4], elasticity: [0.1, 0.4], one_percent: [0.017, 0.16] },
+      { path: 'front.tire.friction', value: 1.6, unit: '', d_limit_ay: [null, 12], elasticity: [null, 0.48], one_percent: [null, 0.19] },
+    ],
+  };
+  const bars = tornadoRows(answer, 0);
+  assert.deepEqual(bars.map((r) => r.path), ['mass', 'aero.front_downforce_area', 'yaw_inertia'], 'no bar without a derivative, largest first');
+  assert.deepEqual(tornadoRows(answer, 1).map((r) => r.path), ['front.tire.friction', 'aero.front_downforce_area', 'mass', 'yaw_inertia']);
+  // The table keeps every field, those without a derivative last.
+  assert.deepEqual(fieldRows(answer, 0).map((r) => r.path), ['mass', 'aero.front_downforce_area', 'yaw_inertia', 'front.tire.friction']);
+  assert.equal(fieldRows(answer, 0)[0].value, 700);
+
+  const csv = sensitivityCsv(answer, 1, new Units({ speed: 'kmh', acc: 'g' })).trim().split('\n');
+  assert.equal(csv[0], 'field,path,u,limit_ay,limit_kind,value,unit,d_limit_ay,d_limit_ay_per,elasticity,one_percent');
+  assert.equal(csv[1], 'unit,,km/h,g,,(unit),,g per (d_limit_ay_per),,%/%,g');
+  assert.equal(csv.length, 2 + answer.fields.length);
+  const row = csv[2].split(',');
+  assert.deepEqual(row.slice(0, 7), ['Front tyre friction μ', 'front.tire.friction', '288', String(Number.parseFloat((40 / 9.81).toPrecision(12))), 'range', '1.6', '']);
+  assert.equal(Number(row[7]), Number.parseFloat((12 / 9.81).toPrecision(12)));
+  assert.equal(row[8], '1');
+  // An empty cell where a field has no derivative.
+  assert.equal(sensitivityCsv(answer, 0).trim().split('\n').pop().split(',').slice(7).join(','), ',1,,');
+
+  // A sweep's default values: eleven, 10 % apart, the set-up's own value exactly in the middle.
+  const own = defaultSweep(1.7);
+  assert.equal(own.values.length, 11);
+  assert.equal(own.values[5], 1.7);
+  assert.ok(own.values.every((v, k) => k === 0 || v > own.values[k - 1]));
+  assert.deepEqual(defaultSweep(0.45, { min: 0.2, max: 0.8 }).values.length, 11);
+  assert.deepEqual(defaultSweep(0.3, { min: 0.25, max: 2, min_exclusive: false }).values, [0.27, 0.3, 0.33, 0.36, 0.39, 0.42, 0.45]);
+  assert.deepEqual(defaultSweep(0, { min: -1, max: 1 }).values, [-0.5, -0.4, -0.3, -0.2, -0.1, 0, 0.1, 0.2, 0.3, 0.4, 0.5]);
+
+  // One field: a line per speed; a combination not computed is kept with its errors.
+  const sweep = {
+    fields: [{ path: 'mass', values: [600, 700, -1] }],
+    speeds: [20, 80],
+    results: [
+      { values: [600], limits: [17, 41], kinds: ['maximum', 'fold'] },
+      { values: [700], limits: [16, null], kinds: ['maximum', 'none'] },
+      { values: [-1], errors: [{ path: 'setup.mass', message: 'x', min: 50, max: 5000, got: -1, unit: 'kg' }] },
+    ],
+  };
+  const one = sweepLines(sweep);
+  assert.deepEqual(one.lines.map((l) => [l.u, l.x, l.y]), [[20, [600, 700], [17, 16]], [80, [600, 700], [41, null]]]);
+  assert.equal(one.failed.length, 1);
+  assert.equal(one.failed[0].errors[0].path, 'setup.mass');
+  // Two fields at the second speed: a line per value of the second field, and every point.
+  const two = sweepLines({
+    fields: [{ path: 'mass', values: [600, 700] }, { path: 'cg_height', values: [0.25, 0.3] }],
+    speeds: [20, 80],
+    results: [
+      { values: [600, 0.25], limits: [1, 2], kinds: ['maximum', 'maximum'] },
+      { values: [600, 0.3], limits: [3, 4], kinds: ['maximum', 'maximum'] },
+      { values: [700, 0.25], limits: [5, 6], kinds: ['maximum', 'range'] },
+      { values: [700, 0.3], errors: [{ path: 'setup.cg_height', message: 'x' }] },
+    ],
+  }, 1);
+  assert.deepEqual(two.lines.map((l) => [l.v2, l.x, l.y]), [[0.25, [600, 700], [2, 6]], [0.3, [600], [4]]]);
+  assert.deepEqual(two.points.map((p) => p.limit), [2, 4, 6]);
+  assert.deepEqual(two.failed.map((f) => f.values), [[700, 0.3]]);
 });
