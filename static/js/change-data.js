@@ -4,7 +4,7 @@
 // POST /v1/sensitivity and /v1/sweep in the API's units: d_limit_ay in m/s² per unit
 // of the field (per radian for a `_deg` angle, model.md section 1).
 
-import { WORDS } from './field-words.js';
+import { WORDS, fieldMessage, shortPath } from './field-words.js';
 import { within } from './bounds.js';
 import { Units } from './units.js';
 
@@ -54,6 +54,18 @@ export function fieldWords(path, apiUnit = '') {
   }
   const [label, unit, scale] = known || [path, apiUnit, 1];
   return { path, label, unit, scale, angle: /_deg$/.test(path) };
+}
+
+/**
+ * A field error of the API (a sweep's combination, a refused request) in the form's
+ * words and units, also for the set-up fields the form lacks (fieldWords').
+ */
+export function errorWords(e) {
+  const path = shortPath(e.path);
+  if (WORDS[path] || !e.path) return fieldMessage(e);
+  const w = fieldWords(path, e.unit);
+  const scaled = (x) => (Number.isFinite(x) ? x * w.scale : x);
+  return fieldMessage({ ...e, min: scaled(e.min), max: scaled(e.max), got: scaled(e.got) }, { label: w.label, unit: w.unit });
 }
 
 /** The unit a field's derivative is per, in the form's units (° for an angle). */
@@ -158,7 +170,8 @@ export function defaultSweep(value, bounds = null) {
 /**
  * A sweep answer as lines. One field: one line per speed, `{u, x, y, kinds,
  * failed}` (x the field's values, y the limits, null where none). Two fields, at the
- * speed of index `k`: one line per value of the second field (`{v2, x, y, kinds}`),
+ * speed of index `k`: one line per value of the second field with any combination
+ * computed (`{v2, x, y, kinds}`),
  * and `points` (`{x, y, limit}` for every combination). `failed`: the combinations
  * not computed, `{values, errors}`.
  */
@@ -178,7 +191,7 @@ export function sweepLines(sweep, k = 0) {
   const lines = second.values.map((v2) => {
     const rs = sweep.results.filter((r) => r.values[1] === v2 && !r.errors);
     return { v2, x: rs.map((r) => r.values[0]), y: rs.map((r) => at(r.limits, k)), kinds: rs.map((r) => r.kinds[k]) };
-  });
+  }).filter((l) => l.x.length > 0); // a value whose every combination failed draws no line
   const points = sweep.results.filter((r) => !r.errors).map((r) => ({ x: r.values[0], y: r.values[1], limit: at(r.limits, k), kind: r.kinds[k] }));
   return { lines, points, failed };
 }

@@ -7,9 +7,9 @@
 import * as F from './figures/common.js';
 import * as C from './figures/change.js';
 import { ApiError, Latest, isAbort, postJSON, postStream } from './api.js';
-import { defaultSweep, fieldRows, fieldWords, kindWords, perFormUnit, perWhat, sensitivityCsv, sweepLines, tornadoRows } from './change-data.js';
+import { defaultSweep, errorWords, fieldRows, fieldWords, kindWords, perFormUnit, perWhat, sensitivityCsv, sweepLines, tornadoRows } from './change-data.js';
 import { expand, formatList, parseList } from './grid-form.js';
-import { fieldMessage, shortPath } from './field-words.js';
+import { fieldMessage } from './field-words.js';
 import { boundsOf, within } from './bounds.js';
 import { downloadText } from './export.js';
 import { compact, fmt } from './units.js';
@@ -72,6 +72,12 @@ export class WhatToChange {
     $('change-f2').addEventListener('change', () => this.prefill('change-f2', 'change-v2'));
     $('change-mode').addEventListener('change', () => this.drawSweep());
     $('change-speed').addEventListener('change', () => this.sweep && this.sweep.answer.fields.length === 2 && this.drawSweep());
+    // The tornado's names take a share of its width: drawn again when the width changes.
+    let pending = 0;
+    window.addEventListener('resize', () => {
+      clearTimeout(pending);
+      pending = setTimeout(() => this.ctx.shown() && $('fig-change-tornado').clientWidth !== this.tornadoWidth && this.drawSpeed(), 150);
+    });
   }
 
   /** The served OpenAPI document: the bounds of the swept values. */
@@ -157,7 +163,7 @@ export class WhatToChange {
     const rest = [];
     for (const f of fields) {
       if (/^speeds/.test(f.path || '')) fieldError('change-speeds', fieldMessage(f));
-      else rest.push(f.path ? fieldMessage(f) : f.message);
+      else rest.push(f.path ? errorWords(f) : f.message);
     }
     if (!fields.length) rest.push(err.message);
     const box = $('change-errors');
@@ -221,6 +227,7 @@ export class WhatToChange {
     $('change-limit').textContent = `At ${u.fmtSpeed(limit.u)} the limit is ${bound}${u.fmtAcc(limit.ay)}: ${kindWords(limit.kind)}. ${rows.length} of ${this.answer.fields.length} fields have a derivative there.`;
     $('change-limit').dataset.kind = limit.kind;
     const el = $('fig-change-tornado');
+    this.tornadoWidth = el.clientWidth;
     const { traces, layout } = C.tornado(rows, u, el.clientWidth || 600);
     el.style.height = `${layout.height}px`;
     this.table(u, k);
@@ -397,7 +404,7 @@ export class WhatToChange {
       const input = m && (m[2] === 'path' ? ['change-f1', 'change-f2'] : ['change-v1', 'change-v2'])[Number(m[1])];
       const c = m && this.chosen(['change-f1', 'change-f2'][Number(m[1])]);
       if (input) fieldError(input, c ? `${c.words.label}: ${f.message}` : f.message);
-      else rest.push(f.path ? fieldMessage(f) : f.message);
+      else rest.push(f.path ? errorWords(f) : f.message);
     }
     if (!fields.length) rest.push(err.message);
     $('change-sweep-errors').replaceChildren(...rest.map((text) => Object.assign(document.createElement('li'), { textContent: text })));
@@ -407,7 +414,7 @@ export class WhatToChange {
 
   /** A failed combination's errors in the form's words. */
   messages(f) {
-    return f.errors.map((e) => esc(fieldMessage({ ...e, path: shortPath(e.path) }))).join('<br>');
+    return f.errors.map((e) => esc(errorWords(e))).join('<br>');
   }
 
   /** The sweep shown, at the chosen speed for two fields. */
@@ -426,7 +433,7 @@ export class WhatToChange {
     const list = s.failed.map((f) => {
       const li = document.createElement('li');
       const vals = f.values.map((v, j) => `${words[j].label} ${C.sig(v * words[j].scale)} ${words[j].unit}`).join(', ');
-      li.textContent = `${vals}: not computed: ${f.errors.map((e) => fieldMessage({ ...e, path: shortPath(e.path) })).join('; ')}`;
+      li.textContent = `${vals}: not computed: ${f.errors.map(errorWords).join('; ')}`;
       return li;
     });
     $('change-sweep-errors').replaceChildren(...list);

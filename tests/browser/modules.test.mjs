@@ -19,7 +19,7 @@ import { applyLimits, limits, roomFor } from '../../static/js/limits.js';
 import { renderDifferences } from '../../static/js/compare.js';
 import { boundsOf, within } from '../../static/js/bounds.js';
 import { isMagicFormula, tirValue, tyreLabel } from '../../static/js/tyre-label.js';
-import { defaultSweep, fieldRows, fieldWords, perFormUnit, sensitivityCsv, sweepLines, tornadoRows } from '../../static/js/change-data.js';
+import { defaultSweep, errorWords, fieldRows, fieldWords, perFormUnit, sensitivityCsv, sweepLines, tornadoRows } from '../../static/js/change-data.js';
 
 test('grid lists: from:to:step ranges and comma lists', () => {
   assert.deepEqual(parseList('20:80:2'), { from: 20, to: 80, step: 2 });
@@ -358,4 +358,10 @@ test('what to change: fields in the form\'s words, the tornado sorted by size, t
   assert.deepEqual(two.lines.map((l) => [l.v2, l.x, l.y]), [[0.25, [600, 700], [2, 6]], [0.3, [600], [4]]]);
   assert.deepEqual(two.points.map((p) => p.limit), [2, 4, 6]);
   assert.deepEqual(two.failed.map((f) => f.values), [[700, 0.3]]);
+  // A value of the second field whose every combination failed draws no line.
+  assert.equal(sweepLines({ ...sweep, fields: [sweep.fields[0], { path: 'cg_height', values: [0.3, 3] }], results: [] }, 0).lines.length, 0);
+  // A combination's errors in the form's words and units, also for fields the form lacks.
+  assert.equal(errorWords({ path: 'setup.cg_height', message: 'x', min: 0.05, max: 2, got: 2.5, unit: 'm' }), 'Centre of mass height must be 50–2000 mm (got 2500 mm)');
+  assert.equal(errorWords({ path: 'setup.mass', message: 'x', min: 50, max: 5000, got: -1, unit: 'kg' }), 'Mass, with driver must be 50–5000 kg (got -1 kg)');
+  assert.equal(errorWords({ path: 'setup.rear.roll_center_height', message: 'must not exceed cg_height' }), 'Rear roll centre height: must not exceed cg_height');
 });

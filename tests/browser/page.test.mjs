@@ -1077,6 +1077,164 @@ await step('ymd: the yaw moment diagram of the selected set-up, its trim points 
   await page.click('.tabs button[data-tab="map"]');
 });
 
+/** In a page: what the What to change figures hold. */
+function changeFigures(p) {
+  return p.evaluate(() => {
+    const fig = (id) => {
+      const el = document.getElementById(id);
+      return {
+        traces: (el.data || []).map((t) => ({ role: t.meta?.role, meta: t.meta || null, x: Array.from(t.x || []), y: Array.from(t.y || []), customdata: t.customdata ? Array.from(t.customdata) : [] })),
+        xtitle: el._fullLayout?.xaxis?.title?.text || '',
+        ytitle: el._fullLayout?.yaxis?.title?.text || '',
+      };
+    };
+    return { tornado: fig('fig-change-tornado'), effect: fig('fig-change-effect'), sweep: fig('fig-change-sweep') };
+  });
+}
+
+await step('what to change: the tornado of formula\'s elasticities sorted, more front downforce raises the fast limit, yaw inertia exactly 0, the table\'s CSV, a one-field sweep through the tornado\'s limits, two fields with combinations refused, cancel, units, three sizes', async () => {
+  const ctx = await newContext({ viewport: { width: 1600, height: 1000 }, acceptDownloads: true });
+  const p = await ctx.newPage();
+  p.setDefaultTimeout(STEP_TIMEOUT);
+  const mine = [];
+  p.on('console', (m) => m.type() === 'error' && !/status of 422/.test(m.text()) && mine.push(`console error: ${m.text()}`));
+  p.on('pageerror', (e) => mine.push(`page error: ${e.message}`));
+  p.on('requestfailed', (r) => !/ERR_ABORTED/.test(r.failure()?.errorText || '') && mine.push(`request failed: ${r.url()}`));
+  const requests = () => p.evaluate(() => performance.getEntriesByType('resource').filter((e) => /\/v1\/(sensitivity|sweep|map)/.test(e.name)).length);
+  await p.goto(`${BASE}/`);
+  await p.waitForFunction(() => document.body.dataset.status === 'ready');
+  await p.click('#tab-change-button');
+  await p.waitForFunction(() => document.body.dataset.change === 'ready');
+  check(/^Done in \d+\.\d+ s: \d+ fields at 31 speeds/.test(await p.textContent('#change-status')), `status: ${await p.textContent('#change-status')}`);
+  // The same request straight to the server: the MAP's speeds and steer range, every default field.
+  const body = await p.evaluate(() => window.gripmap.change.body);
+  check(body.speeds.length === 31 && body.steer_deg.to === 15 && !body.fields, `the tab's request ${JSON.stringify({ ...body, setup: undefined })}`);
+  const direct = await p.evaluate((b) => fetch('/v1/sensitivity', { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(b) }).then((r) => r.json()), body);
+  const k = direct.limits.length - 1; // 80 m/s
+  await p.selectOption('#change-speed', String(k));
+  await p.waitForFunction(() => /80\.0 m\/s/.test(document.getElementById('change-limit').textContent));
+  let figs = await changeFigures(p);
+  const bar = figs.tornado.traces[0];
+  const withD = direct.fields.filter((f) => f.d_limit_ay[k] != null);
+  check(figs.tornado.traces.length === 1 && bar.role === 'tornado' && bar.x.length === withD.length, `tornado: ${bar?.x.length} bars for ${withD.length} fields with a derivative`);
+  check(JSON.stringify([...bar.meta.paths].sort()) === JSON.stringify(withD.map((f) => f.path).sort()), 'the tornado\'s fields are not the answer\'s');
+  check(bar.x.every((x, j) => j === 0 || Math.abs(x) <= Math.abs(bar.x[j - 1])), `the tornado is not sorted by size: ${bar.x.slice(0, 6)}`);
+  bar.meta.paths.forEach((path, j) => check(bar.x[j] === direct.fields.find((f) => f.path === path).elasticity[k], `${path}: bar ${bar.x[j]}`));
+  // Known signs: more front downforce raises formula's limit at high speed; yaw inertia cannot change a steady state.
+  const front = direct.fields.find((f) => f.path === 'aero.front_downforce_area');
+  check(front.elasticity[k] > 0.1 && bar.x[bar.meta.paths.indexOf('aero.front_downforce_area')] === front.elasticity[k], `front downforce elasticity at 80 m/s: ${front.elasticity[k]}`);
+  const yaw = direct.fields.find((f) => f.path === 'yaw_inertia');
+  check(yaw.d_limit_ay.every((d) => d === 0) && bar.x[bar.meta.paths.indexOf('yaw_inertia')] === 0, `yaw inertia: ${yaw.d_limit_ay}`);
+  check(await p.$eval('#change-limit', (el) => el.dataset.kind) === direct.limits[k].kind && (await p.textContent('#change-limit')).includes(direct.limits[k].ay.toFixed(2)), `the limit's words: ${await p.textContent('#change-limit')}`);
+  // The hover of the largest bar: the form's words, path, value with its unit, d_limit_ay and +1 %.
+  const target = await p.evaluate(() => {
+    const el = document.getElementById('fig-change-tornado');
+    const fl = el._fullLayout;
+    const box = el.querySelector('.nsewdrag').getBoundingClientRect();
+    return { x: box.left + fl.xaxis.l2p(el.data[0].x[0] / 2), y: box.top + fl.yaxis.l2p(0) };
+  });
+  await p.mouse.move(target.x - 3, target.y - 3);
+  await p.mouse.move(target.x, target.y);
+  await p.waitForSelector('#fig-change-tornado .hoverlayer .hovertext', { timeout: 5000 });
+  const hover = await p.textContent('#fig-change-tornado .hoverlayer');
+  check(hover.includes(bar.meta.paths[0]) && /elasticity/.test(hover) && /m\/s² per/.test(hover) && /\+1 %/.test(hover), `tornado hover: ${hover}`);
+  // The field across speeds.
+  check(figs.effect.traces[0]?.x.length === 31 && /m\/s²/.test(figs.effect.ytitle), `effect figure: ${figs.effect.ytitle}`);
+  // The table: every field at this speed; its CSV with a units row.
+  const rows = await p.$$eval('#change-table tbody tr', (trs) => trs.map((tr) => tr.dataset.path));
+  check(rows.length === direct.fields.length && rows[0] === bar.meta.paths[0], `table: ${rows.length} rows, first ${rows[0]}`);
+  const [csv] = await Promise.all([p.waitForEvent('download'), p.click('#change-csv')]);
+  const lines = (await readFile(await csv.path(), 'utf8')).trim().split('\n');
+  check(lines[0] === 'field,path,u,limit_ay,limit_kind,value,unit,d_limit_ay,d_limit_ay_per,elasticity,one_percent' && lines[1].startsWith('unit,,m/s,m/s²,'), `CSV head: ${lines.slice(0, 2).join(' | ')}`);
+  check(lines.length === 2 + direct.fields.length, `CSV has ${lines.length} lines`);
+  const csvFront = lines.find((l) => l.split(',')[1] === 'aero.front_downforce_area').split(',');
+  check(csvFront[2] === '80' && Number(csvFront[9]) === front.elasticity[k], `CSV row ${csvFront}`);
+  await p.screenshot({ path: join(ARTIFACTS, '15-change-1600x1000.png') });
+
+  // A sweep of front downforce: a line per speed, through the tornado's limits at the set-up's own value.
+  await p.selectOption('#change-f1', 'aero.front_downforce_area');
+  await p.click('#change-sweep');
+  await p.waitForFunction(() => ['ready', 'error'].includes(document.body.dataset.changeSweep));
+  check(/^Done in \d+\.\d+ s: 11 combinations × 31 speeds/.test(await p.textContent('#change-sweep-status')), `sweep status: ${await p.textContent('#change-sweep-status')}`);
+  figs = await changeFigures(p);
+  const speedLines = figs.sweep.traces.filter((t) => t.role === 'sweep_speed');
+  check(speedLines.length === direct.limits.length, `${speedLines.length} sweep lines for ${direct.limits.length} speeds`);
+  for (const [j, l] of speedLines.entries()) {
+    const at = l.x.findIndex((x) => Math.abs(x - front.value) <= 1e-9 * front.value);
+    const want = direct.limits[j].ay;
+    check(at >= 0 && l.meta.u === direct.limits[j].u && Math.abs(l.y[at] - want) <= 1e-6 * Math.abs(want), `${l.meta.u} m/s: the sweep gives ${l.y[at]} at ${front.value} m², the tornado's limit is ${want}`);
+  }
+  await p.locator('#fig-change-sweep').scrollIntoViewIfNeeded();
+  await p.screenshot({ path: join(ARTIFACTS, '15-change-sweep-1600x1000.png') });
+
+  // Units: km/h and g redraw what is there, no request; the data stay SI.
+  const before = await requests();
+  await p.click('.seg[data-unit="acc"] button[data-value="g"]');
+  await p.click('.seg[data-unit="speed"] button[data-value="kmh"]');
+  await p.waitForFunction(() => /\(g\)/.test(document.getElementById('fig-change-effect')._fullLayout?.yaxis.title.text || '') && /km\/h/.test(document.getElementById('fig-change-effect')._fullLayout?.xaxis.title.text || ''));
+  const inG = await changeFigures(p);
+  check(JSON.stringify(inG.tornado.traces[0].x) === JSON.stringify(bar.x) && JSON.stringify(inG.sweep.traces[0].y) === JSON.stringify(speedLines[0].y), 'the data changed with the units');
+  check(/g per/.test(inG.tornado.traces[0].customdata[0][3]) && /\(g\)/.test(inG.sweep.ytitle), `in g: ${inG.tornado.traces[0].customdata[0][3]} | ${inG.sweep.ytitle}`);
+  check((await p.textContent('#change-speed option:checked')).trim() === '288 km/h' && /\+1 % \(g\)/.test(await p.textContent('#change-table thead')), `in km/h and g: ${await p.textContent('#change-speed option:checked')}`);
+  check(await requests() === before, 'a unit toggle recomputed');
+  await p.screenshot({ path: join(ARTIFACTS, '15-change-g-kmh-1600x1000.png') });
+  await p.click('.seg[data-unit="acc"] button[data-value="ms2"]');
+  await p.click('.seg[data-unit="speed"] button[data-value="ms"]');
+
+  // Two fields, one value of the second beyond its bounds: said at the field, those combinations listed with their errors.
+  await p.selectOption('#change-f2', 'cg_height');
+  await p.fill('#change-v2', '250, 280, 2500');
+  await p.click('#change-sweep');
+  await p.waitForFunction(() => ['ready', 'error'].includes(document.body.dataset.changeSweep) && !/Sweeping/.test(document.getElementById('change-sweep-status').textContent));
+  const note = await p.textContent('[data-field="fields[1].values"] .field-note');
+  check(/Centre of mass height must be 50–2000 mm \(got 2500 mm\): 1 of 3 values/.test(note), `the note at field 2: ${note}`);
+  figs = await changeFigures(p);
+  const carpet = figs.sweep.traces.filter((t) => t.role === 'sweep_carpet');
+  const failed = figs.sweep.traces.find((t) => t.role === 'failed');
+  const listed = await p.$$eval('#change-sweep-errors li', (lis) => lis.map((li) => li.textContent));
+  check(carpet.length === 2 && failed?.meta.n === 11 && listed.length === 11 && listed.every((t) => /not computed: Centre of mass height must be 50–2000 mm \(got 2500 mm\)/.test(t)), `carpet ${carpet.length}, failed ${failed?.meta.n}, listed ${listed[0]}`);
+  await p.selectOption('#change-mode', 'markers');
+  figs = await changeFigures(p);
+  check(figs.sweep.traces.some((t) => t.role === 'sweep_markers' && t.x.length === 22), 'no markers coloured by the limit');
+  await p.screenshot({ path: join(ARTIFACTS, '15-change-two-fields-1600x1000.png') });
+
+  // Bad input at its field, in the form's words; nothing sent.
+  const sent = await requests();
+  await p.fill('#change-v1', 'abc');
+  await p.click('#change-sweep');
+  check(/Front downforce area S·Cz: write from:to:step/.test(await p.textContent('[data-field="fields[0].values"] .field-error')) && await requests() === sent, 'the unreadable values are not shown at their field');
+  await p.fill('#change-speeds', '80:20:2');
+  await p.click('#change-compute');
+  check(/Speeds: write from:to:step with to ≥ from/.test(await p.textContent('[data-field="speeds"] .field-error')) && await requests() === sent, 'the unreadable speeds are not shown at their field');
+  await p.fill('#change-speeds', '');
+  // Cancel: a sweep of 20 × 30 values at 31 speeds, stopped.
+  await p.fill('#change-v1', '0.5:2.4:0.1');
+  await p.fill('#change-v2', '200:490:10');
+  await p.click('#change-sweep');
+  await p.waitForFunction(() => /Sweeping/.test(document.getElementById('change-sweep-status').textContent));
+  await p.click('#change-sweep-cancel');
+  await p.waitForFunction(() => document.body.dataset.changeSweep === 'cancelled');
+  check(await p.isDisabled('#change-sweep-cancel'), 'Cancel stays enabled after cancelling');
+
+  for (const [width, height] of [[1600, 1000], [1024, 768], [390, 844]]) {
+    await p.setViewportSize({ width, height });
+    await p.waitForTimeout(500);
+    const overflowing = () => [document.documentElement, document.body, document.getElementById('figures')].filter((el) => el.scrollWidth > el.clientWidth).map((el) => `${el.id || el.tagName}: ${el.scrollWidth} > ${el.clientWidth}`);
+    let sideways = await p.evaluate(overflowing);
+    for (let waited = 0; sideways.length && waited < 3000; waited += 100) {
+      await p.waitForTimeout(100);
+      sideways = await p.evaluate(overflowing);
+    }
+    check(sideways.length === 0, `the What to change tab at ${width}×${height} scrolls sideways: ${sideways.join(', ')}`);
+    await p.locator('#figures').evaluate((el) => el.scrollTo(0, 0));
+    await p.screenshot({ path: join(ARTIFACTS, `15-change-top-${width}x${height}.png`) });
+    await p.locator('#change-sweep-form').scrollIntoViewIfNeeded();
+    await p.screenshot({ path: join(ARTIFACTS, `15-change-sweep-${width}x${height}.png`) });
+  }
+  check(mine.length === 0, mine.join('\n'));
+  await ctx.close();
+});
+
 await step('stability: gp2\'s unstable parts dashed, its loss points marked, the panel\'s eigenvalues and gradients', async () => {
   const ctx = await newContext({ viewport: { width: 1600, height: 1000 } });
   const p = await ctx.newPage();

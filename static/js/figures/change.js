@@ -53,11 +53,12 @@ export function tornado(rows, units, width) {
     meta: { role: 'tornado', paths: rows.map((r) => r.path) },
   };
   const lay = F.layout({
-    margin: { ...F.MARGIN, l: left, r: 16 },
+    // Room above the bars for the mode bar, which would cover the largest.
+    margin: { ...F.MARGIN, l: left, r: 16, t: 30 },
     bargap: 0.25,
     xaxis: F.axis('elasticity of the limit ã<sub>y</sub> (% per % of the field)', { zeroline: true, zerolinewidth: 1.5 }),
     yaxis: { ...F.axis(''), autorange: 'reversed', tickfont: { size: 10.5 }, type: 'category', automargin: false },
-    height: Math.max(220, 16 * rows.length + F.MARGIN.t + F.MARGIN.b),
+    height: Math.max(220, 16 * rows.length + 30 + F.MARGIN.b),
   }, 'change-tornado');
   return { traces: [bar], layout: lay };
 }
