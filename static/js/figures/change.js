@@ -190,9 +190,11 @@ export function sweepFigure(s, words, mode, units, own, messages) {
   const fail = failedMarkers(s.failed, (f) => x1(f.values[0]), messages);
   if (fail && w2 && mode === 'markers') Object.assign(fail, { y: s.failed.map((f) => f.values[1] * w2.scale), yaxis: 'y' });
   if (fail) traces.push(fail);
-  // The set-up's own value: a dotted vertical line.
+  // The set-up's own values: dotted lines.
   const t = theme();
-  const shapes = [{ type: 'line', xref: 'x', yref: 'paper', x0: own[0], x1: own[0], y0: 0, y1: 1, line: { color: t.muted, width: 1, dash: 'dot' } }];
+  const mark = { color: t.muted, width: 1, dash: 'dot' };
+  const shapes = [{ type: 'line', xref: 'x', yref: 'paper', x0: own[0], x1: own[0], y0: 0, y1: 1, line: mark }];
+  if (w2 && mode === 'markers') shapes.push({ type: 'line', xref: 'paper', yref: 'y', x0: 0, x1: 1, y0: own[1], y1: own[1], line: mark });
   const ytitle = w2 && mode === 'markers' ? `${esc(w2.label)}${w2.unit ? ` (${esc(w2.unit)})` : ''}` : `limit ã<sub>y</sub> (${acc})`;
   const yaxis = w2 && mode === 'markers' ? F.axis(ytitle) : F.axis(ytitle, F.unitTicks(allY, units.accFactor));
   const lay = F.layout({
