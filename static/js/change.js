@@ -262,9 +262,12 @@ export class WhatToChange {
     const rows = fieldRows(this.answer, k);
     const num = (x, cls = '') => `<td class="${cls}">${C.sigHtml(x)}</td>`;
     const sign = (x) => (x == null ? 'none' : x > 0 ? 'pos' : x < 0 ? 'neg' : '');
-    const body = rows.map((r) => `<tr data-path="${esc(r.path)}"><th>${esc(r.label)}<br><code>${esc(r.path)}</code></th>${num(r.value)}<td class="unit">${esc(r.unit)}</td>`
-      + `${num(u.acc(r.d), sign(r.d))}<td class="unit">${acc} per ${esc(perWhat(r))}</td>${num(r.elasticity, sign(r.elasticity))}${num(u.acc(r.onePercent), sign(r.onePercent))}</tr>`).join('');
-    const head = `<tr><th>field</th><th>value</th><th>unit</th><th>d ã<sub>y</sub>/dp</th><th></th><th>elasticity</th><th>+1 % (${acc})</th></tr>`;
+    const unit = (text) => (text ? ` <span class="unit">${esc(text)}</span>` : '');
+    const body = rows.map((r) => `<tr data-path="${esc(r.path)}"><th>${esc(r.label)}<br><code>${esc(r.path)}</code></th>`
+      + `<td>${C.sigHtml(r.value)}${unit(r.unit)}</td>`
+      + `<td class="${sign(r.d)}">${C.sigHtml(u.acc(r.d))}<br>${unit(`${u.accLabel()} per ${perWhat(r)}`)}</td>`
+      + `${num(r.elasticity, sign(r.elasticity))}${num(u.acc(r.onePercent), sign(r.onePercent))}</tr>`).join('');
+    const head = `<tr><th>field</th><th>value</th><th>d ã<sub>y</sub>/dp</th><th>elasticity</th><th>+1 % (${acc})</th></tr>`;
     $('change-table').innerHTML = `<table class="quant change-fields"><thead>${head}</thead><tbody>${body}</tbody></table>`;
     $('change-table-speed').textContent = u.fmtSpeed(this.answer.limits[k].u);
     $('change-csv').disabled = false;
