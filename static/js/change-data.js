@@ -114,7 +114,7 @@ export function tornadoRows(answer, k) {
 export function kindWords(kind) {
   return {
     maximum: 'an interior maximum of ã_y (envelope theorem)',
-    fold: 'a fold: the car cannot hold a larger steer (second-order derivative of the fold)',
+    fold: 'a fold: the car cannot hold a larger steer (derivatives of the fold condition, at second order)',
     range: 'a bound: the steer range ended first, the limit is at least this (derivatives at fixed steer)',
     none: 'no limit to differentiate (no solution, or ã_y = 0): no derivatives',
   }[kind] || String(kind);
