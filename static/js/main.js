@@ -20,6 +20,7 @@ import { Analysis } from './analysis.js';
 import { Telemetry } from './telemetry.js';
 import { Tyres } from './tyres.js';
 import { Ymd } from './ymd.js';
+import { Manoeuvre } from './manoeuvre.js';
 import { distribute, noErrors } from './errors.js';
 import { esc } from './html.js';
 import { plotly2d } from './figures/plotly.js';
@@ -153,6 +154,7 @@ function subscribeRenders() {
     panel.refresh();
     if (view.result) view.draw();
     ymd.draw();
+    manoeuvre.setUnits(u);
   }));
   store.subscribe(when((s) => [s.entries.map((e) => [e.label, e.base, e.ax, e.setup]), s.active, s.entries.map((e) => hasUnread(s, e)), s.errors.version], (v, s) => fillEntries(s)));
   let selected = null;
@@ -546,6 +548,7 @@ function showTab(tab) {
   if (tab === 'telemetry') telemetry.shown();
   if (tab === 'tyres') tyres.shown();
   if (tab === 'ymd') ymd.shown();
+  if (tab === 'manoeuvre') manoeuvre.shown();
 }
 
 /** The set-up the form holds changed (or another one is selected). */
@@ -554,6 +557,7 @@ function setupChanged() {
   telemetry.prefill(active().setup);
   tyres.axles();
   ymd.setupChanged();
+  manoeuvre.setupChanged();
 }
 
 const analysis = new Analysis({ setup: () => (store.state ? active().setup : null), label: () => (store.state ? active().label : ''), shown: () => currentTab() === 'analysis' });
@@ -586,6 +590,12 @@ const ymd = new Ymd({
   ax: () => (store.state ? active().ax : 0),
   units: () => new U.Units(store.state ? store.state.units : undefined),
   shown: () => currentTab() === 'ymd',
+});
+const manoeuvre = new Manoeuvre({
+  setup: () => (store.state ? active().setup : null),
+  ax: () => (store.state ? active().ax : 0),
+  units: () => new U.Units(store.state ? store.state.units : undefined),
+  shown: () => currentTab() === 'manoeuvre',
 });
 // The form names the built-in tyres once their list is here.
 tyres.onNames = () => store.state && fillEntry(store.state);
@@ -627,6 +637,7 @@ async function start() {
   S.save(store.state);
   schema.then((doc) => {
     setupForm.setBounds(doc);
+    manoeuvre.setBounds(doc);
     document.body.dataset.bounds = doc ? 'served' : 'none';
   });
   window.gripmap = { get state() { return store.state; }, get result() { return view.result; }, view, store };
