@@ -187,6 +187,7 @@ export class Manoeuvre {
     const { values, problems } = this.read();
     if (problems) {
       this.latest.abort();
+      $('man-errors').hidden = true;
       status.textContent = `Not run: ${problems.join('; ')}.`;
       status.className = 'status error';
       document.body.dataset.manoeuvre = 'error';

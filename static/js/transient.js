@@ -184,13 +184,14 @@ export function speedsAround(u0, { gap = 5, each = 2 } = {}) {
 /**
  * The steer grid (deg) of a MAP that covers the steers `deltas` (either sign: the car is
  * mirror-symmetric, a negative steer is drawn on the mirrored line): from 0 to a
- * quarter past the largest |δ| (at least 1°, at most 45°) in 400 steps.
+ * quarter past the largest |δ| (at least 1°, at most 45°) in 200 steps (the API's
+ * smallest steer step is 45°/10000).
  */
 export function steerRangeFor(deltas) {
   let top = 0;
   for (const d of deltas) if (Number.isFinite(d)) top = Math.max(top, Math.abs(d));
   const to = Math.min(45, Math.max(1, Number.parseFloat((1.25 * top).toPrecision(3))));
-  return { from: 0, to, step: Number.parseFloat((to / 400).toPrecision(6)) };
+  return { from: 0, to, step: Number.parseFloat((to / 200).toPrecision(6)) };
 }
 
 /** The body of the small MAP (ρ–δ and β–ρ, constant-speed lines only). */
