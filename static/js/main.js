@@ -155,6 +155,7 @@ function subscribeRenders() {
     if (view.result) view.draw();
     ymd.draw();
     manoeuvre.setUnits(u);
+    telemetry.drawMap();
   }));
   store.subscribe(when((s) => [s.entries.map((e) => [e.label, e.base, e.ax, e.setup]), s.active, s.entries.map((e) => hasUnread(s, e)), s.errors.version], (v, s) => fillEntries(s)));
   let selected = null;
@@ -555,13 +556,19 @@ function showTab(tab) {
 function setupChanged() {
   analysis.schedule();
   telemetry.prefill(active().setup);
+  telemetry.setupChanged();
   tyres.axles();
   ymd.setupChanged();
   manoeuvre.setupChanged();
 }
 
 const analysis = new Analysis({ setup: () => (store.state ? active().setup : null), label: () => (store.state ? active().label : ''), shown: () => currentTab() === 'analysis' });
-const telemetry = new Telemetry({ setup: () => (store.state ? active().setup : null), shown: () => currentTab() === 'telemetry' });
+const telemetry = new Telemetry({
+  setup: () => (store.state ? active().setup : null),
+  ax: () => (store.state ? active().ax : 0),
+  units: () => new U.Units(store.state ? store.state.units : undefined),
+  shown: () => currentTab() === 'telemetry',
+});
 
 /** Puts the tyre object `tire` on the axles `sides` of the set-up being edited (what was typed for the old tyre goes). */
 function useTyre(sides, tire) {

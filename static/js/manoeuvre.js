@@ -7,7 +7,8 @@
 import * as F from './figures/common.js';
 import * as T from './transient.js';
 import { ApiError, Latest, isAbort, postJSON } from './api.js';
-import { ENTRY_COLORS, SpeedScale, theme } from './colors.js';
+import { ENTRY_COLORS, theme } from './colors.js';
+import * as PathMap from './figures/path-map.js';
 import { fieldMessage } from './field-words.js';
 import { esc } from './html.js';
 import { compact, fmt, thousands } from './units.js';
@@ -15,18 +16,7 @@ import { plotly2d } from './figures/plotly.js';
 import { colorBars } from './figures/colorbar.js';
 
 const $ = (id) => document.getElementById(id);
-const DEG = 180 / Math.PI;
 const FIGURES = ['fig-man-time', 'fig-man-map', 'fig-man-xy', 'fig-man-bode'];
-
-/** The time colour bar of a path over [t0, t1] s, in the top part of the plot area. */
-function timeBar(t0, t1, place = { y: 0.55, len: 0.45 }) {
-  return { title: 't (s)', stops: T.TIME_STOPS, ticks: T.timeTicks(t0, t1, 4), ...place };
-}
-
-/** Marker colours by time: the data (t) and a Plotly colour scale of the same stops. */
-function byTime(t, size = 5) {
-  return { color: t, colorscale: T.TIME_STOPS.map(([s, c]) => [s, c]), cmin: t[0], cmax: t[t.length - 1], size, showscale: false };
-}
 
 export class Manoeuvre {
   /**
@@ -235,25 +225,7 @@ export class Manoeuvre {
       postJSON('/v1/frequency-response', T.frequencyBody(setup, ax, v['man-u'], v['man-delta0']), signal),
       postJSON('/v1/map', T.mapBody(setup, ax, speeds, steers), signal),
     ]);
-    return { sim, freq, map, type, u0: v['man-u'], delta0: v['man-delta0'], entries: this.entries(map, sim) };
-  }
-
-  /**
-   * The MAP as entries the shared trace builders draw (figures/common.js): the lines
-   * as computed, and mirrored through the origin when the path steers the other way.
-   */
-  entries(map, sim) {
-    const out = [{ label: 'MAP', ax: 0, map, index: 0 }];
-    if (T.anyNegative(sim.series.delta_deg)) {
-      const lines = map.lines.constant_speed.map((l) => ({
-        ...l,
-        points: T.mirrored(l.points),
-        limit: l.limit && { ...l.limit, delta_deg: -l.limit.delta_deg, rho: -l.limit.rho, beta_deg: -l.limit.beta_deg, ay: -l.limit.ay },
-        stability_loss: l.stability_loss && { ...l.stability_loss, delta_deg: -l.stability_loss.delta_deg, ay: -l.stability_loss.ay },
-      }));
-      out.push({ label: 'MAP (mirrored)', ax: 0, map: { ...map, lines: { ...map.lines, constant_speed: lines } }, index: 0 });
-    }
-    return out;
+    return { sim, freq, map, type, u0: v['man-u'], delta0: v['man-delta0'], entries: T.mapEntries(map, T.anyNegative(sim.series.delta_deg)) };
   }
 
   /** Why the run failed: each field's error at its input in the form's words, the rest below the form; no figures of another run. */
@@ -343,48 +315,11 @@ export class Manoeuvre {
     await F.draw($('fig-man-time'), 'manoeuvre-time', traces, lay);
   }
 
-  async drawMap(u) {
+  drawMap(u) {
     const r = this.result;
     const s = r.sim.series;
-    const th = theme();
-    const lines = r.map.lines.constant_speed;
-    const scale = new SpeedScale(lines.length ? lines.map((l) => l.u) : [r.u0]);
-    const hover = 'ρ = %{y:.5f} 1/m';
-    const traces = [];
-    for (const e of r.entries) {
-      for (const tr of F.speedLines(e, scale, 'delta_deg', 'rho', hover, u)) {
-        // The line of the starting speed stands out.
-        if (tr.meta.u === r.u0) tr.line = { ...tr.line, width: 3 };
-        traces.push(tr);
-      }
-      traces.push(F.limitMarkers(e, scale, 'delta_deg', 'rho', u));
-    }
-    const keep = T.pathIndices(s.t.length);
-    const ts = keep.map((k) => s.t[k]);
-    const spd = CD_SPEED(u);
-    traces.push({
-      type: 'scatter',
-      mode: 'lines+markers',
-      name: 'the manoeuvre',
-      x: keep.map((k) => s.delta_deg[k]),
-      y: keep.map((k) => s.rho[k]),
-      customdata: keep.map((k) => [s.t[k], s.u[k], s.u[k] * 3.6, s.beta_deg[k]]),
-      line: { color: th.muted, width: 1 },
-      marker: byTime(ts, 5),
-      hovertemplate: `t = %{customdata[0]:.2f} s<br>δ = %{x:.3f}°, ρ = %{y:.5f} 1/m<br>u = %{customdata[${spd}]:.${u.speedDigits()}f} ${esc(u.speedLabel())}, β = %{customdata[3]:.2f}°<extra>manoeuvre</extra>`,
-      meta: { role: 'path', samples: s.t.length },
-    });
-    traces.push({
-      type: 'scatter', mode: 'markers', x: [s.delta_deg[0]], y: [s.rho[0]], name: 'start',
-      marker: { symbol: 'circle-open', size: 13, color: th.fg, line: { width: 2, color: th.fg } },
-      hovertemplate: 'start: the steady state at u<sub>0</sub>, δ<sub>0</sub><extra></extra>', meta: { role: 'start' },
-    });
-    const lay = F.layout({
-      xaxis: F.axis('steer angle δ (deg)'),
-      yaxis: F.axis('curvature ρ = r/u (1/m)'),
-    }, 'man-map');
-    const bars = [timeBar(ts[0], ts[ts.length - 1]), F.speedColorbar(scale, u, { y: 0, len: 0.4 })];
-    await F.draw($('fig-man-map'), 'manoeuvre-map', traces, lay, bars);
+    const path = { t: s.t, x: s.delta_deg, y: s.rho, u: s.u, beta: s.beta_deg };
+    return PathMap.render($('fig-man-map'), 'manoeuvre-map', { plane: 'rho-delta', entries: r.entries, u0: r.u0, path, label: 'manoeuvre', units: u });
   }
 
   async drawXY(u) {
@@ -398,7 +333,7 @@ export class Manoeuvre {
       {
         type: 'scatter', mode: 'markers', x: keep.map((k) => tr.x[k]), y: keep.map((k) => tr.y[k]),
         customdata: keep.map((k) => [s.t[k], tr.psi_deg[k]]),
-        marker: byTime(ts, 4),
+        marker: PathMap.byTime(ts, 4),
         hovertemplate: 'X = %{x:.1f} m, Y = %{y:.1f} m, ψ = %{customdata[1]:.1f}°<extra>t = %{customdata[0]:.2f} s</extra>',
         meta: { role: 'trajectory' },
       },
@@ -408,7 +343,7 @@ export class Manoeuvre {
       xaxis: F.axis('X (m)'),
       yaxis: F.axis('Y (m)', { scaleanchor: 'x', scaleratio: 1 }),
     }, 'man-xy');
-    await F.draw($('fig-man-xy'), 'manoeuvre-trajectory', traces, lay, [timeBar(ts[0], ts[ts.length - 1], { y: 0, len: 1 })]);
+    await F.draw($('fig-man-xy'), 'manoeuvre-trajectory', traces, lay, [PathMap.timeBar(ts[0], ts[ts.length - 1], { y: 0, len: 1 })]);
   }
 
   async drawBode(u) {
@@ -455,6 +390,3 @@ export class Manoeuvre {
     await F.draw($('fig-man-bode'), 'manoeuvre-bode', traces, lay);
   }
 }
-
-/** customdata index of the display speed in a path point ([t, u m/s, u km/h, β]). */
-const CD_SPEED = (u) => (u.speedUnit === 'kmh' ? 2 : 1);

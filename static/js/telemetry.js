@@ -3,12 +3,14 @@
 
 import * as F from './figures/common.js';
 import { theme } from './colors.js';
-import { ApiError, Latest, isAbort, postCSV } from './api.js';
+import { ApiError, Latest, isAbort, postCSV, postJSON } from './api.js';
 import * as U from './units.js';
 import { showFieldErrors } from './errors.js';
 import { downloadChannelsCSV, sampleLogCsv } from './export.js';
 import { esc } from './html.js';
 import { plotly2d } from './figures/plotly.js';
+import * as PathMap from './figures/path-map.js';
+import { csvColumns, curvature, mapBody, mapEntries, anyNegative, median, speedsAround } from './transient.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -31,6 +33,8 @@ const CHANNELS = [
   ['x', 'X', 'm'],
   ['y', 'Y', 'm'],
 ];
+/** The figures of the log over the MAP (ρ–δ and β–ρ). */
+const MAP_FIGURES = ['fig-tele-map-rd', 'fig-tele-map-br'];
 const DEFAULT_CHANNELS = ['beta_deg', 'path_radius', 'a_t', 'a_n', 'r_dot', 'x_n'];
 const plainLabel = (html) => html.replace(/<sub>(.*?)<\/sub>/g, '_$1').replace(/<[^>]+>/g, '');
 
@@ -47,9 +51,14 @@ function robustRange(values) {
 }
 
 export class Telemetry {
-  /** `ctx`: `setup()` of the selected set-up (or null), `shown()` whether the tab is shown. */
+  /**
+   * `ctx`: `setup()` and `ax()` of the selected set-up (or null), `units()` the display
+   * units, `shown()` whether the tab is shown.
+   */
   constructor(ctx) {
     this.ctx = ctx;
+    this.overlay = null; // the log's path over the MAP: {path, u0, entries} once its MAP is in
+    this.mapping = new Latest();
     this.text = null;
     this.name = '';
     this.channels = null;
@@ -108,6 +117,10 @@ export class Telemetry {
   shown() {
     this.prefill(this.ctx.setup());
     if (this.channels) this.draw();
+    if (this.channels && this.mapDirty) {
+      this.mapDirty = false;
+      this.overMap();
+    }
   }
 
   load(text, name) {
@@ -144,6 +157,7 @@ export class Telemetry {
       $('tele-download').disabled = false;
       await this.draw();
       document.body.dataset.telemetry = 'ready';
+      this.overMap(generation);
     } catch (err) {
       if (generation !== this.generation || isAbort(err)) return;
       const fields = err instanceof ApiError && err.fields.length ? err.fields : [];
@@ -165,8 +179,12 @@ export class Telemetry {
     $('tele-download').disabled = true;
     $('tele-clear').disabled = true;
     $('tele-marks').replaceChildren();
+    this.overlay = null;
+    this.mapping.abort();
+    $('tele-map-status').textContent = '';
+    document.body.dataset.teleMap = 'none';
     const Plotly = await plotly2d();
-    for (const id of ['fig-tele-time', 'fig-tele-xy']) {
+    for (const id of ['fig-tele-time', 'fig-tele-xy', ...MAP_FIGURES]) {
       const el = $(id);
       Plotly.purge(el); // also its click handler: bound again on the next draw
       delete el.dataset.teleBound;
@@ -177,7 +195,7 @@ export class Telemetry {
   async draw() {
     const c = this.channels;
     if (!c || !this.ctx.shown()) return;
-    await Promise.all([this.drawTime(), this.drawXY()]);
+    await Promise.all([this.drawTime(), this.drawXY(), this.drawMap()]);
     this.table();
     $('tele-clear').disabled = this.marks.length === 0;
   }
@@ -260,6 +278,70 @@ export class Telemetry {
     });
     await F.draw(el, 'telemetry-trajectory', traces, lay);
     this.bindClick(el);
+  }
+
+  /**
+   * The log over the MAP: with a steer channel (`delta_deg`), the log's (δ, ρ = r/u) and
+   * (ρ, β) against the ρ–δ and β–ρ MAPs of the selected set-up at the log's median
+   * speed (and 5, 10 m/s either side), coloured by time. `generation`: the log's run.
+   */
+  async overMap(generation = this.generation) {
+    const status = $('tele-map-status');
+    const c = this.channels;
+    if (!c) return;
+    const log = csvColumns(this.text, ['u', 'r', 'delta_deg']);
+    if (!log.delta_deg || !log.u || !log.r) {
+      this.overlay = null;
+      status.textContent = 'This log has no delta_deg (steer) column: no path over the MAP.';
+      document.body.dataset.teleMap = 'none';
+      return;
+    }
+    const u0 = Number.parseFloat(median(log.u).toFixed(3));
+    const path = { t: c.t, x: log.delta_deg, y: curvature(log.r, log.u), u: log.u, beta: c.beta_deg };
+    const setup = this.ctx.setup();
+    const ax = this.ctx.ax ? this.ctx.ax() : 0;
+    status.textContent = `Computing the MAP at the log's median speed, ${U.fmt(u0, 1)} m/s…`;
+    document.body.dataset.teleMap = 'computing';
+    try {
+      const map = await this.mapping.run((signal) => postJSON('/v1/map', mapBody(setup, ax, speedsAround(u0), log.delta_deg), signal));
+      if (generation !== this.generation) return;
+      this.overlay = { u0, path, entries: mapEntries(map, anyNegative(log.delta_deg)), samples: c.t.length };
+      await this.drawMap();
+      status.textContent = '';
+      this.mapStatus();
+      document.body.dataset.teleMap = 'ready';
+    } catch (err) {
+      if (generation !== this.generation || isAbort(err)) return;
+      this.overlay = null;
+      status.textContent = `No MAP to draw the log over: ${err.message}`;
+      document.body.dataset.teleMap = 'error';
+    }
+  }
+
+  /** Says what the MAP figures show, in the display units. */
+  mapStatus() {
+    if (!this.overlay) return;
+    const u = this.ctx.units ? this.ctx.units() : new U.Units();
+    $('tele-map-status').textContent = `${U.thousands(this.overlay.samples)} samples over the MAP of the selected set-up at the log's median speed, ${u.fmtSpeed(this.overlay.u0)} (the thick line).`;
+  }
+
+  /** The selected set-up changed: its MAP under the log again. */
+  setupChanged() {
+    if (!this.channels) return;
+    this.overlay = null;
+    this.mapDirty = !this.ctx.shown();
+    if (!this.mapDirty) this.overMap();
+  }
+
+  async drawMap() {
+    const o = this.overlay;
+    if (!o || !this.ctx.shown()) return;
+    const units = this.ctx.units ? this.ctx.units() : new U.Units();
+    this.mapStatus();
+    await Promise.all([
+      PathMap.render($('fig-tele-map-rd'), 'telemetry-rho-delta', { plane: 'rho-delta', entries: o.entries, u0: o.u0, path: o.path, label: 'log', units }),
+      PathMap.render($('fig-tele-map-br'), 'telemetry-beta-rho', { plane: 'beta-rho', entries: o.entries, u0: o.u0, path: { ...o.path, x: o.path.y, y: o.path.beta }, label: 'log', units }),
+    ]);
   }
 
   bindClick(el) {

@@ -210,6 +210,25 @@ export function mirrored(points, keys = ['delta_deg', 'rho', 'beta_deg', 'ay']) 
 }
 
 /**
+ * The MAP as entries the shared trace builders draw (figures/common.js): its lines as
+ * computed and, with `mirror` (the path steers the other way too), the same lines
+ * mirrored through the origin, their limits and stability losses with them.
+ */
+export function mapEntries(map, mirror, label = 'MAP') {
+  const out = [{ label, ax: 0, map, index: 0 }];
+  if (!mirror) return out;
+  const flip = (p) => p && { ...p, delta_deg: -p.delta_deg, rho: -p.rho, beta_deg: -p.beta_deg, ay: -p.ay };
+  const lines = map.lines.constant_speed.map((l) => ({
+    ...l,
+    points: mirrored(l.points),
+    limit: flip(l.limit),
+    stability_loss: l.stability_loss && { ...l.stability_loss, delta_deg: -l.stability_loss.delta_deg, ay: -l.stability_loss.ay },
+  }));
+  out.push({ label: `${label} (mirrored)`, ax: 0, map: { ...map, lines: { ...map.lines, constant_speed: lines } }, index: 0 });
+  return out;
+}
+
+/**
  * The value of `ys` at `x` along a line (`xs` monotonic over the first part, as a
  * constant-speed line's δ is up to its fold), linearly interpolated between the two
  * points around `x`; null outside the line.
