@@ -18,6 +18,7 @@ import { applyLimits, limits, roomFor } from '../../static/js/limits.js';
 import { renderDifferences } from '../../static/js/compare.js';
 import { boundsOf, within } from '../../static/js/bounds.js';
 import { isMagicFormula, tirValue, tyreLabel } from '../../static/js/tyre-label.js';
+import * as T from '../../static/js/transient.js';
 
 test('grid lists: from:to:step ranges and comma lists', () => {
   assert.deepEqual(parseList('20:80:2'), { from: 20, to: 80, step: 2 });
@@ -279,4 +280,102 @@ test('tyre labels: theoretical slip by its friction, built-ins by name, an uploa
   assert.equal(tyreLabel({ model: 'magic_formula', tir: '[MODEL]\nFITTYP = \n' }), 'uploaded .tir');
   assert.equal(tirValue("TYRESIDE = 'RIGHT' $ side", 'TYRESIDE'), 'RIGHT');
   assert.ok(isMagicFormula({ model: 'magic_formula' }) && !isMagicFormula({ friction: 1 }) && !isMagicFormula(null));
+});
+
+test('manoeuvre form: inputs read in the form\'s words and display units, bounds from the document', () => {
+  // The shapes of the served document (openapi.yaml): SimulateBody's allOf, InitialState by $ref, Manoeuvre a oneOf.
+  const num = (extra) => ({ type: 'number', ...extra });
+  const doc = { components: { schemas: {
+    SimulateBody: { allOf: [{ type: 'object', properties: { initial: { $ref: '#/components/schemas/InitialState' }, manoeuvre: { $ref: '#/components/schemas/Manoeuvre' }, duration_s: num({ minimum: 0.001, maximum: 3600 }), output_step_s: num({ minimum: 0.0001, maximum: 3600 }) } }, { oneOf: [] }] },
+    InitialState: { type: 'object', properties: { u: num({ exclusiveMinimum: 0, maximum: 150 }), delta_deg: num({ minimum: -45, maximum: 45 }) } },
+    Manoeuvre: { oneOf: [
+      { type: 'object', properties: { to_deg: num({ minimum: -45, maximum: 45 }), ramp_s: num({ minimum: 0.01, maximum: 3600 }) } },
+      { type: 'object', properties: { delta_deg: num({ minimum: -45, maximum: 45 }), at_s: num({ minimum: 0, maximum: 3600 }), rise_s: num({ minimum: 0.01, maximum: 3600 }) } },
+    ] },
+  } } };
+  const def = (id) => T.INPUTS.find((d) => d.id === id);
+  const kmh = new Units({ speed: 'kmh', acc: 'g' });
+  const si = new Units();
+  // The speed is typed in the display unit and sent in m/s; its bounds are the document's, in km/h.
+  assert.deepEqual(T.readInput(def('man-u'), '144', { bounds: T.boundsFor(doc, def('man-u')), units: kmh }), { value: 40 });
+  assert.equal(T.readInput(def('man-u'), '600', { bounds: T.boundsFor(doc, def('man-u')), units: kmh }).problem, 'Initial speed must be above 0 km/h and at most 540 km/h (got 600 km/h)');
+  assert.equal(T.readInput(def('man-ramp'), '0.001', { bounds: T.boundsFor(doc, def('man-ramp')), units: si }).problem, 'Ramp time must be 0.01–3600 s (got 0.001 s)');
+  assert.equal(T.readInput(def('man-ramp'), '', { units: si }).problem, 'Ramp time: enter a number (the field is empty)');
+  assert.equal(T.readInput(def('man-ramp'), '', { bad: true, units: si }).problem, 'Ramp time: not a number');
+  // Without a document the server checks (any number reads).
+  assert.deepEqual(T.readInput(def('man-ramp'), '0.001', { bounds: T.boundsFor(null, def('man-ramp')), units: si }), { value: 0.001 });
+  // The page's own rule of the ω_h rise: the housing must keep turning.
+  assert.match(T.readInput(def('man-power'), '-100', { bounds: T.boundsFor(doc, def('man-power')), units: si }).problem, /^Housing speed ω_h rise must be above -100 %/);
+  assert.equal(T.ruleText(def('man-u'), T.boundsFor(doc, def('man-u')), si), 'above 0 m/s and at most 150 m/s');
+  // Each input used by its manoeuvres only; a 422's path to the input it names.
+  assert.ok(T.usedBy(def('man-to'), 'ramp_steer') && !T.usedBy(def('man-to'), 'step_steer') && T.usedBy(def('man-u'), 'power_on'));
+  assert.equal(T.inputOfError('manoeuvre.ramp_s', 'ramp_steer'), 'man-ramp');
+  assert.equal(T.inputOfError('initial.u', 'sine_steer'), 'man-u');
+  assert.equal(T.inputOfError('output_step_s', 'step_steer'), 'man-dt');
+  assert.equal(T.inputOfError('manoeuvre.omega_h[2]', 'power_on'), 'man-power');
+  assert.equal(T.inputOfError('manoeuvre.t[1]', 'power_on'), 'man-power-at');
+  assert.equal(T.inputOfError('manoeuvre.delta_deg[2]', 'power_on'), 'man-exit');
+  assert.equal(T.inputOfError('setup.mass', 'power_on'), null);
+});
+
+test('manoeuvre bodies: the four manoeuvres, a power-on exit as a table with ω_h rising, the small MAP around the speed', () => {
+  const v = Object.fromEntries(T.INPUTS.map((d) => [d.id, d.value]));
+  const body = T.simulateBody({ mass: 1 }, 0.5, 'ramp_steer', v);
+  assert.deepEqual(body.initial, { u: 40, delta_deg: 1 });
+  assert.deepEqual(body.manoeuvre, { type: 'ramp_steer', to_deg: 2, ramp_s: 10 });
+  assert.equal(body.longitudinal_acceleration, 0.5);
+  assert.deepEqual(T.manoeuvreOf('step_steer', v), { type: 'step_steer', delta_deg: 0.5, at_s: 0.5, rise_s: 0.1 });
+  assert.deepEqual(T.manoeuvreOf('sine_steer', v), { type: 'sine_steer', amplitude_deg: 0.5, frequency_hz: 1, cycles: 2 });
+  // Held at the initial state until the power comes on, then ω_h +5 % and the steer to its end value.
+  assert.deepEqual(T.manoeuvreOf('power_on', { ...v, 'man-exit': 0.5 }, 120), { type: 'table', t: [0, 0.5, 2.5], delta_deg: [1, 1, 0.5], omega_h: [120, 120, 126] });
+  assert.deepEqual(T.manoeuvreOf('power_on', { ...v, 'man-power-at': 0 }, 100).t, [0, 2]);
+  // The MAP covers the steers the manoeuvre passes through (either side: the mirrored lines).
+  assert.deepEqual(T.steerExtent('sine_steer', { ...v, 'man-delta0': 0 }), [-0.5, 0.5]);
+  assert.deepEqual(T.steerRangeFor([-0.5, 0.5]), { from: 0, to: 1, step: 0.005 });
+  assert.deepEqual(T.steerRangeFor([1, 8]), { from: 0, to: 10, step: 0.05 });
+  assert.ok(T.steerRangeFor([40]).to === 45 && T.steerRangeFor([40]).step >= 45 / 10000);
+  assert.deepEqual(T.speedsAround(40), [30, 35, 40, 45, 50]);
+  assert.deepEqual(T.speedsAround(7), [2, 7, 12, 17]);
+  assert.deepEqual(T.speedsAround(148), [138, 143, 148]);
+  const map = T.mapBody({}, 0, [40], [1, 2]);
+  assert.deepEqual([map.speeds, map.steer_lines_deg, map.ay_levels], [[40], [], []]);
+  assert.deepEqual(T.frequencyBody({}, 0, 40, 1).frequencies_hz, T.BODE_HZ);
+});
+
+test('paths over the MAP: mirrored lines, a line\'s value at a steer, curvature, median, thinning, time ticks', () => {
+  const points = { delta_deg: [0, 1, 2], rho: [0, 0.004, 0.0075], beta_deg: [0, -0.3, -0.7], ay: [0, 6, 11], u: [40, 40, 40] };
+  const map = { lines: { constant_speed: [{ u: 40, points, limit: { delta_deg: 2, rho: 0.0075, beta_deg: -0.7, ay: 11, u: 40 }, stability_loss: null }] } };
+  const [plain, flipped] = T.mapEntries(map, true);
+  assert.equal(plain.map, map);
+  assert.deepEqual(flipped.map.lines.constant_speed[0].points.delta_deg, [-0, -1, -2]);
+  assert.deepEqual(flipped.map.lines.constant_speed[0].points.u, [40, 40, 40]);
+  assert.equal(flipped.map.lines.constant_speed[0].limit.rho, -0.0075);
+  assert.equal(T.mapEntries(map, false).length, 1);
+  assert.ok(T.anyNegative([1, -0.1]) && !T.anyNegative([0, 1, null]));
+  assert.equal(T.valueAlong(points.delta_deg, points.rho, 1.5), 0.00575);
+  assert.equal(T.valueAlong(points.delta_deg, points.rho, 3), null);
+  assert.deepEqual(T.curvature([0.5, 0.1, 0.2], [20, 0.1, -40]), [0.025, null, -0.005]);
+  assert.equal(T.median([3, 1, Number.NaN, 2]), 2);
+  assert.equal(T.median([4, 1, 2, 3]), 2.5);
+  assert.equal(T.median([]), null);
+  assert.equal(T.pathIndices(2001).length, 2001);
+  const thinned = T.pathIndices(12_001, 5000);
+  assert.ok(thinned.length <= 5001 && thinned[0] === 0 && thinned[thinned.length - 1] === 12_000);
+  const ticks = T.timeTicks(0, 10, 5);
+  assert.deepEqual(ticks.map(([, text]) => text), ['0', '2', '4', '6', '8', '10']);
+  assert.deepEqual(ticks[5][0], 1);
+});
+
+test('a CSV log\'s columns by their header names, quotes and CRLF as the server reads them', () => {
+  const text = 't, u ,"delta_deg",r\r\n0,20,1.5,0.5\r\n\r\n0.01,"20.5",x,0.25\n';
+  const c = T.csvColumns(text, ['t', 'u', 'delta_deg', 'r', 'beta_hat_deg']);
+  assert.deepEqual(c.t, [0, 0.01]);
+  assert.deepEqual(c.u, [20, 20.5]);
+  assert.equal(c.delta_deg[0], 1.5);
+  assert.ok(Number.isNaN(c.delta_deg[1]));
+  assert.equal('beta_hat_deg' in c, false);
+  // The synthetic sample log has a steer column, one value per sample.
+  const sample = T.csvColumns(sampleLogCsv(), ['t', 'delta_deg']);
+  assert.equal(sample.delta_deg.length, sample.t.length);
+  assert.equal(sample.t.length, 2001);
 });
