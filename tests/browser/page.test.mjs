@@ -9,6 +9,7 @@ import { mkdirSync } from 'node:fs';
 import { readFile } from 'node:fs/promises';
 import { join } from 'node:path';
 import { chromium } from 'playwright-core';
+import { sampleLogCsv } from '../../static/js/export.js';
 
 const BASE = process.env.GRIPMAP_URL || 'http://127.0.0.1:8080';
 const ARTIFACTS = process.env.ARTIFACTS || 'ci-artifacts';
@@ -54,6 +55,19 @@ async function step(name, body) {
     console.log(`FAIL ${name}: ${err.message}`);
     await shot(`fail-${name.replace(/\W+/g, '-')}`).catch(() => {});
   }
+}
+
+/** A step on a tab beside the MAP: whatever happens, it leaves the page on the MAP tab at 1366×768, so a failure does not fail the steps after it. */
+function tabStep(name, body) {
+  return step(name, async () => {
+    try {
+      await body();
+    } finally {
+      expected = [];
+      await page.setViewportSize({ width: 1366, height: 768 });
+      await page.click('.tabs button[data-tab="map"]').catch(() => {});
+    }
+  });
 }
 
 const browser = await chromium.launch({
@@ -742,6 +756,78 @@ await step('telemetry: a bad cell is named by column and row', async () => {
   await page.click('.tabs button[data-tab="map"]');
 });
 
+/** In the page: the log's path and the MAP lines of the telemetry's MAP figures. */
+function teleMapFigures() {
+  return page.evaluate(() => ['fig-tele-map-rd', 'fig-tele-map-br'].map((id) => {
+    const el = document.getElementById(id);
+    const data = el.data || [];
+    const path = data.find((t) => t.meta?.role === 'path');
+    return {
+      traces: data.length,
+      path: path && { n: path.x.length, samples: path.meta.samples, colors: Array.isArray(path.marker.color) ? path.marker.color.length : 0, x: Array.from(path.x), y: Array.from(path.y) },
+      speeds: [...new Set(data.filter((t) => t.meta?.role === 'constant_speed').map((t) => t.meta.u))].sort((a, b) => a - b),
+      bars: (el.colorBars || []).map((b) => b.title),
+    };
+  }));
+}
+
+await tabStep('telemetry over the MAP: the sample log\'s (δ, ρ = r/u) and (ρ, β) over the MAPs of the set-up at its median speed, coloured by time; none without a steer column; a failed upload clears them; three sizes', async () => {
+  await page.setViewportSize({ width: 1600, height: 1000 });
+  // Speeds in m/s (an earlier step left km/h on).
+  await page.click('.seg[data-unit="speed"] button[data-value="ms"]');
+  await page.click('.seg[data-unit="acc"] button[data-value="ms2"]');
+  await page.click('#tab-telemetry-button');
+  await page.evaluate(() => { document.body.dataset.teleMap = 'clicked'; });
+  await page.click('#tele-sample');
+  await page.waitForFunction(() => document.body.dataset.teleMap === 'ready');
+  // The sample log as the page made it: 2001 samples with a delta_deg column.
+  const log = sampleLogCsv().trim().split('\n');
+  const head = log[0].split(',');
+  const rows = log.slice(1).map((l) => l.split(',').map(Number));
+  const col = (name) => rows.map((r) => r[head.indexOf(name)]);
+  const [u, r, delta] = [col('u'), col('r'), col('delta_deg')];
+  const sorted = [...u].sort((a, b) => a - b);
+  const median = sorted[(sorted.length - 1) / 2]; // an odd count: the middle one
+  let [rd, br] = await teleMapFigures();
+  for (const [name, f] of [['ρ–δ', rd], ['β–ρ', br]]) {
+    check(f.path && f.path.n === rows.length && f.path.samples === rows.length && f.path.colors === rows.length, `${name}: the log's path has ${f.path && f.path.n} points (${f.path && f.path.colors} coloured by time), the log ${rows.length} samples`);
+    check(f.speeds.some((s) => Math.abs(s - median) < 1e-3) && f.speeds.length >= 3, `${name}: MAP lines at ${f.speeds}, the log's median speed ${median}`);
+    check(JSON.stringify(f.bars) === JSON.stringify(['t (s)', 'u (m/s)']), `${name}: colour bars ${f.bars}`);
+  }
+  check(JSON.stringify(rd.path.x) === JSON.stringify(delta), 'the ρ–δ path is not the log\'s steer');
+  check([0, 500, 1234, 2000].every((k) => Math.abs(rd.path.y[k] - r[k] / u[k]) <= 1e-12 && br.path.x[k] === rd.path.y[k]), 'the path\'s ρ is not the log\'s r/u');
+  check(/2,001 samples .* median speed, 30\.0 m\/s/.test(await page.textContent('#tele-map-status')), `the MAP status says: ${await page.textContent('#tele-map-status')}`);
+  // Units: the speeds in km/h, the same data, no MAP asked again.
+  const maps = await mapRequests();
+  await page.click('.seg[data-unit="speed"] button[data-value="kmh"]');
+  await page.waitForFunction(() => (document.getElementById('fig-tele-map-rd').colorBars || []).some((b) => b.title === 'u (km/h)'));
+  const [rdKmh] = await teleMapFigures();
+  check(JSON.stringify(rdKmh.path) === JSON.stringify(rd.path) && (await mapRequests()) === maps, 'a change of units changed the path or asked for the MAP again');
+  check(/108 km\/h/.test(await page.textContent('#tele-map-status')), `the MAP status in km/h: ${await page.textContent('#tele-map-status')}`);
+  await page.click('.seg[data-unit="speed"] button[data-value="ms"]');
+  await page.locator('#fig-tele-map-rd').scrollIntoViewIfNeeded();
+  await shot('16-telemetry-over-map-1600x1000');
+  // A failed upload leaves no plot of the log before, the MAP's included.
+  expected = [/status of 422/];
+  await page.setInputFiles('#tele-file', { name: 'bad.csv', mimeType: 'text/csv', buffer: Buffer.from('t,u,beta_hat_deg,r,ax,ay,delta_deg\n0,20,0,0.5,0,10,1\n0.01,x,0,0.5,0,10,1\n') });
+  await page.waitForFunction(() => document.body.dataset.telemetry === 'error');
+  const left = await page.evaluate(() => ['fig-tele-time', 'fig-tele-xy', 'fig-tele-map-rd', 'fig-tele-map-br'].map((id) => (document.getElementById(id).data || []).length));
+  check(left.every((k) => k === 0), `plots left after a failed upload: ${JSON.stringify(left)}`);
+  expected = [];
+  // A log without a steer column: its channels, no path over the MAP.
+  const circle = ['t,u,beta_hat_deg,r,ax,ay'];
+  for (let k = 0; k <= 200; k++) circle.push(`${(k / 100).toFixed(2)},20,0,0.5,0,10`);
+  await page.setInputFiles('#tele-file', { name: 'circle.csv', mimeType: 'text/csv', buffer: Buffer.from(circle.join('\n') + '\n') });
+  await page.waitForFunction(() => document.body.dataset.telemetry === 'ready' && document.body.dataset.teleMap === 'none');
+  [rd, br] = await teleMapFigures();
+  check(rd.traces === 0 && br.traces === 0 && /no delta_deg/.test(await page.textContent('#tele-map-status')), 'a log without steer is drawn over the MAP');
+  await page.click('#tele-sample');
+  await page.waitForFunction(() => document.body.dataset.teleMap === 'ready');
+  await page.locator('#figures').evaluate((el) => el.scrollTo(0, 0));
+  await threeSizes('16-telemetry-over-map', '#fig-tele-map-rd');
+  await page.click('.tabs button[data-tab="map"]');
+});
+
 /** Clicks the slowest speed's limit marker on the ρ–δ MAP; waits for the panel's wheel table. */
 async function clickLimitMarker() {
   await page.locator('#fig-rho-delta').scrollIntoViewIfNeeded();
@@ -1074,6 +1160,184 @@ await step('ymd: the yaw moment diagram of the selected set-up, its trim points 
     await shot(`14-ymd-${width}x${height}`);
   }
   await page.setViewportSize({ width: 1366, height: 768 });
+  await page.click('.tabs button[data-tab="map"]');
+});
+
+/** In the page: what the Manoeuvre tab's four figures hold. */
+function manoeuvreFigures() {
+  return page.evaluate(() => {
+    const real = (a) => Array.isArray(a) && a.length > 0 && a.some((v) => typeof v === 'number' && Number.isFinite(v));
+    const fig = (id) => {
+      const el = document.getElementById(id);
+      const fl = el._fullLayout || {};
+      return {
+        traces: (el.data || []).map((t) => ({ role: t.meta?.role || null, of: t.meta?.of || t.meta?.channel || null, u: t.meta?.u ?? null, n: (t.x || []).length, real: real(t.x) && real(t.y), x: Array.from(t.x || []), y: Array.from(t.y || []) })),
+        titles: Object.keys(fl).filter((k) => /^[xy]axis\d*$/.test(k)).map((k) => fl[k].title?.text || ''),
+        xtype: fl.xaxis?.type,
+        drawn: Boolean(el.querySelector('.main-svg')),
+        bars: (el.colorBars || []).map((b) => b.title),
+      };
+    };
+    return { time: fig('fig-man-time'), map: fig('fig-man-map'), xy: fig('fig-man-xy'), bode: fig('fig-man-bode') };
+  });
+}
+
+/** Clicks Run of the Manoeuvre tab; answers the tab's state once it has run (or refused). */
+async function runManoeuvre() {
+  await page.evaluate(() => { document.body.dataset.manoeuvre = 'clicked'; });
+  await page.click('#man-run');
+  await page.waitForFunction(() => ['ready', 'error'].includes(document.body.dataset.manoeuvre));
+  return page.evaluate(() => document.body.dataset.manoeuvre);
+}
+
+const simulateRequests = () => page.evaluate(() => performance.getEntriesByType('resource').filter((e) => /\/v1\/simulate/.test(e.name)).length);
+
+/** The elements that scroll sideways (none, on a good layout). */
+function sidewaysNow() {
+  return page.evaluate(() => [document.documentElement, document.body, document.getElementById('figures')].filter((el) => el.scrollWidth > el.clientWidth).map((el) => `${el.id || el.tagName}: ${el.scrollWidth} > ${el.clientWidth}`));
+}
+
+/** Screenshots of the tab shown at the three sizes (figures scrolled to `scrollTo`), checking nothing scrolls sideways. */
+async function threeSizes(name, scrollTo = null) {
+  for (const [width, height] of [[1600, 1000], [1024, 768], [390, 844]]) {
+    await page.setViewportSize({ width, height });
+    let sideways = await sidewaysNow();
+    for (let waited = 0; sideways.length && waited < 3000; waited += 100) {
+      await page.waitForTimeout(100);
+      sideways = await sidewaysNow();
+    }
+    check(sideways.length === 0, `${name} at ${width}×${height} scrolls sideways: ${sideways.join(', ')}`);
+    await page.waitForTimeout(300); // Plotly resizes on the window's resize event
+    if (scrollTo) await page.locator(scrollTo).scrollIntoViewIfNeeded();
+    await shot(`${name}-${width}x${height}`);
+  }
+  await page.setViewportSize({ width: 1366, height: 768 });
+}
+
+await tabStep('manoeuvre: a ramp, step, sine steer and power-on exit of the selected set-up; time histories, trajectory, the path over the ρ–δ MAP from its steady state, Bode; units redraw, bad input at its field, three sizes', async () => {
+  await page.setViewportSize({ width: 1600, height: 1000 });
+  await page.click('.seg[data-unit="speed"] button[data-value="ms"]');
+  await page.click('.seg[data-unit="acc"] button[data-value="ms2"]');
+  await page.click('#tab-manoeuvre-button');
+  // Shown the first time, it runs the default manoeuvre: a ramp from 1° to 2° over 10 s at 40 m/s.
+  await page.waitForFunction(() => ['ready', 'error'].includes(document.body.dataset.manoeuvre));
+  check((await page.evaluate(() => document.body.dataset.manoeuvre)) === 'ready', `the first run: ${await page.textContent('#man-status')} ${await page.textContent('#man-errors')}`);
+  const direct = await page.evaluate(async () => {
+    const s = window.gripmap.state;
+    const e = s.entries[s.active];
+    const body = { setup: e.setup, longitudinal_acceleration: e.ax, initial: { u: 40, delta_deg: 1 }, manoeuvre: { type: 'ramp_steer', to_deg: 2, ramp_s: 10 }, duration_s: 10, output_step_s: 0.02 };
+    return fetch('/v1/simulate', { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body) }).then((r) => r.json());
+  });
+  const n = direct.series.t.length;
+  check(n === 501, `the ramp has ${n} samples`);
+  let figs = await manoeuvreFigures();
+  // Time histories: δ_v, r, β, a_y, u against t, the server's numbers.
+  const series = Object.fromEntries(figs.time.traces.filter((t) => t.role === 'series').map((t) => [t.of, t]));
+  for (const key of ['steering_wheel_deg', 'r', 'beta_deg', 'ay', 'u']) check(series[key] && series[key].real && series[key].n === n, `time history ${key}: ${JSON.stringify(series[key] && { n: series[key].n, real: series[key].real })}`);
+  check(JSON.stringify(series.r.y) === JSON.stringify(direct.series.r) && JSON.stringify(series.steering_wheel_deg.y) === JSON.stringify(direct.series.steering_wheel_deg), 'the time histories are not the server\'s');
+  check(figs.time.titles.some((t) => /^t \(s\)/.test(t)) && figs.time.titles.some((t) => /u \(m\/s\)/.test(t)) && figs.time.titles.some((t) => /\(m\/s²\)/.test(t)), `time history axes: ${figs.time.titles}`);
+  // The trajectory, X and Y to the same scale.
+  const trajectory = figs.xy.traces.find((t) => t.role === 'trajectory');
+  check(trajectory && trajectory.real && trajectory.n === n && JSON.stringify(trajectory.y) === JSON.stringify(direct.trajectory.y), 'the trajectory is not the server\'s');
+  check(await page.evaluate(() => document.getElementById('fig-man-xy')._fullLayout.yaxis.scaleanchor === 'x'), 'the trajectory axes are not to the same scale');
+  // The path over the ρ–δ MAP of the set-up around the starting speed, coloured by time.
+  const path = figs.map.traces.find((t) => t.role === 'path');
+  const lines = figs.map.traces.filter((t) => t.role === 'constant_speed');
+  check(path && path.n === n && JSON.stringify(path.x) === JSON.stringify(direct.series.delta_deg) && JSON.stringify(path.y) === JSON.stringify(direct.series.rho), 'the path on the MAP is not the manoeuvre\'s (δ, ρ)');
+  check(JSON.stringify([...new Set(lines.map((t) => t.u))].sort((a, b) => a - b)) === '[30,35,40,45,50]', `MAP lines at ${lines.map((t) => t.u)}`);
+  check(JSON.stringify(figs.map.bars) === JSON.stringify(['t (s)', 'u (m/s)']), `the MAP's colour bars: ${figs.map.bars}`);
+  // It starts at the initial steady state: ρ at t = 0 on the MAP's line at u0, at δ0.
+  const line = lines.find((t) => t.u === 40);
+  const at = (xs, ys, x) => {
+    for (let k = 1; k < xs.length; k++) if (xs[k - 1] <= x && x <= xs[k]) return ys[k - 1] + ((x - xs[k - 1]) / (xs[k] - xs[k - 1])) * (ys[k] - ys[k - 1]);
+    return null;
+  };
+  const rhoLine = at(line.x, line.y, path.x[0]);
+  check(path.x[0] === 1 && rhoLine != null && Math.abs(path.y[0] - rhoLine) <= 1e-4 * Math.abs(rhoLine), `ρ(0) = ${path.y[0]}, the MAP's line at u0, δ0: ${rhoLine}`);
+  // A slow ramp ends a little below the steady state at its end steer (the car lags).
+  const rhoEnd = at(line.x, line.y, path.x[n - 1]);
+  check(rhoEnd == null || (path.y[n - 1] < rhoEnd && path.y[n - 1] > 0.95 * rhoEnd), `ρ at the end ${path.y[n - 1]}, the line at u0 ${rhoEnd}`);
+  // The Bode plot: gain and phase of r, a_y and β per rad of steering wheel, log frequency.
+  const gains = figs.bode.traces.filter((t) => t.role === 'gain');
+  const phases = figs.bode.traces.filter((t) => t.role === 'phase');
+  check(gains.length === 3 && phases.length === 3 && [...gains, ...phases].every((t) => t.real && t.n === 61) && figs.bode.xtype === 'log', `Bode: ${JSON.stringify(figs.bode.traces.map((t) => [t.role, t.of, t.n]))}, x ${figs.bode.xtype}`);
+  check(['fig-man-time', 'fig-man-map', 'fig-man-xy', 'fig-man-bode'].every((id, k) => Object.values(figs)[k].drawn), 'a Manoeuvre figure is not drawn');
+  const status = await page.textContent('#man-status');
+  check(/^Done in \d+\.\d\d s \(click to the last figure drawn\): 501 samples/.test(status), `status says: ${status}`);
+  // Each figure has its How to read this.
+  const how = await page.$$eval('#tab-manoeuvre details.how p', (ps) => ps.map((p) => p.textContent.length));
+  check(how.length === 4 && how.every((l) => l > 200), `How to read this paragraphs: ${how}`);
+  await shot('15-manoeuvre-ramp-1600x1000');
+
+  // A step steer, a sine steer from straight running (the MAP's lines mirrored), a power-on exit.
+  await page.selectOption('#man-type', 'step_steer');
+  check((await runManoeuvre()) === 'ready', `step steer: ${await page.textContent('#man-status')}`);
+  figs = await manoeuvreFigures();
+  let steer = figs.map.traces.find((t) => t.role === 'path').x;
+  check(Math.abs(Math.max(...steer) - 1.5) < 1e-9 && steer[0] === 1, `the step's steer runs ${steer[0]} to ${Math.max(...steer)}`);
+  await page.selectOption('#man-type', 'sine_steer');
+  await setInput('#man-delta0', 0);
+  check((await runManoeuvre()) === 'ready', `sine steer: ${await page.textContent('#man-status')}`);
+  figs = await manoeuvreFigures();
+  steer = figs.map.traces.find((t) => t.role === 'path').x;
+  check(Math.min(...steer) < -0.49 && Math.max(...steer) > 0.49, `the sine's steer runs ${Math.min(...steer)} to ${Math.max(...steer)}`);
+  check(figs.map.traces.some((t) => t.role === 'constant_speed' && t.x.some((x) => x < 0)), 'no mirrored MAP line for the negative steer');
+  await shot('15-manoeuvre-sine-1600x1000');
+  await page.selectOption('#man-type', 'power_on');
+  await setInput('#man-delta0', 1);
+  check((await runManoeuvre()) === 'ready', `power-on exit: ${await page.textContent('#man-status')}`);
+  figs = await manoeuvreFigures();
+  const u = figs.time.traces.find((t) => t.of === 'u').y;
+  check(u[u.length - 1] > u[0] + 0.5, `on the power the car speeds up: u ${u[0]} → ${u[u.length - 1]}`);
+  await shot('15-manoeuvre-power-on-1600x1000');
+
+  // Units: km/h and g redraw the same data, without running again; the speed typed keeps its meaning.
+  const before = await simulateRequests();
+  const pathBefore = JSON.stringify(figs.map.traces.find((t) => t.role === 'path'));
+  await page.click('.seg[data-unit="speed"] button[data-value="kmh"]');
+  await page.click('.seg[data-unit="acc"] button[data-value="g"]');
+  await page.waitForFunction(() => {
+    const fl = document.getElementById('fig-man-time')._fullLayout;
+    const bode = document.getElementById('fig-man-bode')._fullLayout;
+    return Object.keys(fl).some((k) => /km\/h/.test(fl[k]?.title?.text || '')) && Object.keys(bode).some((k) => /g\/rad/.test(bode[k]?.title?.text || ''));
+  });
+  figs = await manoeuvreFigures();
+  check(JSON.stringify(figs.map.traces.find((t) => t.role === 'path')) === pathBefore, 'the path\'s data changed with the units');
+  check(JSON.stringify(figs.map.bars) === JSON.stringify(['t (s)', 'u (km/h)']), `the MAP's speed bar in km/h: ${figs.map.bars}`);
+  check((await simulateRequests()) === before, 'a change of units ran the manoeuvre again');
+  check((await page.inputValue('#man-u')) === '144' && /km\/h/.test(await page.textContent('.inline-field[data-input="man-u"] label')), `the initial speed in km/h: ${await page.inputValue('#man-u')}`);
+  await shot('15-manoeuvre-kmh-g-1600x1000');
+  await page.click('.seg[data-unit="speed"] button[data-value="ms"]');
+  await page.click('.seg[data-unit="acc"] button[data-value="ms2"]');
+
+  // Bad input: refused at its field in the form's words (the served bounds), nothing run.
+  await page.selectOption('#man-type', 'ramp_steer');
+  await setInput('#man-ramp', 0.001);
+  const field = page.locator('.inline-field[data-input="man-ramp"]');
+  check(/has-error/.test(await field.getAttribute('class')), 'the ramp time is not marked');
+  const words = await field.locator('.field-error').textContent();
+  check(words === 'Ramp time must be 0.01–3600 s (got 0.001 s)', `the ramp time's error says: ${words}`);
+  check((await runManoeuvre()) === 'error' && (await simulateRequests()) === before, 'a ramp of 0.001 s was run');
+  check(/^Not run: Ramp time must be/.test(await page.textContent('#man-status')), `status says: ${await page.textContent('#man-status')}`);
+  await setInput('#man-ramp', 10);
+  // A rule only the server knows (at most 100 000 samples): its 422 at the field, in its words.
+  expected = [/status of 422/];
+  await setInput('#man-duration', 20);
+  await setInput('#man-dt', 0.0001);
+  check((await runManoeuvre()) === 'error', 'a run of 200 001 samples was not refused');
+  const dt = await page.locator('.inline-field[data-input="man-dt"] .field-error').textContent();
+  check(/^Output step: gives 200001 output samples/.test(dt), `the output step's error says: ${dt}`);
+  check((await page.evaluate(() => (document.getElementById('fig-man-map').data || []).length)) === 0, 'the figures of the run before stay after a refused run');
+  await shot('15-manoeuvre-bad-input');
+  expected = [];
+  await setInput('#man-duration', 10);
+  await setInput('#man-dt', 0.02);
+  check((await runManoeuvre()) === 'ready', `after fixing the inputs: ${await page.textContent('#man-status')}`);
+  check((await page.$$('#tab-manoeuvre .inline-field.has-error')).length === 0, 'an error stays after the inputs were fixed');
+
+  await page.locator('#figures').evaluate((el) => el.scrollTo(0, 0));
+  await threeSizes('15-manoeuvre');
+  await threeSizes('15-manoeuvre-bode', '#fig-man-bode');
   await page.click('.tabs button[data-tab="map"]');
 });
 
