@@ -179,7 +179,7 @@ export class Manoeuvre {
       this.latest.abort();
       $('man-errors').hidden = true;
       status.textContent = `Not run: ${problems.join('; ')}.`;
-      status.className = 'status error';
+      status.classList.add('error');
       document.body.dataset.manoeuvre = 'error';
       return;
     }
@@ -187,7 +187,7 @@ export class Manoeuvre {
     const setup = this.ctx.setup();
     const ax = this.ctx.ax();
     status.textContent = 'Running the manoeuvre…';
-    status.className = 'status';
+    status.classList.remove('error');
     document.body.dataset.manoeuvre = 'computing';
     $('man-errors').hidden = true;
     try {
@@ -253,7 +253,7 @@ export class Manoeuvre {
     box.hidden = rest.length === 0;
     const status = $('man-status');
     status.textContent = at.size ? `Not run: ${[...at.values()].flat().join('; ')}.` : 'Not run: see the message below.';
-    status.className = 'status error';
+    status.classList.add('error');
     await this.clear();
     document.body.dataset.manoeuvre = 'error';
   }
@@ -350,7 +350,8 @@ export class Manoeuvre {
     const f = this.result.freq;
     const hz = f.frequency_hz;
     const [cr, ca, cb] = ENTRY_COLORS;
-    const lay = F.layout({ hovermode: 'x', margin: { l: 64, r: 14, t: 8, b: 40 }, showlegend: true, legend: { orientation: 'h', x: 0.995, xanchor: 'right', y: 0.23, yanchor: 'top', bgcolor: 'rgba(0,0,0,0)', font: { size: 11 } } }, `man-bode-${u.key}`);
+    // The legend above the plots: inside any of them it would cover a curve on a phone.
+    const lay = F.layout({ hovermode: 'x', margin: { l: 64, r: 14, t: 30, b: 40 }, showlegend: true, legend: { orientation: 'h', x: 0, y: 1.005, yanchor: 'bottom', bgcolor: 'rgba(0,0,0,0)', font: { size: 11 } } }, `man-bode-${u.key}`);
     const parts = [
       ['yaw_rate', 'r/δ<sub>v</sub> (1/s)', cr, 1, 'yaw rate r'],
       ['ay', `a<sub>y</sub>/δ<sub>v</sub> (${esc(u.accLabel())}/rad)`, ca, u.accFactor, 'a<sub>y</sub> = v̇ + ur'],
