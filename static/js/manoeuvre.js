@@ -25,7 +25,8 @@ export class Manoeuvre {
    */
   constructor(ctx) {
     this.ctx = ctx;
-    this.result = null; // {sim, freq, map, entries, inputs, type}
+    this.result = null; // the last run's {sim, freq, map, entries, type, u0, delta0}
+    this.runs = 0; // runs started: a run's answer is shown only if no run started after it
     this.latest = new Latest();
     this.doc = null;
     this.units = ctx.units();
@@ -186,23 +187,25 @@ export class Manoeuvre {
     const type = this.type();
     const setup = this.ctx.setup();
     const ax = this.ctx.ax();
+    const run = ++this.runs;
     status.textContent = 'Running the manoeuvre…';
     status.classList.remove('error');
     document.body.dataset.manoeuvre = 'computing';
     $('man-errors').hidden = true;
     try {
       const result = await this.latest.run((signal) => this.fetchAll(setup, ax, type, values, signal));
+      if (run !== this.runs) return;
       this.result = result;
       this.dirty = false;
       this.outdated();
       const drawn = await this.draw();
-      if (this.result !== result) return;
+      if (run !== this.runs) return;
       const s = result.sim;
       const seconds = ((performance.now() - started) / 1000).toFixed(2);
       status.textContent = `Done in ${seconds} s (click to the last figure drawn): ${thousands(s.series.t.length)} samples over ${fmt(s.series.t[s.series.t.length - 1], 2)} s, ${thousands(s.stats.steps)} steps (${s.stats.rejected_steps} rejected), ${fmt(s.stats.time_ms, 0)} ms on the server.`;
       document.body.dataset.manoeuvre = drawn ? 'ready' : 'hidden';
     } catch (err) {
-      if (isAbort(err)) return;
+      if (isAbort(err) || run !== this.runs) return;
       await this.fail(err, type);
     }
   }

@@ -155,6 +155,7 @@ export class Telemetry {
       const span = n ? channels.t[n - 1] - channels.t[0] : 0;
       status.textContent = `${this.name}: ${U.thousands(n)} samples over ${U.fmt(span, 2)} s.`;
       $('tele-download').disabled = false;
+      this.overlay = null; // the MAP of the log before: computed again for this one
       await this.draw();
       document.body.dataset.telemetry = 'ready';
       this.overMap(generation);
@@ -289,6 +290,8 @@ export class Telemetry {
     const status = $('tele-map-status');
     const c = this.channels;
     if (!c) return;
+    // The path of the log before (or of the set-up before) would pass for this one's.
+    await this.clearMap();
     const log = csvColumns(this.text, ['u', 'r', 'delta_deg']);
     if (!log.delta_deg || !log.u || !log.r) {
       this.overlay = null;
@@ -315,6 +318,16 @@ export class Telemetry {
       this.overlay = null;
       status.textContent = `No MAP to draw the log over: ${err.message}`;
       document.body.dataset.teleMap = 'error';
+    }
+  }
+
+  /** Empties the figures of the log over the MAP. */
+  async clearMap() {
+    this.overlay = null;
+    const Plotly = await plotly2d();
+    for (const id of MAP_FIGURES) {
+      Plotly.purge($(id));
+      $(id).classList.add('empty');
     }
   }
 

@@ -807,20 +807,23 @@ await tabStep('telemetry over the MAP: the sample log\'s (δ, ρ = r/u) and (ρ,
   await page.click('.seg[data-unit="speed"] button[data-value="ms"]');
   await page.locator('#fig-tele-map-rd').scrollIntoViewIfNeeded();
   await shot('16-telemetry-over-map-1600x1000');
+  // A log without a steer column right after it: its channels, no path over the MAP (the sample's is gone).
+  const circle = ['t,u,beta_hat_deg,r,ax,ay'];
+  for (let k = 0; k <= 200; k++) circle.push(`${(k / 100).toFixed(2)},20,0,0.5,0,10`);
+  await page.setInputFiles('#tele-file', { name: 'circle.csv', mimeType: 'text/csv', buffer: Buffer.from(circle.join('\n') + '\n') });
+  await page.waitForFunction(() => document.body.dataset.telemetry === 'ready' && document.body.dataset.teleMap === 'none');
+  [rd, br] = await teleMapFigures();
+  check(rd.traces === 0 && br.traces === 0 && /no delta_deg/.test(await page.textContent('#tele-map-status')), `a log without steer is drawn over the MAP (${rd.traces}, ${br.traces} traces)`);
   // A failed upload leaves no plot of the log before, the MAP's included.
+  await page.evaluate(() => { document.body.dataset.teleMap = 'clicked'; });
+  await page.click('#tele-sample');
+  await page.waitForFunction(() => document.body.dataset.teleMap === 'ready');
   expected = [/status of 422/];
   await page.setInputFiles('#tele-file', { name: 'bad.csv', mimeType: 'text/csv', buffer: Buffer.from('t,u,beta_hat_deg,r,ax,ay,delta_deg\n0,20,0,0.5,0,10,1\n0.01,x,0,0.5,0,10,1\n') });
   await page.waitForFunction(() => document.body.dataset.telemetry === 'error');
   const left = await page.evaluate(() => ['fig-tele-time', 'fig-tele-xy', 'fig-tele-map-rd', 'fig-tele-map-br'].map((id) => (document.getElementById(id).data || []).length));
   check(left.every((k) => k === 0), `plots left after a failed upload: ${JSON.stringify(left)}`);
   expected = [];
-  // A log without a steer column: its channels, no path over the MAP.
-  const circle = ['t,u,beta_hat_deg,r,ax,ay'];
-  for (let k = 0; k <= 200; k++) circle.push(`${(k / 100).toFixed(2)},20,0,0.5,0,10`);
-  await page.setInputFiles('#tele-file', { name: 'circle.csv', mimeType: 'text/csv', buffer: Buffer.from(circle.join('\n') + '\n') });
-  await page.waitForFunction(() => document.body.dataset.telemetry === 'ready' && document.body.dataset.teleMap === 'none');
-  [rd, br] = await teleMapFigures();
-  check(rd.traces === 0 && br.traces === 0 && /no delta_deg/.test(await page.textContent('#tele-map-status')), 'a log without steer is drawn over the MAP');
   await page.click('#tele-sample');
   await page.waitForFunction(() => document.body.dataset.teleMap === 'ready');
   await page.locator('#figures').evaluate((el) => el.scrollTo(0, 0));
