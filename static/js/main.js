@@ -21,6 +21,7 @@ import { Telemetry } from './telemetry.js';
 import { Tyres } from './tyres.js';
 import { Ymd } from './ymd.js';
 import { WhatToChange } from './change.js';
+import { Manoeuvre } from './manoeuvre.js';
 import { distribute, noErrors } from './errors.js';
 import { esc } from './html.js';
 import { plotly2d } from './figures/plotly.js';
@@ -155,6 +156,8 @@ function subscribeRenders() {
     if (view.result) view.draw();
     ymd.draw();
     change.draw();
+    manoeuvre.setUnits(u);
+    telemetry.drawMap();
   }));
   store.subscribe(when((s) => [s.entries.map((e) => [e.label, e.base, e.ax, e.setup]), s.active, s.entries.map((e) => hasUnread(s, e)), s.errors.version], (v, s) => fillEntries(s)));
   let selected = null;
@@ -552,6 +555,7 @@ function showTab(tab) {
   if (tab === 'tyres') tyres.shown();
   if (tab === 'ymd') ymd.shown();
   if (tab === 'change') change.shown();
+  if (tab === 'manoeuvre') manoeuvre.shown();
 }
 
 /** Fits the Plotly figures inside `page` to their boxes. */
@@ -568,13 +572,20 @@ function resizeFigures(page) {
 function setupChanged() {
   analysis.schedule();
   telemetry.prefill(active().setup);
+  telemetry.setupChanged();
   tyres.axles();
   ymd.setupChanged();
   change.setupChanged();
+  manoeuvre.setupChanged();
 }
 
 const analysis = new Analysis({ setup: () => (store.state ? active().setup : null), label: () => (store.state ? active().label : ''), shown: () => currentTab() === 'analysis' });
-const telemetry = new Telemetry({ setup: () => (store.state ? active().setup : null), shown: () => currentTab() === 'telemetry' });
+const telemetry = new Telemetry({
+  setup: () => (store.state ? active().setup : null),
+  ax: () => (store.state ? active().ax : 0),
+  units: () => new U.Units(store.state ? store.state.units : undefined),
+  shown: () => currentTab() === 'telemetry',
+});
 
 /** Puts the tyre object `tire` on the axles `sides` of the set-up being edited (what was typed for the old tyre goes). */
 function useTyre(sides, tire) {
@@ -610,6 +621,12 @@ const change = new WhatToChange({
   grid: () => store.state.grid,
   units: () => new U.Units(store.state ? store.state.units : undefined),
   shown: () => currentTab() === 'change',
+});
+const manoeuvre = new Manoeuvre({
+  setup: () => (store.state ? active().setup : null),
+  ax: () => (store.state ? active().ax : 0),
+  units: () => new U.Units(store.state ? store.state.units : undefined),
+  shown: () => currentTab() === 'manoeuvre',
 });
 // The form names the built-in tyres once their list is here.
 tyres.onNames = () => store.state && fillEntry(store.state);
@@ -652,6 +669,7 @@ async function start() {
   schema.then((doc) => {
     setupForm.setBounds(doc);
     change.setBounds(doc);
+    manoeuvre.setBounds(doc);
     document.body.dataset.bounds = doc ? 'served' : 'none';
   });
   window.gripmap = { get state() { return store.state; }, get result() { return view.result; }, view, store, change };
