@@ -126,8 +126,8 @@ struct ServiceArgs {
     /// Compute requests need a library token too (once the library has one).
     #[arg(long, env = "GRIPMAP_REQUIRE_TOKEN_FOR_COMPUTE", global = true)]
     require_token_for_compute: bool,
-    /// Count failed authentications against the first `X-Forwarded-For` address (set
-    /// behind a proxy that sets it).
+    /// Count failed authentications against the last `X-Forwarded-For` address, the
+    /// one the proxy in front saw (set behind one proxy that sets or appends it).
     #[arg(long, env = "GRIPMAP_TRUST_PROXY", global = true)]
     trust_proxy: bool,
     /// An admin token (at least 32 characters) hashed into the library at start when

@@ -799,8 +799,8 @@ fn nginx_balances_the_compose_replicas_and_sets_the_client_address() {
     let proxy_pass = &directives(&location.block, "proxy_pass")[0].args;
     assert_eq!(proxy_pass, &[format!("http://{}", upstream.args[0])]);
 
-    // With --trust-proxy the replicas believe X-Forwarded-For's first address: nginx
-    // must set it to the peer, not append to what the client sent.
+    // With --trust-proxy the replicas believe X-Forwarded-For's last address (the
+    // proxy's peer); nginx sets it to the peer, so no address a client wrote is there.
     let uses_trust_proxy = replicas
         .values()
         .all(|r| strings(r, "command").iter().any(|a| a == "--trust-proxy"));

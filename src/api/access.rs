@@ -38,7 +38,7 @@ pub struct LibraryService {
     pub loopback: bool,
     /// Whether every compute request needs a token (`--require-token-for-compute`).
     pub require_token_for_compute: bool,
-    /// Whether the client address is the first of `X-Forwarded-For` (`--trust-proxy`).
+    /// Whether the client address is the last of `X-Forwarded-For` (`--trust-proxy`).
     pub trust_proxy: bool,
     failures: Mutex<HashMap<IpAddr, (Instant, u32)>>,
 }
@@ -243,10 +243,13 @@ impl Credentials {
                 _ => Bearer::Malformed,
             },
         };
+        // The last address: the one the trusted proxy (one hop) saw. The first is the
+        // client's own word when a proxy appends to the header, and would let it
+        // escape the failure limit by writing another address there.
         let forwarded = headers
             .get("x-forwarded-for")
             .and_then(|v| v.to_str().ok())
-            .and_then(|v| v.split(',').next())
+            .and_then(|v| v.rsplit(',').next())
             .and_then(|v| v.trim().parse().ok());
         Self {
             bearer,
@@ -268,5 +271,26 @@ mod tests {
             forwarded: None,
         };
         assert!(!format!("{c:?}").contains("gm_secret"));
+    }
+
+    #[test]
+    fn behind_a_proxy_failures_count_against_the_address_it_saw() {
+        let peer: IpAddr = "10.0.0.5".parse().unwrap();
+        let mut headers = axum::http::HeaderMap::new();
+        // A client's own X-Forwarded-For, appended to by the proxy in front.
+        headers.insert("x-forwarded-for", "1.2.3.4, 203.0.113.7".parse().unwrap());
+        let c = Credentials::from_headers(&headers, Some(peer));
+        assert_eq!(c.client(true), Some("203.0.113.7".parse().unwrap()));
+        assert_eq!(c.client(false), Some(peer));
+        // A proxy that sets the header: one address.
+        headers.insert("x-forwarded-for", "198.51.100.2".parse().unwrap());
+        let c = Credentials::from_headers(&headers, Some(peer));
+        assert_eq!(c.client(true), Some("198.51.100.2".parse().unwrap()));
+        // Unreadable: the peer.
+        headers.insert("x-forwarded-for", "not an address".parse().unwrap());
+        assert_eq!(
+            Credentials::from_headers(&headers, Some(peer)).client(true),
+            Some(peer)
+        );
     }
 }

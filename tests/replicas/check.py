@@ -285,7 +285,7 @@ def restarted():
 
 def forged_forwarded_for_is_not_believed():
     """The replicas run with --trust-proxy and count failed authentications against
-    X-Forwarded-For's first address: through nginx (which sets the header) a client
+    X-Forwarded-For's last address: through nginx (which sets the header) a client
     that forges a new one each time is still one client, and gets 429 once both
     replicas have counted their 10. Last, since it throttles this client for a
     minute."""
