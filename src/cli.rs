@@ -107,6 +107,7 @@ pub fn map_body(car: Car, grid: &GridOptions) -> Result<MapBody, String> {
     Ok(MapBody {
         setup,
         preset,
+        saved: None,
         patch: None,
         speeds: option("speeds", &grid.speeds, speeds)?,
         steer_deg: option("steer-deg", &grid.steer_deg, steer_range)?,
@@ -138,6 +139,7 @@ pub fn ymd_body(
     Ok(YmdBody {
         setup,
         preset,
+        saved: None,
         patch: None,
         u: Some(u),
         beta_deg: option("beta-deg", beta_deg, angle_range)?,
@@ -159,6 +161,7 @@ pub fn analyze_body(
     AnalyzeBody {
         setup,
         preset,
+        saved: None,
         patch: None,
         speeds: Some(speeds),
         speeds_kmh: Some(speeds_kmh),
@@ -205,6 +208,7 @@ pub fn simulate_body(car: Car, options: &SimulateOptions) -> Result<SimulateBody
     Ok(SimulateBody {
         setup,
         preset,
+        saved: None,
         patch: None,
         initial: Some(InitialState {
             u: options.u,
@@ -341,6 +345,7 @@ pub fn sensitivity_body(
     Ok(SensitivityBody {
         setup,
         preset,
+        saved: None,
         patch: None,
         speeds: speeds_text
             .map(speeds)

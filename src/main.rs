@@ -497,7 +497,9 @@ fn map(args: &MapArgs, max_solves: u64) -> Result<(), String> {
         let tyre = gripmap::cli::tir_tyre(&path.display().to_string(), text)?;
         gripmap::cli::put_on_all_wheels(&mut body, tyre)?;
     }
-    let parsed = body.validate(max_solves).map_err(|e| describe(&e))?;
+    let parsed = body
+        .validate(max_solves, &no_library())
+        .map_err(|e| describe(&e))?;
     // Hidden when standard error is not a terminal.
     let bar = indicatif::ProgressBar::new(0).with_message("speed lines");
     let progress = |done: usize, total: usize| {
@@ -523,7 +525,9 @@ fn ymd(args: &YmdArgs, max_solves: u64) -> Result<(), String> {
         args.longitudinal_acceleration,
         args.wheels,
     )?;
-    let parsed = body.validate(max_solves).map_err(|e| describe(&e))?;
+    let parsed = body
+        .validate(max_solves, &no_library())
+        .map_err(|e| describe(&e))?;
     let bar = indicatif::ProgressBar::new(0).with_message("constant-β lines");
     let progress = |done: usize, total: usize| {
         bar.set_length(total as u64);
@@ -555,7 +559,7 @@ fn sensitivity(args: &SensitivityArgs) -> Result<(), String> {
         args.fields.clone(),
         args.points.is_some().then_some(points),
     )?;
-    let parsed = body.validate().map_err(|e| describe(&e))?;
+    let parsed = body.validate(&no_library()).map_err(|e| describe(&e))?;
     let answer = gripmap::api::sensitivity::answer(&parsed, &|| false)
         .map_err(|_| "the computation was cancelled".to_owned())?;
     let text = match args.format {
@@ -619,7 +623,7 @@ fn analyze(args: &AnalyzeArgs) -> Result<(), String> {
         args.lateral_acceleration,
         args.lateral_force,
     );
-    let analysis = body.analyze().map_err(|e| describe(&e))?;
+    let (analysis, _) = body.analyze(&no_library()).map_err(|e| describe(&e))?;
     let mut json = serde_json::to_vec_pretty(&analysis).map_err(|e| e.to_string())?;
     json.push(b'\n');
     write_out(&None, &json)
@@ -638,7 +642,7 @@ fn simulate(args: &SimulateArgs) -> Result<(), String> {
         longitudinal_acceleration: args.longitudinal_acceleration,
     };
     let body = gripmap::cli::simulate_body(car(&args.preset, &args.setup)?, &options)?;
-    let v = body.validate().map_err(|e| describe(&e))?;
+    let v = body.validate(&no_library()).map_err(|e| describe(&e))?;
     let result = gripmap::simulate::simulate(&v.setup, &v.simulation, &|| false)
         .map_err(|e| e.to_string())?;
     let bytes = match args.format {
@@ -843,4 +847,10 @@ async fn shutdown_signal() {
         () = terminate => {}
     }
     eprintln!("gripmap: shutting down");
+}
+
+/// The saved versions a command-line request can name: none (the command line reads
+/// no library for compute; a body naming `saved` is refused by name).
+fn no_library() -> gripmap::request::saved::SavedSetUps {
+    gripmap::request::saved::SavedSetUps::default()
 }

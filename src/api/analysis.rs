@@ -7,28 +7,37 @@ use axum::extract::{FromRequest, Request, State};
 use axum::http::{HeaderMap, header};
 use axum::response::{IntoResponse, Response};
 
+use super::access::Credentials;
 use super::body::{JsonBody, Query};
 use super::error::{AnalyzeErrors, KinematicsErrors};
 use super::error::{AppError, ErrorCode};
+use super::saved::{self, WithProvenance};
 use super::{AppState, JobContext, compute};
 use crate::analysis::{self, Channels, KinematicsError, KinematicsOptions, Samples, SetUpAnalysis};
 use crate::request::FieldError;
 use crate::request::analyze::AnalyzeBody;
 use crate::request::kinematics::{KinematicsBody, KinematicsQuery, parse_kinematics};
 
+/// The answer of `/v1/setup/analyze` (with the saved version analysed).
+pub type AnalyzeAnswer = WithProvenance<SetUpAnalysis>;
+
 /// Static and aerodynamic axle loads and balance per speed, roll stiffnesses (also
 /// with rigid tyres), the no-roll axis height, the load-transfer coefficients ξ_ij and,
 /// for a lateral acceleration or force, the roll angles and lateral load transfers with
 /// their split into link and spring parts.
 #[utoipa::path(post, path = "/v1/setup/analyze", tag = "analysis", request_body = AnalyzeBody, responses(
-    (status = 200, description = "The analysis", body = SetUpAnalysis),
+    (status = 200, description = "The analysis", body = AnalyzeAnswer),
     AnalyzeErrors))]
 pub async fn post_analyze(
     State(state): State<AppState>,
+    credentials: Credentials,
     body: JsonBody,
-) -> Result<Json<SetUpAnalysis>, AppError> {
+) -> Result<Json<WithProvenance<SetUpAnalysis>>, AppError> {
+    let input = saved::input(&state, &credentials, body).await?;
     let analysis = compute(&state, move |_| {
-        Ok(crate::request::analyze::analyze_json(body.value()?)?)
+        let (value, saved) = input.read()?;
+        let (analysis, saved) = crate::request::analyze::analyze_json(value, &saved)?;
+        Ok(WithProvenance::new(analysis, saved))
     })
     .await?;
     Ok(Json(analysis))

@@ -5,12 +5,13 @@ use axum::extract::State;
 use axum::response::Response;
 use serde::Serialize;
 
+use super::access::Credentials;
 use super::body::JsonBody;
 use super::error::AppError;
 use super::error::MapErrors;
 use super::map::{MapResponse, map_body};
 use super::openapi::StreamLine;
-use super::{AppState, JobContext, Solves, compute_json, stream};
+use super::{AppState, JobContext, Solves, compute_json, saved, stream};
 use crate::map::compare::Entry;
 use crate::map::{self, Difference, Map, Stats, line_count};
 use crate::request::compare::CompareBody;
@@ -97,7 +98,7 @@ fn body<'a>(parsed: &'a ValidatedComparison, maps: &'a [Map]) -> CompareResponse
             .map(|(e, m)| EntryOut {
                 label: &e.label,
                 longitudinal_acceleration: e.request.ax_pseudo,
-                map: map_body(&e.request, m, parsed.wheels),
+                map: map_body(&e.request, m, parsed.wheels, e.saved.as_ref()),
             })
             .collect(),
         stats: Stats::total(maps.iter().map(|m| &m.stats)),
@@ -106,18 +107,22 @@ fn body<'a>(parsed: &'a ValidatedComparison, maps: &'a [Map]) -> CompareResponse
 
 /// Several set-ups, or one car in several conditions (power-off, steady, power-on),
 /// on one grid: every entry's MAP and, per speed, the difference of each other entry's
-/// limit ã_y and curvature gain to the first entry's.
+/// limit ã_y and curvature gain to the first entry's. An entry may name a saved
+/// version (`"saved": "name@3"`), fetched once per distinct address; its MAP's
+/// provenance names it.
 #[utoipa::path(post, path = "/v1/compare", tag = "maps", request_body = CompareBody, responses(
         (status = 200, description = "The comparison", body = CompareResponse),
         MapErrors,
 ))]
 pub async fn post_compare(
     State(state): State<AppState>,
+    credentials: Credentials,
     body: JsonBody,
 ) -> Result<Response, AppError> {
     let max_solves = state.config.max_solves;
+    let input = saved::input(&state, &credentials, body).await?;
     compute_json(&state, move |job| {
-        let parsed = parse_compare(body.value()?, max_solves)?;
+        let parsed = read_compare(input, max_solves)?;
         let solves = Solves(planned_solves(&parsed));
         let maps = compute_all(&parsed, job, &|_, _| {})?;
         Ok((solves, render(&parsed, &maps)?))
@@ -133,11 +138,13 @@ pub async fn post_compare(
 ))]
 pub async fn post_compare_stream(
     State(state): State<AppState>,
+    credentials: Credentials,
     body: JsonBody,
 ) -> Result<Response, AppError> {
     let max_solves = state.config.max_solves;
+    let input = saved::input(&state, &credentials, body).await?;
     let prepare = move || {
-        let parsed = parse_compare(body.value()?, max_solves)?;
+        let parsed = read_compare(input, max_solves)?;
         let solves = planned_solves(&parsed);
         Ok((parsed, solves))
     };
@@ -146,6 +153,13 @@ pub async fn post_compare_stream(
         render_into(&parsed, &maps, out)
     })
     .await
+}
+
+/// A comparison body read and validated in the job, with the saved versions it
+/// names.
+fn read_compare(input: saved::Input, max_solves: u64) -> Result<ValidatedComparison, AppError> {
+    let (value, saved) = input.read()?;
+    Ok(parse_compare(value, max_solves, &saved)?)
 }
 
 /// The solves every entry's grid asks for, for the request log.

@@ -606,11 +606,16 @@ macro_rules! error_set {
 
 error_set!(
     /// Errors of the MAP endpoints (`/v1/map`, `/v1/compare`, `/v1/sweep`, `/v1/ymd` and
-    /// their streams).
+    /// their streams, `/v1/sensitivity`). Like every compute route that takes a car,
+    /// the library's refusals of a `saved` set-up: 401 (a token is needed and missing
+    /// or not live), 403 `library_locked`, 404 (no such name or version), 410 (deleted),
+    /// 429, 503 `library_unavailable`.
     MapErrors = [
         MalformedJson, UnreadableBody, CrossSiteRequest, HostNotAllowed, UnknownPreset,
         BodyTooLarge, UnsupportedMediaType, InvalidInput, TooManySolves, Internal, QueueFull,
         DeadlineExceeded, Cancelled,
+        Unauthorized, LibraryLocked, SetupNotFound, VersionNotFound, SetupGone,
+        TooManyFailedAuthentications, LibraryUnavailable,
     ]
 );
 error_set!(
@@ -619,6 +624,8 @@ error_set!(
         MalformedJson, UnreadableBody, CrossSiteRequest, HostNotAllowed, UnknownPreset,
         BodyTooLarge, UnsupportedMediaType, InvalidInput, BeyondLimit, NoSolution, Internal,
         QueueFull, DeadlineExceeded, Cancelled,
+        Unauthorized, LibraryLocked, SetupNotFound, VersionNotFound, SetupGone,
+        TooManyFailedAuthentications, LibraryUnavailable,
     ]
 );
 error_set!(
@@ -627,6 +634,8 @@ error_set!(
         MalformedJson, UnreadableBody, CrossSiteRequest, HostNotAllowed, UnknownPreset,
         BodyTooLarge, UnsupportedMediaType, InvalidInput, BeyondLimit, NoSolution, Internal,
         QueueFull, DeadlineExceeded, Cancelled,
+        Unauthorized, LibraryLocked, SetupNotFound, VersionNotFound, SetupGone,
+        TooManyFailedAuthentications, LibraryUnavailable,
     ]
 );
 error_set!(
@@ -634,6 +643,8 @@ error_set!(
     AnalyzeErrors = [
         MalformedJson, UnreadableBody, CrossSiteRequest, HostNotAllowed, UnknownPreset,
         BodyTooLarge, UnsupportedMediaType, InvalidInput, Internal,
+        Unauthorized, LibraryLocked, SetupNotFound, VersionNotFound, SetupGone,
+        TooManyFailedAuthentications, LibraryUnavailable,
     ]
 );
 error_set!(

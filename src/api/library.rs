@@ -141,7 +141,7 @@ fn rfc3339(ms: i64) -> String {
 }
 
 /// The library, or 503 `library_unavailable` when this server runs without one.
-fn service(state: &AppState) -> Result<&LibraryService, AppError> {
+pub(crate) fn service(state: &AppState) -> Result<&LibraryService, AppError> {
     state.library.as_deref().ok_or_else(|| {
         AppError::new(
             ErrorCode::LibraryUnavailable,
@@ -311,8 +311,12 @@ pub async fn put(
             )
         }
     };
+    // A PUT may copy a saved version (`saved`, optionally patched); the caller can
+    // write, so it may read it.
+    let input = super::saved::input(&state, &credentials, body).await?;
     let put = compute(&state, move |_| {
-        Ok(parse_body::<PutSetupBody>(body.value()?)?.validate()?)
+        let (value, saved) = input.read()?;
+        Ok(parse_body::<PutSetupBody>(value)?.validate(&saved)?)
     })
     .await?;
     let new = crate::library::NewVersion {

@@ -4,14 +4,16 @@ use axum::extract::State;
 use axum::response::Response;
 use serde::Serialize;
 
+use super::access::Credentials;
 use super::body::JsonBody;
 use super::error::AppError;
 use super::error::MapErrors;
 use super::openapi::StreamLine;
-use super::{AppState, Solves, compute_json, stream};
+use super::{AppState, Solves, compute_json, saved, stream};
 use crate::map::{self, Columns, Map, MapRequest};
 use crate::request::map::MapBody;
 use crate::request::map::parse_map;
+use crate::request::saved::{SavedRef, SavedSetUps};
 use crate::setup::{Grid, SetUp};
 
 // The domain's products, the lines' points transposed to columns, and the envelope.
@@ -45,21 +47,36 @@ pub(crate) struct Provenance<'a> {
     longitudinal_acceleration: f64,
     /// The gripmap version.
     version: &'static str,
+    /// The saved version the set-up is (or was patched from); absent for a posted
+    /// set-up or a preset.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(nullable = false)]
+    saved: Option<&'a SavedRef>,
 }
 
 /// The response body of a computed MAP, compact JSON: what `/v1/map` answers and
 /// `gripmap map` writes.
 pub fn render_json(request: &MapRequest, map: &Map, wheels: bool) -> serde_json::Result<Vec<u8>> {
-    serde_json::to_vec(&map_body(request, map, wheels))
+    serde_json::to_vec(&map_body(request, map, wheels, None))
 }
 
-fn render(request: &MapRequest, map: &Map, wheels: bool) -> Result<Vec<u8>, AppError> {
-    render_json(request, map, wheels)
+fn render(
+    request: &MapRequest,
+    map: &Map,
+    wheels: bool,
+    saved: Option<&SavedRef>,
+) -> Result<Vec<u8>, AppError> {
+    serde_json::to_vec(&map_body(request, map, wheels, saved))
         .map_err(|e| AppError::internal(format!("serialising the MAP: {e}")))
 }
 
 /// The body of `/v1/map` for a computed MAP (also each entry of `/v1/compare`).
-pub(crate) fn map_body<'a>(request: &'a MapRequest, map: &'a Map, wheels: bool) -> MapResponse<'a> {
+pub(crate) fn map_body<'a>(
+    request: &'a MapRequest,
+    map: &'a Map,
+    wheels: bool,
+    saved: Option<&'a SavedRef>,
+) -> MapResponse<'a> {
     MapResponse {
         lines: map.lines.columns(wheels),
         handling_surface: &map.handling_surface,
@@ -71,27 +88,45 @@ pub(crate) fn map_body<'a>(request: &'a MapRequest, map: &'a Map, wheels: bool) 
             grid: &request.grid,
             longitudinal_acceleration: request.ax_pseudo,
             version: env!("CARGO_PKG_VERSION"),
+            saved,
         },
     }
 }
 
 /// The whole MAP as one JSON body: constant-speed lines (each with its limit and why
 /// it ends), constant-steer and constant-ã_y lines (columnar points), the handling
-/// surface, the physical-grip read-off, counts and provenance.
+/// surface, the physical-grip read-off, counts and provenance. The car may be a
+/// saved version of the set-up library (`"saved": "name@3"`; with tokens in the
+/// library that needs a bearer token of role `read`); its provenance then names it.
 #[utoipa::path(post, path = "/v1/map", tag = "maps", request_body = MapBody, responses(
         (status = 200, description = "The MAP", body = MapResponse),
         MapErrors,
 ))]
-pub async fn post_map(State(state): State<AppState>, body: JsonBody) -> Result<Response, AppError> {
+pub async fn post_map(
+    State(state): State<AppState>,
+    credentials: Credentials,
+    body: JsonBody,
+) -> Result<Response, AppError> {
     let max_solves = state.config.max_solves;
+    let input = saved::input(&state, &credentials, body).await?;
     compute_json(&state, move |job| {
-        let parsed = parse_map(body.value()?, max_solves)?;
+        let parsed = read_map(input, max_solves)?;
         let solves = Solves(parsed.request.grid.solve_count(false));
         let map = map::compute(&parsed.request, &|_, _| {}, &|| job.cancelled())
             .map_err(|_| job.stop_reason())?;
-        Ok((solves, render(&parsed.request, &map, parsed.wheels)?))
+        let bytes = render(&parsed.request, &map, parsed.wheels, parsed.saved.as_ref())?;
+        Ok((solves, bytes))
     })
     .await
+}
+
+/// A MAP body read and validated in the job, with the saved versions it names.
+fn read_map(
+    input: saved::Input,
+    max_solves: u64,
+) -> Result<crate::request::map::ValidatedMap, AppError> {
+    let (value, saved): (_, SavedSetUps) = input.read()?;
+    Ok(parse_map(value, max_solves, &saved)?)
 }
 
 /// The MAP as NDJSON: `{"progress": {"done", "total"}}` lines as speed lines finish,
@@ -103,18 +138,21 @@ pub async fn post_map(State(state): State<AppState>, body: JsonBody) -> Result<R
 ))]
 pub async fn post_map_stream(
     State(state): State<AppState>,
+    credentials: Credentials,
     body: JsonBody,
 ) -> Result<Response, AppError> {
     let max_solves = state.config.max_solves;
+    let input = saved::input(&state, &credentials, body).await?;
     let prepare = move || {
-        let parsed = parse_map(body.value()?, max_solves)?;
+        let parsed = read_map(input, max_solves)?;
         let solves = parsed.request.grid.solve_count(false);
         Ok((parsed, solves))
     };
     stream::respond(&state, prepare, move |parsed, job, progress, out| {
         let map = map::compute(&parsed.request, progress, &|| job.cancelled())
             .map_err(|_| job.stop_reason())?;
-        stream::write_json(out, &map_body(&parsed.request, &map, parsed.wheels))
+        let body = map_body(&parsed.request, &map, parsed.wheels, parsed.saved.as_ref());
+        stream::write_json(out, &body)
     })
     .await
 }

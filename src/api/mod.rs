@@ -18,6 +18,7 @@ pub mod map;
 pub mod openapi;
 pub mod pool;
 pub mod presets;
+pub mod saved;
 pub mod sensitivity;
 pub mod server;
 pub mod simulate;

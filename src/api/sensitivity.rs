@@ -7,11 +7,16 @@ use std::time::Instant;
 use axum::extract::State;
 use axum::response::Response;
 
+use super::access::Credentials;
 use super::body::JsonBody;
 use super::error::{AppError, MapErrors};
+use super::saved::{self, WithProvenance};
 use super::{AppState, Solves, compute_json};
 use crate::map::sensitivity::{SensitivityAnswer, sensitivities};
 use crate::request::sensitivity::{SensitivityBody, ValidatedSensitivity, parse_sensitivity, unit};
+
+/// The answer of `/v1/sensitivity` (with the saved version it was computed from).
+pub type SensitivityResponse = WithProvenance<SensitivityAnswer>;
 
 /// The answer of a validated request; `cancelled` is polled while the lines trace.
 ///
@@ -42,18 +47,22 @@ pub fn answer(
 }
 
 #[utoipa::path(post, path = "/v1/sensitivity", tag = "maps", request_body = SensitivityBody, responses(
-        (status = 200, description = "The sensitivities", body = SensitivityAnswer),
+        (status = 200, description = "The sensitivities", body = SensitivityResponse),
         MapErrors,
 ))]
 /// `POST /v1/sensitivity`: the body parsed, validated and computed on the pool.
 pub async fn post_sensitivity(
     State(state): State<AppState>,
+    credentials: Credentials,
     body: JsonBody,
 ) -> Result<Response, AppError> {
+    let input = saved::input(&state, &credentials, body).await?;
     compute_json(&state, move |job| {
-        let parsed = parse_sensitivity(body.value()?)?;
+        let (value, saved) = input.read()?;
+        let parsed = parse_sensitivity(value, &saved)?;
         let answer = answer(&parsed, &|| job.cancelled()).map_err(|_| job.stop_reason())?;
         let solves = Solves(answer.stats.solves);
+        let answer = WithProvenance::new(answer, parsed.saved);
         let bytes = serde_json::to_vec(&answer)
             .map_err(|e| AppError::internal(format!("serialising the sensitivities: {e}")))?;
         Ok((solves, bytes))

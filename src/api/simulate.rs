@@ -5,8 +5,10 @@
 use axum::extract::State;
 use axum::response::Response;
 
+use super::access::Credentials;
 use super::body::JsonBody;
 use super::error::{AppError, ErrorCode, SimulateErrors};
+use super::saved::{self, WithProvenance};
 use super::{AppState, Solves, compute_json};
 use crate::map::SinglePointError;
 use crate::request::simulate::{
@@ -20,6 +22,12 @@ use crate::simulate::{
     output_points, simulate,
 };
 
+/// The answer of `/v1/simulate` (with the saved version it was computed from).
+pub type SimulateAnswer = WithProvenance<SimulationResult>;
+/// The answer of `/v1/frequency-response` (with the saved version it was computed
+/// from).
+pub type FrequencyResponseAnswer = WithProvenance<FrequencyResponse>;
+
 /// Runs a manoeuvre (`ramp_steer`, `step_steer`, `sine_steer` or a `table` of δ and
 /// optionally ω_h) from the steady state at `initial` by an implicit, adaptive,
 /// error-controlled integration of the index-1 DAE, and answers the time histories
@@ -28,16 +36,23 @@ use crate::simulate::{
 /// state does not exist, `no_solution` when the integration cannot continue (the car
 /// leaves the model's domain).
 #[utoipa::path(post, path = "/v1/simulate", tag = "maps", request_body = SimulateBody, responses(
-        (status = 200, description = "The time histories", body = SimulationResult),
+        (status = 200, description = "The time histories", body = SimulateAnswer),
         SimulateErrors,
 ))]
 pub async fn post_simulate(
     State(state): State<AppState>,
+    credentials: Credentials,
     body: JsonBody,
 ) -> Result<Response, AppError> {
     let max_values = state.config.max_output_values;
+    let input = saved::input(&state, &credentials, body).await?;
     compute_json(&state, move |job| {
-        let ValidatedSimulate { setup, simulation } = parse_simulate(body.value()?)?;
+        let (value, saved) = input.read()?;
+        let ValidatedSimulate {
+            setup,
+            simulation,
+            saved,
+        } = parse_simulate(value, &saved)?;
         let samples = output_points(simulation.duration_s, simulation.output_step_s) as u64;
         let values = samples * COLUMNS;
         if values > max_values {
@@ -53,7 +68,7 @@ pub async fn post_simulate(
             ),
         })?;
         let steps = (result.stats.steps + result.stats.rejected_steps) as u64;
-        Ok((Solves(steps), to_json(&result)?))
+        Ok((Solves(steps), to_json(&WithProvenance::new(result, saved))?))
     })
     .await
 }
@@ -64,14 +79,17 @@ pub async fn post_simulate(
 /// gains per radian of δ_v, phases in degrees.
 #[utoipa::path(post, path = "/v1/frequency-response", tag = "maps",
     request_body = FrequencyResponseBody, responses(
-        (status = 200, description = "Gain and phase over frequency", body = FrequencyResponse),
+        (status = 200, description = "Gain and phase over frequency", body = FrequencyResponseAnswer),
         SimulateErrors,
 ))]
 pub async fn post_frequency_response(
     State(state): State<AppState>,
+    credentials: Credentials,
     body: JsonBody,
 ) -> Result<Response, AppError> {
+    let input = saved::input(&state, &credentials, body).await?;
     compute_json(&state, move |job| {
+        let (value, saved) = input.read()?;
         let ValidatedFrequencyResponse {
             setup,
             u,
@@ -79,7 +97,8 @@ pub async fn post_frequency_response(
             ax_pseudo,
             linearisation,
             frequencies_hz,
-        } = parse_frequency_response(body.value()?)?;
+            saved,
+        } = parse_frequency_response(value, &saved)?;
         let response = frequency_response(
             &setup,
             u,
@@ -94,7 +113,7 @@ pub async fn post_frequency_response(
             FrequencyError::Point(e) => point_error(e),
             FrequencyError::Singular(e) => AppError::new(ErrorCode::NoSolution, e.to_string()),
         })?;
-        Ok((Solves(1), to_json(&response)?))
+        Ok((Solves(1), to_json(&WithProvenance::new(response, saved))?))
     })
     .await
 }

@@ -8,9 +8,11 @@ use axum::extract::State;
 use axum::response::Response;
 use serde::Serialize;
 
+use super::access::Credentials;
 use super::body::JsonBody;
 use super::error::{AppError, MapErrors};
 use super::openapi::StreamLine;
+use super::saved::{self, SavedProvenance};
 use super::{AppState, JobContext, Solves, compute_json, stream};
 use crate::map::line::{LimitKind, LineLimit};
 use crate::map::sweep::{SweepLines, limits};
@@ -28,6 +30,10 @@ pub(crate) struct SweepResponse<'a> {
     results: Vec<SweepResult<'a>>,
     /// Counts and time.
     stats: SweepStats,
+    /// The saved version swept (absent for a posted set-up or a preset).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(nullable = false)]
+    provenance: Option<SavedProvenance>,
 }
 
 /// A swept field.
@@ -146,6 +152,7 @@ fn answer<'a>(
             solves: lines.iter().flatten().flatten().map(|l| l.solves).sum(),
             time_ms,
         },
+        provenance: SavedProvenance::of(parsed.saved.clone()),
     }
 }
 
@@ -159,10 +166,12 @@ fn answer<'a>(
 ))]
 pub async fn post_sweep(
     State(state): State<AppState>,
+    credentials: Credentials,
     body: JsonBody,
 ) -> Result<Response, AppError> {
+    let input = saved::input(&state, &credentials, body).await?;
     compute_json(&state, move |job| {
-        let parsed = parse_sweep(body.value()?)?;
+        let parsed = read_sweep(input)?;
         let (lines, time_ms) = compute_sweep(&parsed, job, &|_, _| {})?;
         let answer = answer(&parsed, &lines, time_ms);
         let solves = Solves(answer.stats.solves);
@@ -181,10 +190,12 @@ pub async fn post_sweep(
 ))]
 pub async fn post_sweep_stream(
     State(state): State<AppState>,
+    credentials: Credentials,
     body: JsonBody,
 ) -> Result<Response, AppError> {
+    let input = saved::input(&state, &credentials, body).await?;
     let prepare = move || {
-        let parsed = parse_sweep(body.value()?)?;
+        let parsed = read_sweep(input)?;
         // The request log's planned solves: a sweep's are known only once computed,
         // so each of its lines counts as one.
         let lines = parsed.line_count() as u64;
@@ -195,4 +206,10 @@ pub async fn post_sweep_stream(
         stream::write_json(out, &answer(&parsed, &lines, time_ms))
     })
     .await
+}
+
+/// A sweep body read and validated in the job, with the saved versions it names.
+fn read_sweep(input: saved::Input) -> Result<ValidatedSweep, AppError> {
+    let (value, saved) = input.read()?;
+    Ok(parse_sweep(value, &saved)?)
 }

@@ -6,10 +6,12 @@ use axum::extract::State;
 use axum::response::Response;
 use serde::Serialize;
 
+use super::access::Credentials;
 use super::body::JsonBody;
 use super::error::{AppError, MapErrors};
 use super::openapi::StreamLine;
-use super::{AppState, Solves, compute_json, stream};
+use super::{AppState, Solves, compute_json, saved, stream};
+use crate::request::saved::SavedRef;
 use crate::request::ymd::{ValidatedYmd, YmdBody, parse_ymd};
 use crate::setup::{SetUp, StepRange};
 use crate::ymd::{self, Ymd, YmdColumnsOut};
@@ -38,6 +40,11 @@ struct YmdProvenance<'a> {
     longitudinal_acceleration: f64,
     /// The gripmap version.
     version: &'static str,
+    /// The saved version the set-up is (or was patched from); absent for a posted
+    /// set-up or a preset.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(nullable = false)]
+    saved: Option<&'a SavedRef>,
 }
 
 fn answer<'a>(parsed: &'a ValidatedYmd, diagram: &'a Ymd) -> YmdResponse<'a> {
@@ -50,6 +57,7 @@ fn answer<'a>(parsed: &'a ValidatedYmd, diagram: &'a Ymd) -> YmdResponse<'a> {
             steer_deg: &r.steer_deg,
             longitudinal_acceleration: r.ax_pseudo,
             version: env!("CARGO_PKG_VERSION"),
+            saved: parsed.saved.as_ref(),
         },
     }
 }
@@ -71,10 +79,15 @@ pub fn render_json(parsed: &ValidatedYmd, diagram: &Ymd) -> serde_json::Result<V
         (status = 200, description = "The yaw moment diagram", body = YmdResponse),
         MapErrors,
 ))]
-pub async fn post_ymd(State(state): State<AppState>, body: JsonBody) -> Result<Response, AppError> {
+pub async fn post_ymd(
+    State(state): State<AppState>,
+    credentials: Credentials,
+    body: JsonBody,
+) -> Result<Response, AppError> {
     let max_solves = state.config.max_solves;
+    let input = saved::input(&state, &credentials, body).await?;
     compute_json(&state, move |job| {
-        let parsed = parse_ymd(body.value()?, max_solves)?;
+        let parsed = read_ymd(input, max_solves)?;
         let diagram = ymd::compute(&parsed.request, &|_, _| {}, &|| job.cancelled())
             .map_err(|_| job.stop_reason())?;
         let bytes = render_json(&parsed, &diagram)
@@ -94,11 +107,13 @@ pub async fn post_ymd(State(state): State<AppState>, body: JsonBody) -> Result<R
 ))]
 pub async fn post_ymd_stream(
     State(state): State<AppState>,
+    credentials: Credentials,
     body: JsonBody,
 ) -> Result<Response, AppError> {
     let max_solves = state.config.max_solves;
+    let input = saved::input(&state, &credentials, body).await?;
     let prepare = move || {
-        let parsed = parse_ymd(body.value()?, max_solves)?;
+        let parsed = read_ymd(input, max_solves)?;
         let solves = parsed.request.point_count();
         Ok((parsed, solves))
     };
@@ -108,4 +123,10 @@ pub async fn post_ymd_stream(
         stream::write_json(out, &answer(&parsed, &diagram))
     })
     .await
+}
+
+/// A diagram body read and validated in the job, with the saved versions it names.
+fn read_ymd(input: saved::Input, max_solves: u64) -> Result<ValidatedYmd, AppError> {
+    let (value, saved) = input.read()?;
+    Ok(parse_ymd(value, max_solves, &saved)?)
 }

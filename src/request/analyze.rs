@@ -5,6 +5,7 @@ use serde::Deserialize;
 use utoipa::ToSchema;
 
 use super::body::{CarMembers, SetUpPatch, parse_body};
+use super::saved::{SavedRef, SavedSetUps};
 use super::setup_rules::{FieldRule, ListRule, Ruled};
 use super::validate::Report;
 use super::{Range, RequestError};
@@ -33,7 +34,9 @@ pub struct AnalyzeBody {
     pub setup: Option<SetUp>,
     /// A preset id.
     pub preset: Option<String>,
-    /// With `preset` only: a JSON Merge Patch of the preset's set-up.
+    /// A saved version of the set-up library: `name@3`, or `name` for its latest.
+    pub saved: Option<String>,
+    /// With `preset` or `saved` only: a JSON Merge Patch of that set-up.
     pub patch: Option<SetUpPatch>,
     /// Speeds for the aerodynamic loads, m/s.
     pub speeds: Option<Vec<f64>>,
@@ -77,14 +80,22 @@ impl Ruled for AnalyzeBody {
     ];
 }
 
-/// The analysis of a request body, as `/v1/setup/analyze` answers it.
-pub fn analyze_json(body: serde_json::Value) -> Result<SetUpAnalysis, RequestError> {
-    parse_body::<AnalyzeBody>(body)?.analyze()
+/// The analysis of a request body, as `/v1/setup/analyze` answers it, and the saved
+/// version it analysed (`saved` holds the versions the body names).
+pub fn analyze_json(
+    body: serde_json::Value,
+    saved: &SavedSetUps,
+) -> Result<(SetUpAnalysis, Option<SavedRef>), RequestError> {
+    parse_body::<AnalyzeBody>(body)?.analyze(saved)
 }
 
 impl AnalyzeBody {
-    /// The analysis, or every range and consistency error of the body.
-    pub fn analyze(self) -> Result<SetUpAnalysis, RequestError> {
+    /// The analysis and the saved version analysed, or every range and consistency
+    /// error of the body.
+    pub fn analyze(
+        self,
+        saved: &SavedSetUps,
+    ) -> Result<(SetUpAnalysis, Option<SavedRef>), RequestError> {
         let mut report = Report::default();
         report.rules("", &self);
         if self.lateral_acceleration.is_some() && self.lateral_force.is_some() {
@@ -96,7 +107,9 @@ impl AnalyzeBody {
         let car = CarMembers {
             setup: self.setup,
             preset: self.preset,
+            saved: self.saved,
             patch: self.patch,
+            versions: saved,
         }
         .resolve("", &mut report)?;
         report.finish().map_err(RequestError::Invalid)?;
@@ -112,6 +125,6 @@ impl AnalyzeBody {
             (None, Some(y)) => Some(Lateral::Force(y)),
             (None, None) => None,
         };
-        Ok(analysis::analyze(&car.setup, &speeds, lateral))
+        Ok((analysis::analyze(&car.setup, &speeds, lateral), car.saved))
     }
 }

@@ -18,6 +18,7 @@ use utoipa::ToSchema;
 use super::error::RequestError;
 use super::parse::{field_path, message_without_position, precheck_setup};
 use super::rules::{FieldError, Range};
+use super::saved::{SavedRef, SavedSetUps};
 use super::setup_rules::{FieldRule, Ruled};
 use super::validate::{Report, SPEED, STEER_FROM, STEER_STEP, STEER_TO, validate};
 use super::{SetUpError, from_value};
@@ -114,22 +115,30 @@ pub struct SetUpPatch(pub Map<String, Value>);
 pub struct ResolvedSetUp {
     /// The validated set-up (defaults filled).
     pub setup: SetUp,
-    /// Default grid: the preset's, or the `formula` preset's for a custom set-up.
+    /// Default grid: the preset's, or the `formula` preset's for a custom or saved
+    /// set-up.
     pub default_grid: Grid,
+    /// The saved version it is (or was patched from), for the result's provenance.
+    pub saved: Option<SavedRef>,
 }
 
-/// The car members of a body: exactly one of `setup` and `preset`, the preset
-/// optionally with a `patch`.
-pub struct CarMembers {
+/// The car members of a body: exactly one of `setup`, `preset` and `saved`, a preset
+/// or a saved version optionally with a `patch`; `versions` holds the saved versions
+/// the request names, fetched before it is validated.
+pub struct CarMembers<'a> {
     /// A complete set-up.
     pub setup: Option<SetUp>,
     /// A preset id.
     pub preset: Option<String>,
-    /// A merge patch of the preset's set-up.
+    /// A saved version's address, `name@3` or `name`.
+    pub saved: Option<String>,
+    /// A merge patch of the preset's or saved version's set-up.
     pub patch: Option<SetUpPatch>,
+    /// The saved versions fetched for the request (empty without a library).
+    pub versions: &'a SavedSetUps,
 }
 
-impl CarMembers {
+impl CarMembers<'_> {
     /// The validated car; its errors are recorded in `report` under `prefix` (`""`, or
     /// `entries[k]`), then `None`. An unknown preset id is a 404 at once.
     pub fn resolve(
@@ -138,11 +147,26 @@ impl CarMembers {
         report: &mut Report,
     ) -> Result<Option<ResolvedSetUp>, RequestError> {
         let at = |member: &str| super::rules::join(prefix, member);
-        if self.patch.is_some() && self.preset.is_none() {
+        if self.patch.is_some() && self.preset.is_none() && self.saved.is_none() {
             report.push(
                 at("patch"),
-                "a patch goes with `preset` only (it patches the preset's set-up)",
+                "a patch goes with `preset` or `saved` only (it patches that set-up)",
             );
+        }
+        if let Some(address) = self.saved {
+            if self.setup.is_some() || self.preset.is_some() {
+                let other = if self.setup.is_some() {
+                    "setup"
+                } else {
+                    "preset"
+                };
+                report.push(
+                    at("saved"),
+                    format!("give one of `setup`, `preset` and `saved`, not `{other}` and `saved`"),
+                );
+                return Ok(None);
+            }
+            return Self::saved(&address, self.patch, self.versions, prefix, report);
         }
         match (self.setup, self.preset) {
             (Some(_), Some(_)) => {
@@ -152,7 +176,8 @@ impl CarMembers {
             (None, None) => {
                 report.push(
                     at("setup"),
-                    "missing: give `setup` (a set-up object) or `preset` (a preset id)",
+                    "missing: give `setup` (a set-up object), `preset` (a preset id) or \
+                     `saved` (a saved set-up, `name@3`)",
                 );
                 Ok(None)
             }
@@ -160,11 +185,18 @@ impl CarMembers {
                 let preset = preset(&id).ok_or_else(|| RequestError::UnknownPreset(id.clone()))?;
                 let setup = match self.patch {
                     None => Some(preset.setup.clone()),
-                    Some(patch) => patched(&id, &preset.setup, patch, &at("setup"), report)?,
+                    Some(patch) => {
+                        let merged = serde_json::to_value(&preset.setup).map_err(|e| {
+                            RequestError::Internal(format!("serialising preset {id}: {e}"))
+                        })?;
+                        let note = format!(" (in preset `{id}` with the patch applied)");
+                        patched(merged, patch, &note, &at("setup"), report)?
+                    }
                 };
                 Ok(setup.map(|setup| ResolvedSetUp {
                     setup,
                     default_grid: preset.grid.clone(),
+                    saved: None,
                 }))
             }
             (Some(setup), None) => {
@@ -172,31 +204,97 @@ impl CarMembers {
                     report.absorb(&at("setup"), errors);
                     return Ok(None);
                 }
-                let formula = preset("formula").ok_or_else(|| {
-                    RequestError::Internal("the formula preset is missing".to_owned())
-                })?;
                 Ok(Some(ResolvedSetUp {
                     setup,
-                    default_grid: formula.grid.clone(),
+                    default_grid: formula_grid()?,
+                    saved: None,
                 }))
             }
         }
     }
+
+    /// The saved version at `address` (fetched into `versions`), patched when a patch
+    /// is given; errors under `prefix`'s `saved` member, or the merged set-up's paths
+    /// with a note as for a preset.
+    fn saved(
+        address: &str,
+        patch: Option<SetUpPatch>,
+        versions: &SavedSetUps,
+        prefix: &str,
+        report: &mut Report,
+    ) -> Result<Option<ResolvedSetUp>, RequestError> {
+        let path = &super::rules::join(prefix, "saved");
+        let address = match address.parse::<crate::library::Address>() {
+            Ok(address) => address,
+            Err(e) => {
+                report.push(path, e.0);
+                return Ok(None);
+            }
+        };
+        let Some(version) = versions.get(&address) else {
+            report.push(
+                path,
+                format!(
+                    "{address}: a saved set-up is read from the service's set-up library, and \
+                     there is none here"
+                ),
+            );
+            return Ok(None);
+        };
+        let label = format!("{}@{}", version.id.name, version.id.version);
+        let setup = match patch {
+            Some(patch) => {
+                let note = format!(" (in saved set-up `{label}` with the patch applied)");
+                patched(
+                    version.setup.clone(),
+                    patch,
+                    &note,
+                    &super::rules::join(prefix, "setup"),
+                    report,
+                )?
+            }
+            // Stored canonical, so it reads back; a rule tightened since it was saved
+            // is reported at `saved`.
+            None => match from_value(version.setup.clone()) {
+                Ok(setup) => Some(setup),
+                Err(e) => {
+                    report.push(
+                        path,
+                        format!("saved set-up {label} no longer passes validation: {e}"),
+                    );
+                    None
+                }
+            },
+        };
+        let Some(setup) = setup else {
+            return Ok(None);
+        };
+        Ok(Some(ResolvedSetUp {
+            setup,
+            default_grid: formula_grid()?,
+            saved: Some(version.id.clone()),
+        }))
+    }
 }
 
-/// Preset `id`'s set-up with `patch` merged into it, validated; its errors name the
-/// merged set-up's paths (`setup.rear.roll_stiffness`) and say so.
+/// The `formula` preset's grid: the defaults of a custom or saved set-up.
+fn formula_grid() -> Result<Grid, RequestError> {
+    preset("formula")
+        .map(|p| p.grid.clone())
+        .ok_or_else(|| RequestError::Internal("the formula preset is missing".to_owned()))
+}
+
+/// `base` (a preset's or a saved version's set-up as JSON) with `patch` merged into
+/// it, validated; its errors name the merged set-up's paths
+/// (`setup.rear.roll_stiffness`) and end with `note`, which says so.
 fn patched(
-    id: &str,
-    setup: &SetUp,
+    mut merged: Value,
     patch: SetUpPatch,
+    note: &str,
     path: &str,
     report: &mut Report,
 ) -> Result<Option<SetUp>, RequestError> {
-    let mut merged = serde_json::to_value(setup)
-        .map_err(|e| RequestError::Internal(format!("serialising preset {id}: {e}")))?;
     super::patch::merge_patch(&mut merged, Value::Object(patch.0));
-    let note = format!(" (in preset `{id}` with the patch applied)");
     let annotated = |e: FieldError| {
         let e = e.within(path);
         FieldError {

@@ -9,6 +9,7 @@ use super::body::{CarMembers, SetUpPatch, Speeds, SteerRange, parse_body};
 use super::map::{
     GridMembers, LONGITUDINAL_ACCELERATION, check_solve_count, default_grid, grid_lists,
 };
+use super::saved::{SavedRef, SavedSetUps};
 use super::setup_rules::{FieldRule, ListRule, Ruled};
 use super::validate::Report;
 use crate::map::MapRequest;
@@ -50,7 +51,9 @@ pub struct CompareEntry {
     pub setup: Option<SetUp>,
     /// A preset id.
     pub preset: Option<String>,
-    /// With `preset` only: a JSON Merge Patch of the preset's set-up.
+    /// A saved version of the set-up library: `name@3`, or `name` for its latest.
+    pub saved: Option<String>,
+    /// With `preset` or `saved` only: a JSON Merge Patch of that set-up.
     pub patch: Option<SetUpPatch>,
     /// Pseudo longitudinal acceleration a_x^p of this entry, m/s²; default 0.
     #[serde(rename = "longitudinal_acceleration")]
@@ -81,6 +84,8 @@ pub struct ComparisonEntry {
     pub label: String,
     /// Its set-up, the shared grid and its own a_x^p.
     pub request: MapRequest,
+    /// The saved version its set-up is (or was patched from).
+    pub saved: Option<SavedRef>,
 }
 
 /// A validated comparison: 2 to 6 entries on one grid, the first the baseline.
@@ -97,14 +102,19 @@ pub struct ValidatedComparison {
 pub fn parse_compare(
     body: serde_json::Value,
     max_solves: u64,
+    saved: &SavedSetUps,
 ) -> Result<ValidatedComparison, RequestError> {
-    parse_body::<CompareBody>(body)?.validate(max_solves)
+    parse_body::<CompareBody>(body)?.validate(max_solves, saved)
 }
 
 impl CompareBody {
     /// The entry count first (a long list is one error, its entries unread), then
     /// every range and consistency error, then the solve count of all entries.
-    pub fn validate(self, max_solves: u64) -> Result<ValidatedComparison, RequestError> {
+    pub fn validate(
+        self,
+        max_solves: u64,
+        saved: &SavedSetUps,
+    ) -> Result<ValidatedComparison, RequestError> {
         let mut report = Report::default();
         let n = self.entries.len();
         if !ENTRIES.contains(&n) {
@@ -144,7 +154,9 @@ impl CompareBody {
             let car = CarMembers {
                 setup: entry.setup,
                 preset: entry.preset,
+                saved: entry.saved,
                 patch: entry.patch,
+                versions: saved,
             }
             .resolve(&prefix, &mut report)?;
             if let (Some(label), Some(car)) = (label, car) {
@@ -182,6 +194,7 @@ impl CompareBody {
                     grid: grid.clone(),
                     ax_pseudo,
                 },
+                saved: car.saved,
             })
             .collect();
         Ok(ValidatedComparison { entries, wheels })

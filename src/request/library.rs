@@ -10,6 +10,7 @@ use utoipa::{IntoParams, ToSchema};
 
 use super::body::{CarMembers, SetUpPatch, kind};
 use super::rules::FieldError;
+use super::saved::SavedSetUps;
 use super::validate::Report;
 use super::{RequestError, SetUpError, from_value};
 use crate::library::Address;
@@ -32,7 +33,9 @@ pub struct PutSetupBody {
     pub setup: Option<SetUp>,
     /// A preset id: its set-up (with `patch` merged) is what is saved.
     pub preset: Option<String>,
-    /// With `preset` only: a JSON Merge Patch of the preset's set-up.
+    /// A saved version of the set-up library: `name@3`, or `name` for its latest.
+    pub saved: Option<String>,
+    /// With `preset` or `saved` only: a JSON Merge Patch of that set-up.
     pub patch: Option<SetUpPatch>,
     /// Why this version (at most 2000 characters), e.g. "+2 clicks rear wing after FP2".
     pub note: Option<String>,
@@ -57,12 +60,14 @@ impl PutSetupBody {
     ///
     /// # Errors
     /// [`RequestError::Invalid`] naming each field; an unknown preset.
-    pub fn validate(self) -> Result<ValidatedPut, RequestError> {
+    pub fn validate(self, saved: &SavedSetUps) -> Result<ValidatedPut, RequestError> {
         let mut report = Report::default();
         let car = CarMembers {
             setup: self.setup,
             preset: self.preset,
+            saved: self.saved,
             patch: self.patch,
+            versions: saved,
         }
         .resolve("", &mut report)?;
         if let Some(note) = &self.note {
@@ -307,7 +312,7 @@ mod tests {
         }))
         .unwrap();
         assert_eq!(
-            paths(body.validate().unwrap_err()),
+            paths(body.validate(&SavedSetUps::default()).unwrap_err()),
             ["setup.rear.roll_stiffness", "note", "tags[1]"]
         );
     }
@@ -316,7 +321,7 @@ mod tests {
     fn a_put_stores_the_preset_resolved() {
         let body: PutSetupBody =
             parse_body(json!({"preset": "formula", "tags": ["a", "a"]})).unwrap();
-        let put = body.validate().unwrap();
+        let put = body.validate(&SavedSetUps::default()).unwrap();
         let formula = crate::setup::preset("formula").unwrap();
         assert_eq!(put.canonical, canonical_json(&formula.setup).unwrap());
         assert_eq!(put.tags, Some(vec!["a".to_owned()]));
@@ -344,6 +349,13 @@ mod tests {
     }
 }
 
+/// The rule of a saved version's address as a regular expression: a name, then
+/// optionally `@` and a version from 1.
+pub fn address_pattern() -> String {
+    let max_name = crate::library::name::MAX_NAME_CHARS;
+    format!("^[A-Za-z0-9._ -]{{1,{max_name}}}(@[1-9][0-9]{{0,17}})?$")
+}
+
 /// What no derive states of the library's operations, written into the document: the
 /// rules of `name`, `version`, `limit`, `tag` and `If-Match` parameters, of the tags
 /// in a tags body and of a diff side's address, as patterns and bounds (the server's
@@ -361,7 +373,7 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
         "^[A-Za-z0-9._:-]{{1,{}}}$",
         crate::library::name::MAX_TAG_CHARS
     );
-    let address = format!("^[A-Za-z0-9._ -]{{1,{max_name}}}(@[1-9][0-9]{{0,17}})?$");
+    let address = address_pattern();
     for (path, item) in doc.paths.paths.iter_mut() {
         if !path.starts_with("/v1/setups") {
             continue;

@@ -5,6 +5,7 @@ use serde::Deserialize;
 use utoipa::ToSchema;
 
 use super::body::{CarMembers, ResolvedSetUp, SetUpPatch, Speeds, SteerRange, parse_body};
+use super::saved::{SavedRef, SavedSetUps};
 use super::setup_rules::{FieldRule, ListRule, Ruled};
 use super::validate::{AY_LEVEL, Report, STEER_LINE};
 use super::{Range, RequestError, validate_grid};
@@ -31,7 +32,9 @@ pub struct MapBody {
     pub setup: Option<SetUp>,
     /// A preset id (`GET /v1/presets` lists them).
     pub preset: Option<String>,
-    /// With `preset` only: a JSON Merge Patch of the preset's set-up.
+    /// A saved version of the set-up library: `name@3`, or `name` for its latest.
+    pub saved: Option<String>,
+    /// With `preset` or `saved` only: a JSON Merge Patch of that set-up.
     pub patch: Option<SetUpPatch>,
     /// Speeds of the constant-speed lines, m/s.
     pub speeds: Option<Speeds>,
@@ -95,17 +98,28 @@ pub struct ValidatedMap {
     pub request: MapRequest,
     /// Per-wheel loads, slips and forces in the answer.
     pub wheels: bool,
+    /// The saved version the set-up is (or was patched from).
+    pub saved: Option<SavedRef>,
 }
 
-/// A `/v1/map` body read and validated, the solve count checked against `max_solves`.
-pub fn parse_map(body: serde_json::Value, max_solves: u64) -> Result<ValidatedMap, RequestError> {
-    parse_body::<MapBody>(body)?.validate(max_solves)
+/// A `/v1/map` body read and validated, the solve count checked against `max_solves`;
+/// `saved` holds the saved versions it names (empty without a library).
+pub fn parse_map(
+    body: serde_json::Value,
+    max_solves: u64,
+    saved: &SavedSetUps,
+) -> Result<ValidatedMap, RequestError> {
+    parse_body::<MapBody>(body)?.validate(max_solves, saved)
 }
 
 impl MapBody {
     /// Every range and consistency error of the body, then the solve count against
-    /// `max_solves`.
-    pub fn validate(self, max_solves: u64) -> Result<ValidatedMap, RequestError> {
+    /// `max_solves`; `saved` holds the saved versions the body names.
+    pub fn validate(
+        self,
+        max_solves: u64,
+        saved: &SavedSetUps,
+    ) -> Result<ValidatedMap, RequestError> {
         let mut report = Report::default();
         // The body's own rules, reported after the grid's (which repeat some of
         // them) so that the grid's errors keep its members' order.
@@ -114,7 +128,9 @@ impl MapBody {
         let car = CarMembers {
             setup: self.setup,
             preset: self.preset,
+            saved: self.saved,
             patch: self.patch,
+            versions: saved,
         }
         .resolve("", &mut report)?;
         let grid = GridMembers {
@@ -143,6 +159,7 @@ impl MapBody {
                 ax_pseudo: self.ax_pseudo.unwrap_or(0.0),
             },
             wheels,
+            saved: car.saved,
         })
     }
 }

@@ -27,6 +27,7 @@ pub mod map;
 pub mod parse;
 pub mod patch;
 pub mod rules;
+pub mod saved;
 pub mod sensitivity;
 pub mod setup_rules;
 pub mod simulate;
@@ -247,6 +248,7 @@ fn car_choice(
         .required("setup")
         .property("setup", Ref::from_schema_name("SetUp"))
         .property("preset", null())
+        .property("saved", null())
         .property("patch", null());
     let with_preset = ObjectBuilder::new()
         .title(Some("a preset"))
@@ -257,10 +259,45 @@ fn car_choice(
                 .schema_type(Type::String)
                 .enum_values(Some(presets.to_vec())),
         )
-        .property("setup", null());
+        .property("setup", null())
+        .property("saved", null());
+    let with_saved = ObjectBuilder::new()
+        .title(Some("a saved set-up"))
+        .required("saved")
+        .property("saved", saved_address(false))
+        .property("setup", null())
+        .property("preset", null());
+    let mut object = object.clone();
+    if object.properties.contains_key("saved") {
+        object
+            .properties
+            .insert("saved".to_owned(), saved_address(true).into());
+    }
     let schema = setup_rules::with_choice(
-        object.clone(),
-        OneOfBuilder::new().item(with_setup).item(with_preset),
+        object,
+        OneOfBuilder::new()
+            .item(with_setup)
+            .item(with_preset)
+            .item(with_saved),
     );
     schemas.insert(component.to_owned(), RefOr::T(schema));
+}
+
+/// The schema of a `saved` member: a version's address, `name@3` or `name` (the
+/// library's rule, [`library::address_pattern`]), or `null` when `nullable`.
+fn saved_address(nullable: bool) -> utoipa::openapi::schema::Object {
+    use utoipa::openapi::schema::{ObjectBuilder, SchemaType, Type};
+    let kind = if nullable {
+        SchemaType::from_iter([Type::String, Type::Null])
+    } else {
+        SchemaType::new(Type::String)
+    };
+    ObjectBuilder::new()
+        .schema_type(kind)
+        .pattern(Some(library::address_pattern()))
+        .description(Some(
+            "A saved version of the set-up library: `name@3`, or `name` for its latest \
+             (with tokens in the library, the request needs a bearer token of role `read`).",
+        ))
+        .build()
 }

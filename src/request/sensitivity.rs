@@ -8,6 +8,7 @@ use utoipa::ToSchema;
 
 use super::body::{CarMembers, SetUpPatch, Speeds, SteerRange, parse_body};
 use super::map::{LONGITUDINAL_ACCELERATION, MAX_SPEEDS, default_grid};
+use super::saved::{SavedRef, SavedSetUps};
 use super::setup_rules::{FieldRule, ListRule, Ruled};
 use super::solve::{SPEED, STEER_DEG};
 use super::validate::Report;
@@ -32,7 +33,9 @@ pub struct SensitivityBody {
     pub setup: Option<SetUp>,
     /// A preset id.
     pub preset: Option<String>,
-    /// With `preset` only: a JSON Merge Patch of the preset's set-up.
+    /// A saved version of the set-up library: `name@3`, or `name` for its latest.
+    pub saved: Option<String>,
+    /// With `preset` or `saved` only: a JSON Merge Patch of that set-up.
     pub patch: Option<SetUpPatch>,
     /// Speeds of the lines whose limits are differentiated, m/s.
     pub speeds: Option<Speeds>,
@@ -104,16 +107,21 @@ pub struct ValidatedSensitivity {
     pub ax_pseudo: f64,
     /// Points (u in m/s, δ in deg).
     pub points: Vec<(f64, f64)>,
+    /// The saved version the set-up is (or was patched from).
+    pub saved: Option<SavedRef>,
 }
 
 /// A `/v1/sensitivity` body read and validated.
-pub fn parse_sensitivity(body: Value) -> Result<ValidatedSensitivity, RequestError> {
-    parse_body::<SensitivityBody>(body)?.validate()
+pub fn parse_sensitivity(
+    body: Value,
+    saved: &SavedSetUps,
+) -> Result<ValidatedSensitivity, RequestError> {
+    parse_body::<SensitivityBody>(body)?.validate(saved)
 }
 
 impl SensitivityBody {
     /// Every range and consistency error of the body.
-    pub fn validate(self) -> Result<ValidatedSensitivity, RequestError> {
+    pub fn validate(self, saved: &SavedSetUps) -> Result<ValidatedSensitivity, RequestError> {
         let mut report = Report::default();
         report.rules("", &self);
         let points = self.points.unwrap_or_default();
@@ -130,7 +138,9 @@ impl SensitivityBody {
         let car = CarMembers {
             setup: self.setup,
             preset: self.preset,
+            saved: self.saved,
             patch: self.patch,
+            versions: saved,
         }
         .resolve("", &mut report)?;
         let defaults = default_grid(car.as_ref());
@@ -192,6 +202,7 @@ impl SensitivityBody {
             steer_deg,
             ax_pseudo: self.ax_pseudo.unwrap_or(0.0),
             points: points.iter().map(|p| (p.u, p.delta_deg)).collect(),
+            saved: car.saved,
         })
     }
 }

@@ -7,6 +7,7 @@ use utoipa::ToSchema;
 
 use super::body::{CarMembers, SetUpPatch, parse_body};
 use super::map::LONGITUDINAL_ACCELERATION;
+use super::saved::{SavedRef, SavedSetUps};
 use super::setup_rules::{FieldRule, ListRule, Ruled};
 use super::solve::{SPEED, STEER_DEG};
 use super::validate::Report;
@@ -52,7 +53,9 @@ pub struct SimulateBody {
     pub setup: Option<SetUp>,
     /// A preset id.
     pub preset: Option<String>,
-    /// With `preset` only: a JSON Merge Patch of the preset's set-up.
+    /// A saved version of the set-up library: `name@3`, or `name` for its latest.
+    pub saved: Option<String>,
+    /// With `preset` or `saved` only: a JSON Merge Patch of that set-up.
     pub patch: Option<SetUpPatch>,
     /// The initial steady state (required).
     #[schema(required = true, nullable = false)]
@@ -236,12 +239,17 @@ pub struct ValidatedSimulate {
     pub setup: SetUp,
     /// What to simulate.
     pub simulation: Simulation,
+    /// The saved version the set-up is (or was patched from).
+    pub saved: Option<SavedRef>,
 }
 
 /// A `/v1/simulate` body read and validated, every range and consistency error
 /// reported.
-pub fn parse_simulate(body: serde_json::Value) -> Result<ValidatedSimulate, RequestError> {
-    parse_body::<SimulateBody>(body)?.validate()
+pub fn parse_simulate(
+    body: serde_json::Value,
+    saved: &SavedSetUps,
+) -> Result<ValidatedSimulate, RequestError> {
+    parse_body::<SimulateBody>(body)?.validate(saved)
 }
 
 /// Records the consistency errors of a manoeuvre from initial steer `delta0` (deg).
@@ -323,7 +331,7 @@ fn check_manoeuvre(m: &Manoeuvre, delta0: f64, report: &mut Report) {
 
 impl SimulateBody {
     /// Every range and consistency error of the body.
-    pub fn validate(self) -> Result<ValidatedSimulate, RequestError> {
+    pub fn validate(self, saved: &SavedSetUps) -> Result<ValidatedSimulate, RequestError> {
         let mut report = Report::default();
         report.rules("", &self);
         if let Some(initial) = &self.initial {
@@ -332,7 +340,9 @@ impl SimulateBody {
         let car = CarMembers {
             setup: self.setup,
             preset: self.preset,
+            saved: self.saved,
             patch: self.patch,
+            versions: saved,
         }
         .resolve("", &mut report)?;
         for (present, name, what) in [
@@ -401,6 +411,7 @@ impl SimulateBody {
                 output_step_s,
                 rtol: self.rtol.unwrap_or(DEFAULT_RTOL),
             },
+            saved: car.saved,
         })
     }
 }
@@ -415,7 +426,9 @@ pub struct FrequencyResponseBody {
     pub setup: Option<SetUp>,
     /// A preset id.
     pub preset: Option<String>,
-    /// With `preset` only: a JSON Merge Patch of the preset's set-up.
+    /// A saved version of the set-up library: `name@3`, or `name` for its latest.
+    pub saved: Option<String>,
+    /// With `preset` or `saved` only: a JSON Merge Patch of that set-up.
     pub patch: Option<SetUpPatch>,
     /// Forward speed of the operating point, m/s (required).
     #[schema(required = true, nullable = false)]
@@ -504,24 +517,29 @@ pub struct ValidatedFrequencyResponse {
     pub linearisation: Linearisation,
     /// Frequencies, Hz.
     pub frequencies_hz: Vec<f64>,
+    /// The saved version the set-up is (or was patched from).
+    pub saved: Option<SavedRef>,
 }
 
 /// A `/v1/frequency-response` body read and validated.
 pub fn parse_frequency_response(
     body: serde_json::Value,
+    saved: &SavedSetUps,
 ) -> Result<ValidatedFrequencyResponse, RequestError> {
-    parse_body::<FrequencyResponseBody>(body)?.validate()
+    parse_body::<FrequencyResponseBody>(body)?.validate(saved)
 }
 
 impl FrequencyResponseBody {
     /// Every range and consistency error of the body.
-    pub fn validate(self) -> Result<ValidatedFrequencyResponse, RequestError> {
+    pub fn validate(self, saved: &SavedSetUps) -> Result<ValidatedFrequencyResponse, RequestError> {
         let mut report = Report::default();
         report.rules("", &self);
         let car = CarMembers {
             setup: self.setup,
             preset: self.preset,
+            saved: self.saved,
             patch: self.patch,
+            versions: saved,
         }
         .resolve("", &mut report)?;
         if self.u.is_none() {
@@ -566,6 +584,7 @@ impl FrequencyResponseBody {
             linearisation: self.linearisation.unwrap_or_default(),
             // A whole number from 1 to 10000 (checked above).
             frequencies_hz: log_spaced(range.from, range.to, range.points as usize),
+            saved: car.saved,
         })
     }
 }

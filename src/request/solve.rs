@@ -6,6 +6,7 @@ use utoipa::ToSchema;
 
 use super::body::{CarMembers, SetUpPatch, parse_body};
 use super::map::LONGITUDINAL_ACCELERATION;
+use super::saved::{SavedRef, SavedSetUps};
 use super::setup_rules::{FieldRule, Ruled};
 use super::validate::Report;
 use super::{Range, RequestError};
@@ -29,7 +30,9 @@ pub struct SolveBody {
     pub setup: Option<SetUp>,
     /// A preset id.
     pub preset: Option<String>,
-    /// With `preset` only: a JSON Merge Patch of the preset's set-up.
+    /// A saved version of the set-up library: `name@3`, or `name` for its latest.
+    pub saved: Option<String>,
+    /// With `preset` or `saved` only: a JSON Merge Patch of that set-up.
     pub patch: Option<SetUpPatch>,
     /// Forward speed, m/s (required).
     #[schema(required = true, nullable = false)]
@@ -81,22 +84,29 @@ pub struct ValidatedSolve {
     pub ax: f64,
     /// The steer (deg) or lateral acceleration (m/s²) to solve at.
     pub target: Target,
+    /// The saved version the set-up is (or was patched from).
+    pub saved: Option<SavedRef>,
 }
 
 /// A `/v1/solve` body read and validated, every range and consistency error reported.
-pub fn parse_solve(body: serde_json::Value) -> Result<ValidatedSolve, RequestError> {
-    parse_body::<SolveBody>(body)?.validate()
+pub fn parse_solve(
+    body: serde_json::Value,
+    saved: &SavedSetUps,
+) -> Result<ValidatedSolve, RequestError> {
+    parse_body::<SolveBody>(body)?.validate(saved)
 }
 
 impl SolveBody {
     /// Every range and consistency error of the body.
-    pub fn validate(self) -> Result<ValidatedSolve, RequestError> {
+    pub fn validate(self, saved: &SavedSetUps) -> Result<ValidatedSolve, RequestError> {
         let mut report = Report::default();
         report.rules("", &self);
         let car = CarMembers {
             setup: self.setup,
             preset: self.preset,
+            saved: self.saved,
             patch: self.patch,
+            versions: saved,
         }
         .resolve("", &mut report)?;
         if self.u.is_none() {
@@ -136,6 +146,7 @@ impl SolveBody {
             u,
             ax: self.ax_pseudo.unwrap_or(0.0),
             target,
+            saved: car.saved,
         })
     }
 }

@@ -9,6 +9,7 @@ use utoipa::ToSchema;
 
 use super::body::{CarMembers, SetUpPatch, Speeds, SteerRange, parse_body};
 use super::map::{LONGITUDINAL_ACCELERATION, MAX_SPEEDS, default_grid};
+use super::saved::{SavedRef, SavedSetUps};
 use super::setup_rules::{FieldRule, ListRule, Ruled};
 use super::validate::Report;
 use super::{FieldError, Range, RequestError, SetUpError, from_value, validate_grid};
@@ -34,7 +35,9 @@ pub struct SweepBody {
     pub setup: Option<SetUp>,
     /// A preset id.
     pub preset: Option<String>,
-    /// With `preset` only: a JSON Merge Patch of the preset's set-up.
+    /// A saved version of the set-up library: `name@3`, or `name` for its latest.
+    pub saved: Option<String>,
+    /// With `preset` or `saved` only: a JSON Merge Patch of that set-up.
     pub patch: Option<SetUpPatch>,
     /// The fields varied, one or two: every combination of their values is computed
     /// (at most 2000 combinations, and at most 20000 lines of combinations × speeds).
@@ -108,6 +111,8 @@ pub struct ValidatedSweep {
     pub steer_deg: StepRange,
     /// a_x^p, m/s².
     pub ax_pseudo: f64,
+    /// The saved version the set-up is (or was patched from).
+    pub saved: Option<SavedRef>,
 }
 
 impl ValidatedSweep {
@@ -118,13 +123,13 @@ impl ValidatedSweep {
 }
 
 /// A `/v1/sweep` body read and validated.
-pub fn parse_sweep(body: Value) -> Result<ValidatedSweep, RequestError> {
-    parse_body::<SweepBody>(body)?.validate()
+pub fn parse_sweep(body: Value, saved: &SavedSetUps) -> Result<ValidatedSweep, RequestError> {
+    parse_body::<SweepBody>(body)?.validate(saved)
 }
 
 impl SweepBody {
     /// Every range and consistency error of the body; then one set-up per combination.
-    pub fn validate(self) -> Result<ValidatedSweep, RequestError> {
+    pub fn validate(self, saved: &SavedSetUps) -> Result<ValidatedSweep, RequestError> {
         let mut report = Report::default();
         report.rules("", &self);
         let count = self.fields.len();
@@ -154,7 +159,9 @@ impl SweepBody {
         let car = CarMembers {
             setup: self.setup,
             preset: self.preset,
+            saved: self.saved,
             patch: self.patch,
+            versions: saved,
         }
         .resolve("", &mut report)?;
         let defaults = default_grid(car.as_ref());
@@ -228,6 +235,7 @@ impl SweepBody {
             speeds: speeds.unwrap_or_default(),
             steer_deg,
             ax_pseudo: self.ax_pseudo.unwrap_or(0.0),
+            saved: car.and_then(|car| car.saved),
         })
     }
 }
@@ -427,11 +435,14 @@ mod tests {
 
     #[test]
     fn a_combination_breaking_a_rule_keeps_its_errors() {
-        let s = parse_sweep(json!({
-            "preset": "gp2",
-            "fields": [{"path": "rear.roll_center_height", "values": [0.05, 5.0]}],
-            "speeds": [30, 50]
-        }))
+        let s = parse_sweep(
+            json!({
+                "preset": "gp2",
+                "fields": [{"path": "rear.roll_center_height", "values": [0.05, 5.0]}],
+                "speeds": [30, 50]
+            }),
+            &SavedSetUps::default(),
+        )
         .expect("valid");
         assert!(s.combinations[0].setup.is_ok());
         let errors = s.combinations[1].setup.as_ref().expect_err("above the cg");
@@ -449,22 +460,28 @@ mod tests {
     /// them out; on a section 4 tyre they are refused.
     #[test]
     fn magic_formula_options_left_out_can_be_swept() {
-        let s = parse_sweep(json!({
-            "preset": "gp2-mf",
-            "fields": [{"path": "rear.tire.pressure", "values": [150000, 180000]},
-                       {"path": "front.tire.scaling.LMUY", "values": [0.9]}],
-            "speeds": [40]
-        }))
+        let s = parse_sweep(
+            json!({
+                "preset": "gp2-mf",
+                "fields": [{"path": "rear.tire.pressure", "values": [150000, 180000]},
+                           {"path": "front.tire.scaling.LMUY", "values": [0.9]}],
+                "speeds": [40]
+            }),
+            &SavedSetUps::default(),
+        )
         .expect("valid");
         let setup = s.combinations[1].setup.as_ref().expect("a valid set-up");
         let rear = serde_json::to_value(&setup.rear).expect("JSON");
         assert_eq!(rear["tire"]["pressure"], 180000.0);
         let front = serde_json::to_value(&setup.front).expect("JSON");
         assert_eq!(front["tire"]["scaling"]["LMUY"], 0.9);
-        let e = parse_sweep(json!({
-            "preset": "gp2",
-            "fields": [{"path": "rear.tire.pressure", "values": [150000]}]
-        }))
+        let e = parse_sweep(
+            json!({
+                "preset": "gp2",
+                "fields": [{"path": "rear.tire.pressure", "values": [150000]}]
+            }),
+            &SavedSetUps::default(),
+        )
         .expect_err("a section 4 tyre has no pressure");
         assert!(
             matches!(&e, RequestError::Invalid(f) if f[0].path == "fields[0].path"),
@@ -474,10 +491,13 @@ mod tests {
 
     #[test]
     fn unknown_and_non_numeric_paths_are_refused() {
-        let e = parse_sweep(json!({
-            "preset": "gp2",
-            "fields": [{"path": "rear.no_such", "values": [1]}, {"path": "rear", "values": [1]}]
-        }))
+        let e = parse_sweep(
+            json!({
+                "preset": "gp2",
+                "fields": [{"path": "rear.no_such", "values": [1]}, {"path": "rear", "values": [1]}]
+            }),
+            &SavedSetUps::default(),
+        )
         .expect_err("bad paths");
         let RequestError::Invalid(fields) = e else {
             panic!("{e:?}")
@@ -489,20 +509,26 @@ mod tests {
     #[test]
     fn too_many_combinations_or_lines_are_refused() {
         let values: Vec<f64> = (0..50).map(f64::from).collect();
-        let e = parse_sweep(json!({
-            "preset": "gp2",
-            "fields": [{"path": "mass", "values": values}, {"path": "cg_height", "values": values}]
-        }))
+        let e = parse_sweep(
+            json!({
+                "preset": "gp2",
+                "fields": [{"path": "mass", "values": values}, {"path": "cg_height", "values": values}]
+            }),
+            &SavedSetUps::default(),
+        )
         .expect_err("2500 combinations");
         assert!(
             matches!(&e, RequestError::Invalid(f) if f[0].path == "fields"),
             "{e:?}"
         );
-        let e = parse_sweep(json!({
-            "preset": "gp2",
-            "fields": [{"path": "mass", "values": values}],
-            "speeds": {"from": 10, "to": 100, "step": 0.2}
-        }))
+        let e = parse_sweep(
+            json!({
+                "preset": "gp2",
+                "fields": [{"path": "mass", "values": values}],
+                "speeds": {"from": 10, "to": 100, "step": 0.2}
+            }),
+            &SavedSetUps::default(),
+        )
         .expect_err("50 × 451 lines");
         assert!(
             matches!(&e, RequestError::Invalid(f) if f[0].path == "speeds"),

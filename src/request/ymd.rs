@@ -6,6 +6,7 @@ use utoipa::ToSchema;
 
 use super::body::{CarMembers, SetUpPatch, parse_body, range_object};
 use super::map::{LONGITUDINAL_ACCELERATION, check_solve_count};
+use super::saved::{SavedRef, SavedSetUps};
 use super::setup_rules::{FieldRule, Ruled};
 use super::solve::SPEED;
 use super::validate::Report;
@@ -84,7 +85,9 @@ pub struct YmdBody {
     pub setup: Option<SetUp>,
     /// A preset id.
     pub preset: Option<String>,
-    /// With `preset` only: a JSON Merge Patch of the preset's set-up.
+    /// A saved version of the set-up library: `name@3`, or `name` for its latest.
+    pub saved: Option<String>,
+    /// With `preset` or `saved` only: a JSON Merge Patch of that set-up.
     pub patch: Option<SetUpPatch>,
     /// Forward speed u, m/s (required).
     #[schema(required = true, nullable = false)]
@@ -124,12 +127,18 @@ pub struct ValidatedYmd {
     pub request: YmdRequest,
     /// Per-wheel data in the answer.
     pub wheels: bool,
+    /// The saved version the set-up is (or was patched from).
+    pub saved: Option<SavedRef>,
 }
 
 /// A `/v1/ymd` body read and validated, the grid's points checked against
 /// `max_solves`.
-pub fn parse_ymd(body: serde_json::Value, max_solves: u64) -> Result<ValidatedYmd, RequestError> {
-    parse_body::<YmdBody>(body)?.validate(max_solves)
+pub fn parse_ymd(
+    body: serde_json::Value,
+    max_solves: u64,
+    saved: &SavedSetUps,
+) -> Result<ValidatedYmd, RequestError> {
+    parse_body::<YmdBody>(body)?.validate(max_solves, saved)
 }
 
 /// The β grid of a request that gives none, deg.
@@ -162,13 +171,19 @@ fn check_range(report: &mut Report, path: &str, r: AngleRange) {
 impl YmdBody {
     /// Every range and consistency error of the body, then the diagram's points
     /// against `max_solves`.
-    pub fn validate(self, max_solves: u64) -> Result<ValidatedYmd, RequestError> {
+    pub fn validate(
+        self,
+        max_solves: u64,
+        saved: &SavedSetUps,
+    ) -> Result<ValidatedYmd, RequestError> {
         let mut report = Report::default();
         report.rules("", &self);
         let car = CarMembers {
             setup: self.setup,
             preset: self.preset,
+            saved: self.saved,
             patch: self.patch,
+            versions: saved,
         }
         .resolve("", &mut report)?;
         if self.u.is_none() {
@@ -199,6 +214,7 @@ impl YmdBody {
         Ok(ValidatedYmd {
             request,
             wheels: self.wheels.unwrap_or(false),
+            saved: car.saved,
         })
     }
 }
@@ -225,7 +241,7 @@ mod tests {
     use serde_json::json;
 
     fn paths(body: serde_json::Value) -> Vec<String> {
-        match parse_ymd(body, 250_000) {
+        match parse_ymd(body, 250_000, &SavedSetUps::default()) {
             Err(RequestError::Invalid(errors)) => errors.into_iter().map(|e| e.path).collect(),
             other => panic!("expected field errors, got {other:?}"),
         }
@@ -262,13 +278,13 @@ mod tests {
             "beta_deg": {"from": -10, "to": 10, "step": 0.1},
             "steer_deg": {"from": -10, "to": 10, "step": 0.1}});
         assert_eq!(
-            parse_ymd(body.clone(), 10_000),
+            parse_ymd(body.clone(), 10_000, &SavedSetUps::default()),
             Err(RequestError::TooManySolves {
                 asked: 201 * 201,
                 limit: 10_000
             })
         );
-        let ok = parse_ymd(body, 250_000).expect("within the budget");
+        let ok = parse_ymd(body, 250_000, &SavedSetUps::default()).expect("within the budget");
         assert_eq!(ok.request.point_count(), 201 * 201);
         assert_eq!(ok.request.deltas()[100], 0.0);
     }

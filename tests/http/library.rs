@@ -11,17 +11,27 @@ use reqwest::{Method, StatusCode};
 use serde_json::{Value, json};
 
 /// A server with a fresh library; `loopback` is what the access rules believe.
-struct Server {
-    base: String,
-    library: Library,
+pub(crate) struct Server {
+    pub(crate) base: String,
+    pub(crate) library: Library,
     _dir: tempfile::TempDir,
 }
 
-async fn start(loopback: bool, require_token_for_compute: bool) -> Server {
+pub(crate) async fn start(loopback: bool, require_token_for_compute: bool) -> Server {
     let dir = tempfile::tempdir().expect("temp dir");
     let library = Library::open(&Location::Sqlite(dir.path().join("lib.sqlite3")))
         .await
         .expect("opens");
+    serve(library, dir, loopback, require_token_for_compute).await
+}
+
+/// A server on `library`; `dir` is kept as long as the server.
+pub(crate) async fn serve(
+    library: Library,
+    dir: tempfile::TempDir,
+    loopback: bool,
+    require_token_for_compute: bool,
+) -> Server {
     let service = LibraryService::new(library.clone(), loopback, require_token_for_compute, false);
     let router = app_with_library(Config::default(), Some(service)).expect("app");
     let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
@@ -44,7 +54,7 @@ async fn start(loopback: bool, require_token_for_compute: bool) -> Server {
 }
 
 /// One request: method, path, optional JSON body, optional token, extra headers.
-async fn call(
+pub(crate) async fn call(
     server: &Server,
     method: Method,
     path: &str,
@@ -77,7 +87,7 @@ async fn call(
     (status, headers, value)
 }
 
-fn etag(headers: &reqwest::header::HeaderMap) -> String {
+pub(crate) fn etag(headers: &reqwest::header::HeaderMap) -> String {
     headers
         .get("etag")
         .expect("an ETag")
@@ -86,7 +96,7 @@ fn etag(headers: &reqwest::header::HeaderMap) -> String {
         .to_owned()
 }
 
-fn code(body: &Value) -> &str {
+pub(crate) fn code(body: &Value) -> &str {
     body["error"]["code"].as_str().unwrap_or("")
 }
 

@@ -12,6 +12,7 @@ mod hardening;
 mod library;
 mod patch;
 mod robustness;
+mod saved;
 mod schema_bounds;
 mod sensitivity;
 mod service;

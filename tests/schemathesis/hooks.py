@@ -73,6 +73,14 @@ DOCUMENTED_CODES += [
     for code in ["setup_gone", "setup_deleted", "setup_not_deleted", "precondition_failed",
                  "precondition_required"]
 ]
+# issue 13: a compute body's `saved` set-up is library state as well: it may have been
+# deleted by an earlier request of the run (410); a name that is not there is a 404,
+# which schemathesis accepts (map_body below points most at the seeded one)
+COMPUTE_WITH_CAR = {"POST /v1/map", "POST /v1/map/stream", "POST /v1/compare", "POST /v1/compare/stream",
+                    "POST /v1/solve", "POST /v1/setup/analyze", "POST /v1/sweep", "POST /v1/sweep/stream",
+                    "POST /v1/ymd", "POST /v1/ymd/stream", "POST /v1/sensitivity", "POST /v1/simulate",
+                    "POST /v1/frequency-response"}
+DOCUMENTED_CODES += [("the library's state", COMPUTE_WITH_CAR, "setup_gone")]
 
 # `invalid_input` answers are documented when every field error is one of these,
 # each a rule that relates a value to another value or to a text, which JSON Schema
@@ -81,7 +89,7 @@ DOCUMENTED_CODES += [
 # rule, and the patch is `type: object` in the schema (what the merged set-up must be
 # depends on the preset it patches).
 PATCH = ("a preset's patch (the merged set-up's rules)",
-         re.compile(r" \(in preset `[\w-]+` with the patch applied\)$"))
+         re.compile(r" \(in (preset `[\w-]+`|saved set-up `[A-Za-z0-9._ -]+@\d+`) with the patch applied\)$"))
 # (category, operations or None for any, path, message)
 FIELD_RULES = [
     # model.md section 2 and the grid: one member bounded by another
@@ -131,6 +139,11 @@ FIELD_RULES = [
      r"^output_step_s$", r"^gives \d+ output samples \(duration_s/output_step_s \+ 1\), more than "),
     ("a member bounded by another", {"POST /v1/frequency-response"},
      r"^frequencies_hz\.to$", r"^must be at least from = "),
+]
+# issue 13: `diff` fits the address pattern but is the route /v1/setups/diff, never a
+# set-up's name (JSON Schema's pattern has no portable "but not")
+FIELD_RULES += [
+    ("the name `diff` (a route)", None, r"(^|\.)saved$", r"^`diff` is not a set-up name"),
 ]
 FIELD_RULES = [(c, ops, re.compile(p), re.compile(m)) for c, ops, p, m in FIELD_RULES]
 NAME_PATTERN = r"[A-Za-z0-9._ -]{1,100}"
@@ -210,6 +223,35 @@ def documented_refusal(case, response):
     body = case.body if isinstance(case.body, (dict, list)) else {}
     categories = {_field_category(label, body, e, csv) for e in fields}
     return None if None in categories else categories
+
+
+# -- A saved set-up that exists -------------------------------------------------------
+#
+# run.sh saves SEEDED (the formula preset) before the run. A generated `saved` address
+# names a set-up that almost never exists (a 404, which is a documented answer but
+# computes nothing), so every generated address is pointed at the seeded set-up, its
+# latest or its version 1 as the address had a version or not: the compute paths with
+# a saved set-up are then what the run exercises. Anything but a valid address string
+# (a negative case's) is left as generated.
+SEEDED = "schemathesis-seed"
+ADDRESS = re.compile(r"^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$")
+
+
+def _seeded(value):
+    if isinstance(value, str) and ADDRESS.fullmatch(value):
+        return SEEDED + ("@1" if "@" in value else "")
+    return value
+
+
+@schemathesis.hook
+def map_body(ctx, body):
+    if isinstance(body, dict):
+        if "saved" in body:
+            body["saved"] = _seeded(body["saved"])
+        for entry in body.get("entries") or []:
+            if isinstance(entry, dict) and "saved" in entry:
+                entry["saved"] = _seeded(entry["saved"])
+    return body
 
 
 @schemathesis.check

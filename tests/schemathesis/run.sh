@@ -48,6 +48,10 @@ pid=$!
 trap 'kill "$pid" 2>/dev/null || true; wait "$pid" 2>/dev/null || true' EXIT
 for _ in $(seq 100); do curl -sf "$base/healthz" >/dev/null && break; sleep 0.1; done
 curl -sf "$base/healthz" >/dev/null || { echo "the server did not start"; cat "$log"; exit 1; }
+# The saved set-up hooks.py points generated `saved` addresses at (issue 13).
+curl -sf -X PUT "$base/v1/setups/schemathesis-seed" -H 'content-type: application/json' \
+  --data '{"preset": "formula", "note": "seeded by run.sh"}' >/dev/null \
+  || { echo "could not seed the library"; cat "$log"; exit 1; }
 
 export PYTHONPATH="$PWD/tests/schemathesis" SCHEMATHESIS_HOOKS=hooks
 common=(--no-color --seed 1 --workers 1 --continue-on-failure --request-timeout 60 --generation-database none
