@@ -28,7 +28,9 @@ paths:
       summary: |-
         Several set-ups, or one car in several conditions (power-off, steady, power-on),
         on one grid: every entry's MAP and, per speed, the difference of each other entry's
-        limit ã_y and curvature gain to the first entry's.
+        limit ã_y and curvature gain to the first entry's. An entry may name a saved
+        version (`"saved": "name@3"`), fetched once per distinct address; its MAP's
+        provenance names it.
       operationId: post_compare
       requestBody:
         content:
@@ -49,14 +51,26 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: '`unauthorized`: the library needs `Authorization: Bearer <token>` with a live token'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '403':
-          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`); `library_locked`: the library has no token and the server is not on a loopback address (the message says how to add one)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '404':
-          description: '`unknown_preset`: no such preset; the message names the known ones'
+          description: '`unknown_preset`: no such preset; the message names the known ones; `setup_not_found`: no saved set-up has this name; `version_not_found`: the set-up has no such version'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '410':
+          description: '`setup_gone`: the set-up was deleted (an admin can restore it)'
           content:
             application/json:
               schema:
@@ -79,6 +93,17 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '429':
+          description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '500':
           description: '`internal`: a bug of the service'
           content:
@@ -86,7 +111,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '503':
-          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished; `library_unavailable`: the library''s database is not available'
           headers:
             Retry-After:
               schema:
@@ -123,14 +148,26 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: '`unauthorized`: the library needs `Authorization: Bearer <token>` with a live token'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '403':
-          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`); `library_locked`: the library has no token and the server is not on a loopback address (the message says how to add one)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '404':
-          description: '`unknown_preset`: no such preset; the message names the known ones'
+          description: '`unknown_preset`: no such preset; the message names the known ones; `setup_not_found`: no saved set-up has this name; `version_not_found`: the set-up has no such version'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '410':
+          description: '`setup_gone`: the set-up was deleted (an admin can restore it)'
           content:
             application/json:
               schema:
@@ -153,6 +190,17 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '429':
+          description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '500':
           description: '`internal`: a bug of the service'
           content:
@@ -160,7 +208,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '503':
-          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished; `library_unavailable`: the library''s database is not available'
           headers:
             Retry-After:
               schema:
@@ -192,21 +240,33 @@ paths:
           content:
             application/json:
               schema:
-                $ref: '#/components/schemas/FrequencyResponse'
+                $ref: '#/components/schemas/FrequencyResponseWithProvenance'
         '400':
           description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: '`unauthorized`: the library needs `Authorization: Bearer <token>` with a live token'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '403':
-          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`); `library_locked`: the library has no token and the server is not on a loopback address (the message says how to add one)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '404':
-          description: '`unknown_preset`: no such preset; the message names the known ones'
+          description: '`unknown_preset`: no such preset; the message names the known ones; `setup_not_found`: no saved set-up has this name; `version_not_found`: the set-up has no such version'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '410':
+          description: '`setup_gone`: the set-up was deleted (an admin can restore it)'
           content:
             application/json:
               schema:
@@ -229,6 +289,17 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '429':
+          description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '500':
           description: '`internal`: a bug of the service'
           content:
@@ -236,7 +307,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '503':
-          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished; `library_unavailable`: the library''s database is not available'
           headers:
             Retry-After:
               schema:
@@ -390,7 +461,9 @@ paths:
       summary: |-
         The whole MAP as one JSON body: constant-speed lines (each with its limit and why
         it ends), constant-steer and constant-ã_y lines (columnar points), the handling
-        surface, the physical-grip read-off, counts and provenance.
+        surface, the physical-grip read-off, counts and provenance. The car may be a
+        saved version of the set-up library (`"saved": "name@3"`; with tokens in the
+        library that needs a bearer token of role `read`); its provenance then names it.
       operationId: post_map
       requestBody:
         content:
@@ -411,14 +484,26 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: '`unauthorized`: the library needs `Authorization: Bearer <token>` with a live token'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '403':
-          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`); `library_locked`: the library has no token and the server is not on a loopback address (the message says how to add one)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '404':
-          description: '`unknown_preset`: no such preset; the message names the known ones'
+          description: '`unknown_preset`: no such preset; the message names the known ones; `setup_not_found`: no saved set-up has this name; `version_not_found`: the set-up has no such version'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '410':
+          description: '`setup_gone`: the set-up was deleted (an admin can restore it)'
           content:
             application/json:
               schema:
@@ -441,6 +526,17 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '429':
+          description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '500':
           description: '`internal`: a bug of the service'
           content:
@@ -448,7 +544,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '503':
-          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished; `library_unavailable`: the library''s database is not available'
           headers:
             Retry-After:
               schema:
@@ -486,14 +582,26 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: '`unauthorized`: the library needs `Authorization: Bearer <token>` with a live token'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '403':
-          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`); `library_locked`: the library has no token and the server is not on a loopback address (the message says how to add one)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '404':
-          description: '`unknown_preset`: no such preset; the message names the known ones'
+          description: '`unknown_preset`: no such preset; the message names the known ones; `setup_not_found`: no saved set-up has this name; `version_not_found`: the set-up has no such version'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '410':
+          description: '`setup_gone`: the set-up was deleted (an admin can restore it)'
           content:
             application/json:
               schema:
@@ -516,6 +624,17 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '429':
+          description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '500':
           description: '`internal`: a bug of the service'
           content:
@@ -523,7 +642,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '503':
-          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished; `library_unavailable`: the library''s database is not available'
           headers:
             Retry-After:
               schema:
@@ -618,21 +737,33 @@ paths:
           content:
             application/json:
               schema:
-                $ref: '#/components/schemas/SensitivityAnswer'
+                $ref: '#/components/schemas/SensitivityAnswerWithProvenance'
         '400':
           description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: '`unauthorized`: the library needs `Authorization: Bearer <token>` with a live token'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '403':
-          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`); `library_locked`: the library has no token and the server is not on a loopback address (the message says how to add one)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '404':
-          description: '`unknown_preset`: no such preset; the message names the known ones'
+          description: '`unknown_preset`: no such preset; the message names the known ones; `setup_not_found`: no saved set-up has this name; `version_not_found`: the set-up has no such version'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '410':
+          description: '`setup_gone`: the set-up was deleted (an admin can restore it)'
           content:
             application/json:
               schema:
@@ -655,6 +786,17 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '429':
+          description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '500':
           description: '`internal`: a bug of the service'
           content:
@@ -662,7 +804,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '503':
-          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished; `library_unavailable`: the library''s database is not available'
           headers:
             Retry-After:
               schema:
@@ -694,21 +836,33 @@ paths:
           content:
             application/json:
               schema:
-                $ref: '#/components/schemas/SetUpAnalysis'
+                $ref: '#/components/schemas/SetUpAnalysisWithProvenance'
         '400':
           description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: '`unauthorized`: the library needs `Authorization: Bearer <token>` with a live token'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '403':
-          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`); `library_locked`: the library has no token and the server is not on a loopback address (the message says how to add one)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '404':
-          description: '`unknown_preset`: no such preset; the message names the known ones'
+          description: '`unknown_preset`: no such preset; the message names the known ones; `setup_not_found`: no saved set-up has this name; `version_not_found`: the set-up has no such version'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '410':
+          description: '`setup_gone`: the set-up was deleted (an admin can restore it)'
           content:
             application/json:
               schema:
@@ -731,8 +885,25 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '429':
+          description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '500':
           description: '`internal`: a bug of the service'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: '`library_unavailable`: the library''s database is not available'
           content:
             application/json:
               schema:
@@ -1732,21 +1903,33 @@ paths:
           content:
             application/json:
               schema:
-                $ref: '#/components/schemas/SimulationResult'
+                $ref: '#/components/schemas/SimulationResultWithProvenance'
         '400':
           description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: '`unauthorized`: the library needs `Authorization: Bearer <token>` with a live token'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '403':
-          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`); `library_locked`: the library has no token and the server is not on a loopback address (the message says how to add one)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '404':
-          description: '`unknown_preset`: no such preset; the message names the known ones'
+          description: '`unknown_preset`: no such preset; the message names the known ones; `setup_not_found`: no saved set-up has this name; `version_not_found`: the set-up has no such version'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '410':
+          description: '`setup_gone`: the set-up was deleted (an admin can restore it)'
           content:
             application/json:
               schema:
@@ -1769,6 +1952,17 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '429':
+          description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '500':
           description: '`internal`: a bug of the service'
           content:
@@ -1776,7 +1970,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '503':
-          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished; `library_unavailable`: the library''s database is not available'
           headers:
             Retry-After:
               schema:
@@ -1807,21 +2001,33 @@ paths:
           content:
             application/json:
               schema:
-                $ref: '#/components/schemas/Point'
+                $ref: '#/components/schemas/PointWithProvenance'
         '400':
           description: '`malformed_json`: the body is not JSON (line and column in the message); `unreadable_body`: the request body could not be read'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: '`unauthorized`: the library needs `Authorization: Bearer <token>` with a live token'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '403':
-          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`); `library_locked`: the library has no token and the server is not on a loopback address (the message says how to add one)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '404':
-          description: '`unknown_preset`: no such preset; the message names the known ones'
+          description: '`unknown_preset`: no such preset; the message names the known ones; `setup_not_found`: no saved set-up has this name; `version_not_found`: the set-up has no such version'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '410':
+          description: '`setup_gone`: the set-up was deleted (an admin can restore it)'
           content:
             application/json:
               schema:
@@ -1844,6 +2050,17 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '429':
+          description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '500':
           description: '`internal`: a bug of the service'
           content:
@@ -1851,7 +2068,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '503':
-          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished; `library_unavailable`: the library''s database is not available'
           headers:
             Retry-After:
               schema:
@@ -1890,14 +2107,26 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: '`unauthorized`: the library needs `Authorization: Bearer <token>` with a live token'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '403':
-          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`); `library_locked`: the library has no token and the server is not on a loopback address (the message says how to add one)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '404':
-          description: '`unknown_preset`: no such preset; the message names the known ones'
+          description: '`unknown_preset`: no such preset; the message names the known ones; `setup_not_found`: no saved set-up has this name; `version_not_found`: the set-up has no such version'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '410':
+          description: '`setup_gone`: the set-up was deleted (an admin can restore it)'
           content:
             application/json:
               schema:
@@ -1920,6 +2149,17 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '429':
+          description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '500':
           description: '`internal`: a bug of the service'
           content:
@@ -1927,7 +2167,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '503':
-          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished; `library_unavailable`: the library''s database is not available'
           headers:
             Retry-After:
               schema:
@@ -1964,14 +2204,26 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: '`unauthorized`: the library needs `Authorization: Bearer <token>` with a live token'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '403':
-          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`); `library_locked`: the library has no token and the server is not on a loopback address (the message says how to add one)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '404':
-          description: '`unknown_preset`: no such preset; the message names the known ones'
+          description: '`unknown_preset`: no such preset; the message names the known ones; `setup_not_found`: no saved set-up has this name; `version_not_found`: the set-up has no such version'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '410':
+          description: '`setup_gone`: the set-up was deleted (an admin can restore it)'
           content:
             application/json:
               schema:
@@ -1994,6 +2246,17 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '429':
+          description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '500':
           description: '`internal`: a bug of the service'
           content:
@@ -2001,7 +2264,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '503':
-          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished; `library_unavailable`: the library''s database is not available'
           headers:
             Retry-After:
               schema:
@@ -2255,14 +2518,26 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: '`unauthorized`: the library needs `Authorization: Bearer <token>` with a live token'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '403':
-          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`); `library_locked`: the library has no token and the server is not on a loopback address (the message says how to add one)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '404':
-          description: '`unknown_preset`: no such preset; the message names the known ones'
+          description: '`unknown_preset`: no such preset; the message names the known ones; `setup_not_found`: no saved set-up has this name; `version_not_found`: the set-up has no such version'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '410':
+          description: '`setup_gone`: the set-up was deleted (an admin can restore it)'
           content:
             application/json:
               schema:
@@ -2285,6 +2560,17 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '429':
+          description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '500':
           description: '`internal`: a bug of the service'
           content:
@@ -2292,7 +2578,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '503':
-          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished; `library_unavailable`: the library''s database is not available'
           headers:
             Retry-After:
               schema:
@@ -2331,14 +2617,26 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '401':
+          description: '`unauthorized`: the library needs `Authorization: Bearer <token>` with a live token'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '403':
-          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          description: '`cross_site_request`: a browser request from another site, not allowed by `--cors-origin`; `host_not_allowed`: the `Host` header is not allowed (`--allowed-host`); `library_locked`: the library has no token and the server is not on a loopback address (the message says how to add one)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '404':
-          description: '`unknown_preset`: no such preset; the message names the known ones'
+          description: '`unknown_preset`: no such preset; the message names the known ones; `setup_not_found`: no saved set-up has this name; `version_not_found`: the set-up has no such version'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '410':
+          description: '`setup_gone`: the set-up was deleted (an admin can restore it)'
           content:
             application/json:
               schema:
@@ -2361,6 +2659,17 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+        '429':
+          description: '`too_many_failed_authentications`: too many failed authentications from this address; retry after `Retry-After` seconds'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
         '500':
           description: '`internal`: a bug of the service'
           content:
@@ -2368,7 +2677,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '503':
-          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished; `library_unavailable`: the library''s database is not available'
           headers:
             Retry-After:
               schema:
@@ -2432,7 +2741,7 @@ components:
           patch:
             oneOf:
             - $ref: '#/components/schemas/SetUpPatch'
-              description: 'With `preset` only: a JSON Merge Patch of the preset''s set-up.'
+              description: 'With `preset` or `saved` only: a JSON Merge Patch of that set-up.'
             - type: 'null'
           preset:
             type:
@@ -2448,6 +2757,12 @@ components:
             - gp2-mf
             - fsae-mf
             - null
+          saved:
+            type:
+            - string
+            - 'null'
+            description: 'A saved version of the set-up library: `name@3`, or `name` for its latest (with tokens in the library, the request needs a bearer token of role `read`).'
+            pattern: ^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$
           setup:
             oneOf:
             - $ref: '#/components/schemas/SetUp'
@@ -2486,6 +2801,8 @@ components:
               type: 'null'
             preset:
               type: 'null'
+            saved:
+              type: 'null'
             setup:
               $ref: '#/components/schemas/SetUp'
         - type: object
@@ -2503,6 +2820,21 @@ components:
               - formula-mf
               - gp2-mf
               - fsae-mf
+            saved:
+              type: 'null'
+            setup:
+              type: 'null'
+        - type: object
+          title: a saved set-up
+          required:
+          - saved
+          properties:
+            preset:
+              type: 'null'
+            saved:
+              type: string
+              description: 'A saved version of the set-up library: `name@3`, or `name` for its latest (with tokens in the library, the request needs a bearer token of role `read`).'
+              pattern: ^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$
             setup:
               type: 'null'
       - anyOf:
@@ -3007,7 +3339,7 @@ components:
           patch:
             oneOf:
             - $ref: '#/components/schemas/SetUpPatch'
-              description: 'With `preset` only: a JSON Merge Patch of the preset''s set-up.'
+              description: 'With `preset` or `saved` only: a JSON Merge Patch of that set-up.'
             - type: 'null'
           preset:
             type:
@@ -3023,6 +3355,12 @@ components:
             - gp2-mf
             - fsae-mf
             - null
+          saved:
+            type:
+            - string
+            - 'null'
+            description: 'A saved version of the set-up library: `name@3`, or `name` for its latest (with tokens in the library, the request needs a bearer token of role `read`).'
+            pattern: ^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$
           setup:
             oneOf:
             - $ref: '#/components/schemas/SetUp'
@@ -3038,6 +3376,8 @@ components:
             patch:
               type: 'null'
             preset:
+              type: 'null'
+            saved:
               type: 'null'
             setup:
               $ref: '#/components/schemas/SetUp'
@@ -3056,6 +3396,21 @@ components:
               - formula-mf
               - gp2-mf
               - fsae-mf
+            saved:
+              type: 'null'
+            setup:
+              type: 'null'
+        - type: object
+          title: a saved set-up
+          required:
+          - saved
+          properties:
+            preset:
+              type: 'null'
+            saved:
+              type: string
+              description: 'A saved version of the set-up library: `name@3`, or `name` for its latest (with tokens in the library, the request needs a bearer token of role `read`).'
+              pattern: ^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$
             setup:
               type: 'null'
       description: |-
@@ -3826,7 +4181,7 @@ components:
           patch:
             oneOf:
             - $ref: '#/components/schemas/SetUpPatch'
-              description: 'With `preset` only: a JSON Merge Patch of the preset''s set-up.'
+              description: 'With `preset` or `saved` only: a JSON Merge Patch of that set-up.'
             - type: 'null'
           preset:
             type:
@@ -3842,6 +4197,12 @@ components:
             - gp2-mf
             - fsae-mf
             - null
+          saved:
+            type:
+            - string
+            - 'null'
+            description: 'A saved version of the set-up library: `name@3`, or `name` for its latest (with tokens in the library, the request needs a bearer token of role `read`).'
+            pattern: ^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$
           setup:
             oneOf:
             - $ref: '#/components/schemas/SetUp'
@@ -3864,6 +4225,8 @@ components:
               type: 'null'
             preset:
               type: 'null'
+            saved:
+              type: 'null'
             setup:
               $ref: '#/components/schemas/SetUp'
         - type: object
@@ -3881,12 +4244,35 @@ components:
               - formula-mf
               - gp2-mf
               - fsae-mf
+            saved:
+              type: 'null'
+            setup:
+              type: 'null'
+        - type: object
+          title: a saved set-up
+          required:
+          - saved
+          properties:
+            preset:
+              type: 'null'
+            saved:
+              type: string
+              description: 'A saved version of the set-up library: `name@3`, or `name` for its latest (with tokens in the library, the request needs a bearer token of role `read`).'
+              pattern: ^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$
             setup:
               type: 'null'
       description: |-
         Body of `POST /v1/frequency-response`: a car, the operating point (a steady state
         at `u` and `delta_deg`, default straight running), log-spaced frequencies and the
         linearisation.
+    FrequencyResponseWithProvenance:
+      allOf:
+      - $ref: '#/components/schemas/FrequencyResponse'
+      - type: object
+        properties:
+          provenance:
+            $ref: '#/components/schemas/SavedProvenance'
+      description: FrequencyResponse, with the saved version it was computed from
     FxKappa:
       type: object
       description: F_x against κ at one load.
@@ -4674,7 +5060,7 @@ components:
           patch:
             oneOf:
             - $ref: '#/components/schemas/SetUpPatch'
-              description: 'With `preset` only: a JSON Merge Patch of the preset''s set-up.'
+              description: 'With `preset` or `saved` only: a JSON Merge Patch of that set-up.'
             - type: 'null'
           preset:
             type:
@@ -4690,6 +5076,12 @@ components:
             - gp2-mf
             - fsae-mf
             - null
+          saved:
+            type:
+            - string
+            - 'null'
+            description: 'A saved version of the set-up library: `name@3`, or `name` for its latest (with tokens in the library, the request needs a bearer token of role `read`).'
+            pattern: ^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$
           setup:
             oneOf:
             - $ref: '#/components/schemas/SetUp'
@@ -4734,6 +5126,8 @@ components:
               type: 'null'
             preset:
               type: 'null'
+            saved:
+              type: 'null'
             setup:
               $ref: '#/components/schemas/SetUp'
         - type: object
@@ -4751,6 +5145,21 @@ components:
               - formula-mf
               - gp2-mf
               - fsae-mf
+            saved:
+              type: 'null'
+            setup:
+              type: 'null'
+        - type: object
+          title: a saved set-up
+          required:
+          - saved
+          properties:
+            preset:
+              type: 'null'
+            saved:
+              type: string
+              description: 'A saved version of the set-up library: `name@3`, or `name` for its latest (with tokens in the library, the request needs a bearer token of role `read`).'
+              pattern: ^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$
             setup:
               type: 'null'
       description: |-
@@ -5435,6 +5844,14 @@ components:
           type: number
           format: double
           description: Forward speed, m/s.
+    PointWithProvenance:
+      allOf:
+      - $ref: '#/components/schemas/Point'
+      - type: object
+        properties:
+          provenance:
+            $ref: '#/components/schemas/SavedProvenance'
+      description: Point, with the saved version it was computed from
     PresetDetail:
       type: object
       description: 'One preset in full: its set-up and default grid.'
@@ -5510,6 +5927,11 @@ components:
           type: number
           format: double
           description: Pseudo longitudinal acceleration a_x^p, m/s².
+        saved:
+          $ref: '#/components/schemas/SavedRef'
+          description: |-
+            The saved version the set-up is (or was patched from); absent for a posted
+            set-up or a preset.
         setup:
           $ref: '#/components/schemas/SetUp'
           description: The validated set-up, defaults filled in.
@@ -5528,7 +5950,7 @@ components:
           patch:
             oneOf:
             - $ref: '#/components/schemas/SetUpPatch'
-              description: 'With `preset` only: a JSON Merge Patch of the preset''s set-up.'
+              description: 'With `preset` or `saved` only: a JSON Merge Patch of that set-up.'
             - type: 'null'
           preset:
             type:
@@ -5544,6 +5966,12 @@ components:
             - gp2-mf
             - fsae-mf
             - null
+          saved:
+            type:
+            - string
+            - 'null'
+            description: 'A saved version of the set-up library: `name@3`, or `name` for its latest (with tokens in the library, the request needs a bearer token of role `read`).'
+            pattern: ^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$
           setup:
             oneOf:
             - $ref: '#/components/schemas/SetUp'
@@ -5569,6 +5997,8 @@ components:
               type: 'null'
             preset:
               type: 'null'
+            saved:
+              type: 'null'
             setup:
               $ref: '#/components/schemas/SetUp'
         - type: object
@@ -5586,6 +6016,21 @@ components:
               - formula-mf
               - gp2-mf
               - fsae-mf
+            saved:
+              type: 'null'
+            setup:
+              type: 'null'
+        - type: object
+          title: a saved set-up
+          required:
+          - saved
+          properties:
+            preset:
+              type: 'null'
+            saved:
+              type: string
+              description: 'A saved version of the set-up library: `name@3`, or `name` for its latest (with tokens in the library, the request needs a bearer token of role `read`).'
+              pattern: ^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$
             setup:
               type: 'null'
       description: |-
@@ -5655,6 +6100,37 @@ components:
           type: number
           format: double
           description: k_φ with rigid tyres, k_φ1^s + k_φ2^s, N m/rad.
+    SavedProvenance:
+      type: object
+      description: |-
+        The `provenance` of a result that has none of its own: the saved version it was
+        computed from.
+      required:
+      - saved
+      properties:
+        saved:
+          $ref: '#/components/schemas/SavedRef'
+          description: The saved version the set-up is (or was patched from).
+    SavedRef:
+      type: object
+      description: The saved version a result was computed from.
+      required:
+      - name
+      - version
+      - etag
+      properties:
+        etag:
+          type: string
+          description: |-
+            The version's strong ETag (as `GET /v1/setups/{name}/versions/{version}`
+            answers it).
+        name:
+          type: string
+          description: The set-up's name as first saved.
+        version:
+          type: integer
+          format: int64
+          description: The version, from 1.
     SensitivityAnswer:
       type: object
       description: The answer of `/v1/sensitivity` and `gripmap sensitivity`.
@@ -5682,6 +6158,14 @@ components:
         stats:
           $ref: '#/components/schemas/SensitivityStats'
           description: What the computation cost.
+    SensitivityAnswerWithProvenance:
+      allOf:
+      - $ref: '#/components/schemas/SensitivityAnswer'
+      - type: object
+        properties:
+          provenance:
+            $ref: '#/components/schemas/SavedProvenance'
+      description: SensitivityAnswer, with the saved version it was computed from
     SensitivityBody:
       allOf:
       - type: object
@@ -5710,7 +6194,7 @@ components:
           patch:
             oneOf:
             - $ref: '#/components/schemas/SetUpPatch'
-              description: 'With `preset` only: a JSON Merge Patch of the preset''s set-up.'
+              description: 'With `preset` or `saved` only: a JSON Merge Patch of that set-up.'
             - type: 'null'
           points:
             type:
@@ -5734,6 +6218,12 @@ components:
             - gp2-mf
             - fsae-mf
             - null
+          saved:
+            type:
+            - string
+            - 'null'
+            description: 'A saved version of the set-up library: `name@3`, or `name` for its latest (with tokens in the library, the request needs a bearer token of role `read`).'
+            pattern: ^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$
           setup:
             oneOf:
             - $ref: '#/components/schemas/SetUp'
@@ -5762,6 +6252,8 @@ components:
               type: 'null'
             preset:
               type: 'null'
+            saved:
+              type: 'null'
             setup:
               $ref: '#/components/schemas/SetUp'
         - type: object
@@ -5779,6 +6271,21 @@ components:
               - formula-mf
               - gp2-mf
               - fsae-mf
+            saved:
+              type: 'null'
+            setup:
+              type: 'null'
+        - type: object
+          title: a saved set-up
+          required:
+          - saved
+          properties:
+            preset:
+              type: 'null'
+            saved:
+              type: string
+              description: 'A saved version of the set-up library: `name@3`, or `name` for its latest (with tokens in the library, the request needs a bearer token of role `read`).'
+              pattern: ^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$
             setup:
               type: 'null'
       description: |-
@@ -6130,6 +6637,14 @@ components:
         static_loads:
           $ref: '#/components/schemas/AxleLoads'
           description: Static axle loads Z_1^0 = m g a2/l, Z_2^0 = m g a1/l, N.
+    SetUpAnalysisWithProvenance:
+      allOf:
+      - $ref: '#/components/schemas/SetUpAnalysis'
+      - type: object
+        properties:
+          provenance:
+            $ref: '#/components/schemas/SavedProvenance'
+      description: SetUpAnalysis, with the saved version it was computed from
     SetUpPatch:
       type: object
       description: |-
@@ -6275,7 +6790,7 @@ components:
           patch:
             oneOf:
             - $ref: '#/components/schemas/SetUpPatch'
-              description: 'With `preset` only: a JSON Merge Patch of the preset''s set-up.'
+              description: 'With `preset` or `saved` only: a JSON Merge Patch of that set-up.'
             - type: 'null'
           preset:
             type:
@@ -6299,6 +6814,12 @@ components:
             description: Relative tolerance of the integrator's local error; default 1e-6.
             maximum: 0.001
             minimum: 1e-10
+          saved:
+            type:
+            - string
+            - 'null'
+            description: 'A saved version of the set-up library: `name@3`, or `name` for its latest (with tokens in the library, the request needs a bearer token of role `read`).'
+            pattern: ^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$
           setup:
             oneOf:
             - $ref: '#/components/schemas/SetUp'
@@ -6314,6 +6835,8 @@ components:
             patch:
               type: 'null'
             preset:
+              type: 'null'
+            saved:
               type: 'null'
             setup:
               $ref: '#/components/schemas/SetUp'
@@ -6332,6 +6855,21 @@ components:
               - formula-mf
               - gp2-mf
               - fsae-mf
+            saved:
+              type: 'null'
+            setup:
+              type: 'null'
+        - type: object
+          title: a saved set-up
+          required:
+          - saved
+          properties:
+            preset:
+              type: 'null'
+            saved:
+              type: string
+              description: 'A saved version of the set-up library: `name@3`, or `name` for its latest (with tokens in the library, the request needs a bearer token of role `read`).'
+              pattern: ^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$
             setup:
               type: 'null'
       description: |-
@@ -6355,6 +6893,14 @@ components:
         trajectory:
           $ref: '#/components/schemas/Trajectory'
           description: The path of G.
+    SimulationResultWithProvenance:
+      allOf:
+      - $ref: '#/components/schemas/SimulationResult'
+      - type: object
+        properties:
+          provenance:
+            $ref: '#/components/schemas/SavedProvenance'
+      description: SimulationResult, with the saved version it was computed from
     SimulationStats:
       type: object
       description: How the integration went.
@@ -6413,7 +6959,7 @@ components:
           patch:
             oneOf:
             - $ref: '#/components/schemas/SetUpPatch'
-              description: 'With `preset` only: a JSON Merge Patch of the preset''s set-up.'
+              description: 'With `preset` or `saved` only: a JSON Merge Patch of that set-up.'
             - type: 'null'
           preset:
             type:
@@ -6429,6 +6975,12 @@ components:
             - gp2-mf
             - fsae-mf
             - null
+          saved:
+            type:
+            - string
+            - 'null'
+            description: 'A saved version of the set-up library: `name@3`, or `name` for its latest (with tokens in the library, the request needs a bearer token of role `read`).'
+            pattern: ^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$
           setup:
             oneOf:
             - $ref: '#/components/schemas/SetUp'
@@ -6451,6 +7003,8 @@ components:
               type: 'null'
             preset:
               type: 'null'
+            saved:
+              type: 'null'
             setup:
               $ref: '#/components/schemas/SetUp'
         - type: object
@@ -6468,6 +7022,21 @@ components:
               - formula-mf
               - gp2-mf
               - fsae-mf
+            saved:
+              type: 'null'
+            setup:
+              type: 'null'
+        - type: object
+          title: a saved set-up
+          required:
+          - saved
+          properties:
+            preset:
+              type: 'null'
+            saved:
+              type: string
+              description: 'A saved version of the set-up library: `name@3`, or `name` for its latest (with tokens in the library, the request needs a bearer token of role `read`).'
+              pattern: ^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$
             setup:
               type: 'null'
       - oneOf:
@@ -6796,7 +7365,7 @@ components:
           patch:
             oneOf:
             - $ref: '#/components/schemas/SetUpPatch'
-              description: 'With `preset` only: a JSON Merge Patch of the preset''s set-up.'
+              description: 'With `preset` or `saved` only: a JSON Merge Patch of that set-up.'
             - type: 'null'
           preset:
             type:
@@ -6812,6 +7381,12 @@ components:
             - gp2-mf
             - fsae-mf
             - null
+          saved:
+            type:
+            - string
+            - 'null'
+            description: 'A saved version of the set-up library: `name@3`, or `name` for its latest (with tokens in the library, the request needs a bearer token of role `read`).'
+            pattern: ^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$
           setup:
             oneOf:
             - $ref: '#/components/schemas/SetUp'
@@ -6840,6 +7415,8 @@ components:
               type: 'null'
             preset:
               type: 'null'
+            saved:
+              type: 'null'
             setup:
               $ref: '#/components/schemas/SetUp'
         - type: object
@@ -6857,6 +7434,21 @@ components:
               - formula-mf
               - gp2-mf
               - fsae-mf
+            saved:
+              type: 'null'
+            setup:
+              type: 'null'
+        - type: object
+          title: a saved set-up
+          required:
+          - saved
+          properties:
+            preset:
+              type: 'null'
+            saved:
+              type: string
+              description: 'A saved version of the set-up library: `name@3`, or `name` for its latest (with tokens in the library, the request needs a bearer token of role `read`).'
+              pattern: ^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$
             setup:
               type: 'null'
       description: |-
@@ -7002,6 +7594,9 @@ components:
           items:
             $ref: '#/components/schemas/SweptField'
           description: The swept fields, in the request's order.
+        provenance:
+          $ref: '#/components/schemas/SavedProvenance'
+          description: The saved version swept (absent for a posted set-up or a preset).
         results:
           type: array
           items:
@@ -7625,7 +8220,7 @@ components:
           patch:
             oneOf:
             - $ref: '#/components/schemas/SetUpPatch'
-              description: 'With `preset` only: a JSON Merge Patch of the preset''s set-up.'
+              description: 'With `preset` or `saved` only: a JSON Merge Patch of that set-up.'
             - type: 'null'
           preset:
             type:
@@ -7641,6 +8236,12 @@ components:
             - gp2-mf
             - fsae-mf
             - null
+          saved:
+            type:
+            - string
+            - 'null'
+            description: 'A saved version of the set-up library: `name@3`, or `name` for its latest (with tokens in the library, the request needs a bearer token of role `read`).'
+            pattern: ^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$
           setup:
             oneOf:
             - $ref: '#/components/schemas/SetUp'
@@ -7673,6 +8274,8 @@ components:
               type: 'null'
             preset:
               type: 'null'
+            saved:
+              type: 'null'
             setup:
               $ref: '#/components/schemas/SetUp'
         - type: object
@@ -7690,6 +8293,21 @@ components:
               - formula-mf
               - gp2-mf
               - fsae-mf
+            saved:
+              type: 'null'
+            setup:
+              type: 'null'
+        - type: object
+          title: a saved set-up
+          required:
+          - saved
+          properties:
+            preset:
+              type: 'null'
+            saved:
+              type: string
+              description: 'A saved version of the set-up library: `name@3`, or `name` for its latest (with tokens in the library, the request needs a bearer token of role `read`).'
+              pattern: ^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$
             setup:
               type: 'null'
       description: |-
@@ -7745,6 +8363,11 @@ components:
           type: number
           format: double
           description: Pseudo longitudinal acceleration a_x^p, m/s².
+        saved:
+          $ref: '#/components/schemas/SavedRef'
+          description: |-
+            The saved version the set-up is (or was patched from); absent for a posted
+            set-up or a preset.
         setup:
           $ref: '#/components/schemas/SetUp'
           description: The validated set-up, defaults filled in.
