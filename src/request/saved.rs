@@ -72,11 +72,15 @@ impl SavedSetUps {
 
 /// The `saved` members of a body that are valid addresses, with their paths: the
 /// body's own and each `entries[k]`'s (a comparison). A `saved` that is not a string
-/// or not an address is left to the body's validation, which names it.
+/// or not an address, or beside a `setup` or `preset` (refused whatever the version),
+/// is left to the body's validation, which names it; nothing is read for it.
 pub fn saved_members(body: &Value) -> Vec<(String, Address)> {
     let mut members = Vec::new();
     let mut look = |object: &Value, path: String| {
+        let given = |member: &str| object.get(member).is_some_and(|v| !v.is_null());
         if let Some(Value::String(text)) = object.get("saved")
+            && !given("setup")
+            && !given("preset")
             && let Ok(address) = text.parse::<Address>()
         {
             members.push((path, address));
@@ -107,7 +111,8 @@ mod tests {
     #[test]
     fn members_are_found_at_the_top_and_in_entries() {
         let body = json!({"saved": "a@2", "entries": [
-            {"saved": "b"}, {"preset": "formula"}, {"saved": "bad@0"}, {"saved": 3}]});
+            {"saved": "b", "setup": null}, {"preset": "formula"}, {"saved": "bad@0"},
+            {"saved": 3}, {"saved": "c", "preset": "gp2"}]});
         let found: Vec<(String, String)> = saved_members(&body)
             .into_iter()
             .map(|(p, a)| (p, a.to_string()))

@@ -14,7 +14,7 @@ import os
 import re
 
 import schemathesis
-from schemathesis.specs.openapi.checks import positive_data_acceptance
+from schemathesis.specs.openapi.checks import negative_data_rejection, positive_data_acceptance
 
 
 @schemathesis.deserializer("application/x-ndjson")
@@ -75,7 +75,7 @@ DOCUMENTED_CODES += [
 ]
 # issue 13: a compute body's `saved` set-up is library state as well: it may have been
 # deleted by an earlier request of the run (410); a name that is not there is a 404,
-# which schemathesis accepts (map_body below points most at the seeded one)
+# which schemathesis accepts (before_call below points them at the seeded one)
 COMPUTE_WITH_CAR = {"POST /v1/map", "POST /v1/map/stream", "POST /v1/compare", "POST /v1/compare/stream",
                     "POST /v1/solve", "POST /v1/setup/analyze", "POST /v1/sweep", "POST /v1/sweep/stream",
                     "POST /v1/ymd", "POST /v1/ymd/stream", "POST /v1/sensitivity", "POST /v1/simulate",
@@ -229,10 +229,12 @@ def documented_refusal(case, response):
 #
 # run.sh saves SEEDED (the formula preset) before the run. A generated `saved` address
 # names a set-up that almost never exists (a 404, which is a documented answer but
-# computes nothing), so every generated address is pointed at the seeded set-up, its
-# latest or its version 1 as the address had a version or not: the compute paths with
-# a saved set-up are then what the run exercises. Anything but a valid address string
-# (a negative case's) is left as generated.
+# computes nothing) or one the run created and deleted (410), so every generated
+# address is pointed at the seeded set-up, its latest or its version 1 as the address
+# had a version or not: the compute paths with a saved set-up are then what the run
+# exercises. `before_call` sees every case (the coverage phase's as well, which
+# `map_body` does not); anything but a valid address string (a negative case's) is
+# left as generated, so a negative case stays negative.
 SEEDED = "schemathesis-seed"
 ADDRESS = re.compile(r"^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$")
 
@@ -244,14 +246,16 @@ def _seeded(value):
 
 
 @schemathesis.hook
-def map_body(ctx, body):
-    if isinstance(body, dict):
-        if "saved" in body:
-            body["saved"] = _seeded(body["saved"])
-        for entry in body.get("entries") or []:
-            if isinstance(entry, dict) and "saved" in entry:
-                entry["saved"] = _seeded(entry["saved"])
-    return body
+def before_call(ctx, case, kwargs):
+    body = case.body
+    if not isinstance(body, dict) or case.path.startswith("/v1/setups/diff"):
+        return
+    if "saved" in body:
+        body["saved"] = _seeded(body["saved"])
+    entries = body.get("entries")
+    for entry in entries if isinstance(entries, list) else []:
+        if isinstance(entry, dict) and "saved" in entry:
+            entry["saved"] = _seeded(entry["saved"])
 
 
 @schemathesis.check
@@ -268,3 +272,17 @@ def positive_data_acceptance_but_documented_refusals(ctx, response, case):
                                         "error": response.json()["error"]}) + "\n")
             return True
     return positive_data_acceptance(ctx, response, case)
+
+
+@schemathesis.check
+def negative_data_rejection_but_library_state(ctx, response, case):
+    """ST201 (schema-invalid request accepted), except that a 410 `setup_gone` is a
+    refusal too: a `saved` set-up deleted earlier in the run is refused as such before
+    the body's other errors are looked at (as an unknown preset is a 404 at once)."""
+    if response.status_code == 410:
+        try:
+            if response.json()["error"]["code"] == "setup_gone":
+                return True
+        except (ValueError, KeyError, TypeError):
+            pass
+    return negative_data_rejection(ctx, response, case)

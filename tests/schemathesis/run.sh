@@ -91,7 +91,7 @@ PY
 echo "-- schema-invalid requests: $negative_examples examples per operation"
 (cd "$out" && timeout 600 "$venv/bin/schemathesis" run "$base/openapi.json" "${common[@]}" --mode negative \
   --max-examples "$negative_examples" \
-  --checks not_a_server_error,status_code_conformance,content_type_conformance,response_headers_conformance,response_schema_conformance,negative_data_rejection \
+  --checks not_a_server_error,status_code_conformance,content_type_conformance,response_headers_conformance,response_schema_conformance,negative_data_rejection_but_library_state \
   --report junit --report-junit-path "$out/negative.xml") | tee "$out/negative.txt" || status=1
 
 echo "-- accepted schema-valid compute requests (server log, lines $first to $last)"
