@@ -14,7 +14,7 @@ import os
 import re
 
 import schemathesis
-from schemathesis.specs.openapi.checks import positive_data_acceptance
+from schemathesis.specs.openapi.checks import negative_data_rejection, positive_data_acceptance
 
 
 @schemathesis.deserializer("application/x-ndjson")
@@ -73,6 +73,14 @@ DOCUMENTED_CODES += [
     for code in ["setup_gone", "setup_deleted", "setup_not_deleted", "precondition_failed",
                  "precondition_required"]
 ]
+# issue 13: a compute body's `saved` set-up is library state as well: it may have been
+# deleted by an earlier request of the run (410); a name that is not there is a 404,
+# which schemathesis accepts (before_call below points them at the seeded one)
+COMPUTE_WITH_CAR = {"POST /v1/map", "POST /v1/map/stream", "POST /v1/compare", "POST /v1/compare/stream",
+                    "POST /v1/solve", "POST /v1/setup/analyze", "POST /v1/sweep", "POST /v1/sweep/stream",
+                    "POST /v1/ymd", "POST /v1/ymd/stream", "POST /v1/sensitivity", "POST /v1/simulate",
+                    "POST /v1/frequency-response"}
+DOCUMENTED_CODES += [("the library's state", COMPUTE_WITH_CAR, "setup_gone")]
 
 # `invalid_input` answers are documented when every field error is one of these,
 # each a rule that relates a value to another value or to a text, which JSON Schema
@@ -81,7 +89,7 @@ DOCUMENTED_CODES += [
 # rule, and the patch is `type: object` in the schema (what the merged set-up must be
 # depends on the preset it patches).
 PATCH = ("a preset's patch (the merged set-up's rules)",
-         re.compile(r" \(in preset `[\w-]+` with the patch applied\)$"))
+         re.compile(r" \(in (preset `[\w-]+`|saved set-up `[A-Za-z0-9._ -]+@\d+`) with the patch applied\)$"))
 # (category, operations or None for any, path, message)
 FIELD_RULES = [
     # model.md section 2 and the grid: one member bounded by another
@@ -131,6 +139,11 @@ FIELD_RULES = [
      r"^output_step_s$", r"^gives \d+ output samples \(duration_s/output_step_s \+ 1\), more than "),
     ("a member bounded by another", {"POST /v1/frequency-response"},
      r"^frequencies_hz\.to$", r"^must be at least from = "),
+]
+# issue 13: `diff` fits the address pattern but is the route /v1/setups/diff, never a
+# set-up's name (JSON Schema's pattern has no portable "but not")
+FIELD_RULES += [
+    ("the name `diff` (a route)", None, r"(^|\.)saved$", r"^`diff` is not a set-up name"),
 ]
 FIELD_RULES = [(c, ops, re.compile(p), re.compile(m)) for c, ops, p, m in FIELD_RULES]
 NAME_PATTERN = r"[A-Za-z0-9._ -]{1,100}"
@@ -212,6 +225,39 @@ def documented_refusal(case, response):
     return None if None in categories else categories
 
 
+# -- A saved set-up that exists -------------------------------------------------------
+#
+# run.sh saves SEEDED (the formula preset) before the run. A generated `saved` address
+# names a set-up that almost never exists (a 404, which is a documented answer but
+# computes nothing) or one the run created and deleted (410), so every generated
+# address is pointed at the seeded set-up, its latest or its version 1 as the address
+# had a version or not: the compute paths with a saved set-up are then what the run
+# exercises. `before_call` sees every case (the coverage phase's as well, which
+# `map_body` does not); anything but a valid address string (a negative case's) is
+# left as generated, so a negative case stays negative.
+SEEDED = "schemathesis-seed"
+ADDRESS = re.compile(r"^[A-Za-z0-9._ -]{1,100}(@[1-9][0-9]{0,17})?$")
+
+
+def _seeded(value):
+    if isinstance(value, str) and ADDRESS.fullmatch(value):
+        return SEEDED + ("@1" if "@" in value else "")
+    return value
+
+
+@schemathesis.hook
+def before_call(ctx, case, kwargs):
+    body = case.body
+    if not isinstance(body, dict) or case.path.startswith("/v1/setups/diff"):
+        return
+    if "saved" in body:
+        body["saved"] = _seeded(body["saved"])
+    entries = body.get("entries")
+    for entry in entries if isinstance(entries, list) else []:
+        if isinstance(entry, dict) and "saved" in entry:
+            entry["saved"] = _seeded(entry["saved"])
+
+
 @schemathesis.check
 def positive_data_acceptance_but_documented_refusals(ctx, response, case):
     """ST202 (schema-valid request refused), except the documented refusals above."""
@@ -226,3 +272,17 @@ def positive_data_acceptance_but_documented_refusals(ctx, response, case):
                                         "error": response.json()["error"]}) + "\n")
             return True
     return positive_data_acceptance(ctx, response, case)
+
+
+@schemathesis.check
+def negative_data_rejection_but_library_state(ctx, response, case):
+    """ST201 (schema-invalid request accepted), except that a 410 `setup_gone` is a
+    refusal too: a `saved` set-up deleted earlier in the run is refused as such before
+    the body's other errors are looked at (as an unknown preset is a 404 at once)."""
+    if response.status_code == 410:
+        try:
+            if response.json()["error"]["code"] == "setup_gone":
+                return True
+        except (ValueError, KeyError, TypeError):
+            pass
+    return negative_data_rejection(ctx, response, case)

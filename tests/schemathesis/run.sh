@@ -48,6 +48,10 @@ pid=$!
 trap 'kill "$pid" 2>/dev/null || true; wait "$pid" 2>/dev/null || true' EXIT
 for _ in $(seq 100); do curl -sf "$base/healthz" >/dev/null && break; sleep 0.1; done
 curl -sf "$base/healthz" >/dev/null || { echo "the server did not start"; cat "$log"; exit 1; }
+# The saved set-up hooks.py points generated `saved` addresses at (issue 13).
+curl -sf -X PUT "$base/v1/setups/schemathesis-seed" -H 'content-type: application/json' \
+  --data '{"preset": "formula", "note": "seeded by run.sh"}' >/dev/null \
+  || { echo "could not seed the library"; cat "$log"; exit 1; }
 
 export PYTHONPATH="$PWD/tests/schemathesis" SCHEMATHESIS_HOOKS=hooks
 common=(--no-color --seed 1 --workers 1 --continue-on-failure --request-timeout 60 --generation-database none
@@ -87,7 +91,7 @@ PY
 echo "-- schema-invalid requests: $negative_examples examples per operation"
 (cd "$out" && timeout 600 "$venv/bin/schemathesis" run "$base/openapi.json" "${common[@]}" --mode negative \
   --max-examples "$negative_examples" \
-  --checks not_a_server_error,status_code_conformance,content_type_conformance,response_headers_conformance,response_schema_conformance,negative_data_rejection \
+  --checks not_a_server_error,status_code_conformance,content_type_conformance,response_headers_conformance,response_schema_conformance,negative_data_rejection_but_library_state \
   --report junit --report-junit-path "$out/negative.xml") | tee "$out/negative.txt" || status=1
 
 echo "-- accepted schema-valid compute requests (server log, lines $first to $last)"
