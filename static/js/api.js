@@ -29,6 +29,50 @@ export class ApiError extends Error {
   }
 }
 
+// ---------- the set-up library ----------
+
+const TOKEN_KEY = 'gripmap.libraryToken';
+
+/** The library token of this tab (session storage: it goes with the tab), or ''. */
+export function libraryToken() {
+  try {
+    return sessionStorage.getItem(TOKEN_KEY) || '';
+  } catch {
+    return '';
+  }
+}
+
+/** Keeps (or, with '', forgets) the library token for this tab. */
+export function setLibraryToken(token) {
+  try {
+    if (token) sessionStorage.setItem(TOKEN_KEY, token);
+    else sessionStorage.removeItem(TOKEN_KEY);
+  } catch {
+    // storage refused (private mode): the token lasts until the page closes
+  }
+}
+
+/**
+ * A request of the library (`/v1/setups…`): JSON in and out, `Authorization: Bearer`
+ * when the tab holds a token, `If-Match` when given. Answers `{body, etag, status}`;
+ * an error is an ApiError whose `etag` is the answer's (a 412 names the latest version's).
+ */
+export async function library(path, { method = 'GET', body, ifMatch, signal } = {}) {
+  const headers = { accept: 'application/json' };
+  if (body !== undefined) headers['content-type'] = 'application/json';
+  if (ifMatch) headers['if-match'] = ifMatch;
+  const token = libraryToken();
+  if (token) headers.authorization = `Bearer ${token}`;
+  const response = await fetch(path, { method, headers, body: body === undefined ? undefined : JSON.stringify(body), signal });
+  const etag = response.headers.get('etag');
+  if (!response.ok) {
+    const err = await ApiError.from(response);
+    err.etag = etag;
+    throw err;
+  }
+  return { body: await response.json(), etag, status: response.status };
+}
+
 async function request(path, options) {
   const response = await fetch(path, options);
   if (!response.ok) throw await ApiError.from(response);

@@ -464,3 +464,52 @@ test('a CSV log\'s columns by their header names, quotes and CRLF as the server 
   assert.equal(sample.delta_deg.length, sample.t.length);
   assert.equal(sample.t.length, 2001);
 });
+
+test('library: names and tags as the server takes them, addresses, the list query', async () => {
+  const L = await import('../../static/js/library-data.js');
+  assert.equal(L.nameProblem('monza-fp2 v.2_b'), null);
+  assert.match(L.nameProblem(''), /name/);
+  assert.match(L.nameProblem('monza/fp2'), /letters A–Z a–z, digits 0–9, space.*got “monza\/fp2”/);
+  assert.match(L.nameProblem('x'.repeat(101)), /1–100 characters/);
+  assert.match(L.nameProblem('Diff'), /diff/);
+  assert.deepEqual(L.parseTags('monza, fp2 monza  wet:track'), ['monza', 'fp2', 'wet:track']);
+  assert.deepEqual(L.parseTags(''), []);
+  assert.throws(() => L.parseTags('ok, bad/tag'), /got “bad\/tag”/);
+  assert.equal(L.address('monza', 3), 'monza@3');
+  assert.equal(L.setupPath('my car', 'versions', 3), '/v1/setups/my%20car/versions/3');
+  assert.equal(L.listPath({ prefix: 'mon', tag: '', cursor: '' }), '/v1/setups?prefix=mon&limit=20');
+  assert.equal(L.listPath({ tag: 'fp2', cursor: 'abc', limit: 5 }), '/v1/setups?tag=fp2&cursor=abc&limit=5');
+  assert.equal(L.etagVersion('"4-9f2c"'), 4);
+  assert.equal(L.etagVersion('junk'), null);
+  assert.equal(L.when('2026-12-17T06:40:12.123Z'), '2026-12-17 06:40 UTC');
+});
+
+test('library: a diff in the form\'s words and units, both values', async () => {
+  const L = await import('../../static/js/library-data.js');
+  const rows = L.diffRows([
+    { path: 'rear.roll_stiffness', a: 100000, b: 120000, unit: 'N m/rad' },
+    { path: 'front_weight_fraction', a: 0.44, b: 0.46, unit: '' },
+    { path: 'driveline.differential.type', a: 'open', b: null },
+    { path: 'front.tire.tir', a: 'x'.repeat(500), b: 'y' },
+  ]);
+  assert.deepEqual(rows[0], { path: 'rear.roll_stiffness', label: 'Rear roll stiffness', a: '100', b: '120', unit: 'kN·m/rad' });
+  assert.deepEqual([rows[1].label, rows[1].a, rows[1].b, rows[1].unit], ['Weight on front axle', '44', '46', '%']);
+  // A field the form has no words for keeps its path and the server's unit; a missing value is a dash.
+  assert.deepEqual([rows[2].label, rows[2].a, rows[2].b], ['driveline.differential.type', 'open', '—']);
+  // A tyre file's text is cut short, with its length.
+  assert.match(rows[3].a, /… \(500 characters\)$/);
+});
+
+test('library: a conflict and the errors in words', async () => {
+  const L = await import('../../static/js/library-data.js');
+  assert.equal(L.conflictMessage({ name: 'monza', version: 4, author: 'pit-wall', note: '' }), 'pit-wall saved version 4 of monza meanwhile — load it, or save yours on top of it as version 5');
+  assert.match(L.conflictMessage({ name: 'monza', version: 2, author: 'local', note: 'stiffer rear' }), /local saved version 2 of monza meanwhile \(“stiffer rear”\)/);
+  const err = (code, message = '') => ({ code, message, status: 0 });
+  assert.equal(L.libraryMessage(err('version_not_found'), { name: 'monza', version: 99 }), 'monza@99 does not exist: monza has no version 99');
+  assert.match(L.libraryMessage(err('setup_gone'), { name: 'monza' }), /monza was deleted \(an admin can restore it\)/);
+  assert.match(L.libraryMessage(err('setup_not_found'), { name: 'nope' }), /No saved set-up is called “nope”/);
+  assert.match(L.libraryMessage(err('insufficient_role'), { action: 'save' }), /role is too low.*write token/);
+  assert.match(L.libraryMessage(err('unauthorized')), /needs a token/);
+  assert.match(L.libraryMessage(err('invalid_path')), /letters A–Z/);
+  assert.equal(L.libraryMessage(err('other', 'as the server says')), 'as the server says');
+});
