@@ -22,6 +22,7 @@ import { Tyres } from './tyres.js';
 import { Ymd } from './ymd.js';
 import { WhatToChange } from './change.js';
 import { Manoeuvre } from './manoeuvre.js';
+import { Library } from './library.js';
 import { distribute, noErrors } from './errors.js';
 import { esc } from './html.js';
 import { plotly2d } from './figures/plotly.js';
@@ -628,6 +629,23 @@ const manoeuvre = new Manoeuvre({
   units: () => new U.Units(store.state ? store.state.units : undefined),
   shown: () => currentTab() === 'manoeuvre',
 });
+// The set-up library: a version goes into compare as a new entry beside the selected
+// one (in its condition, on its preset for the share link), or into the selected one.
+const libraryPanel = new Library({
+  selected: () => ({ setup: active().setup, label: active().label }),
+  compare: (label, setup) => {
+    if (!roomFor(store.state.entries.length, 1)) return false;
+    const a = active();
+    addEntries([{ label, base: a.base, setup: S.clone(setup), ax: a.ax }], { select: false });
+    return true;
+  },
+  load: (label, setup) => store.update((s) => {
+    const e = active(s);
+    e.setup = S.clone(setup);
+    e.label = label;
+    delete s.unread[e.id];
+  }),
+});
 // The form names the built-in tyres once their list is here.
 tyres.onNames = () => store.state && fillEntry(store.state);
 for (const b of document.querySelectorAll('.tabs button')) b.addEventListener('click', () => showTab(b.dataset.tab));
@@ -672,7 +690,7 @@ async function start() {
     manoeuvre.setBounds(doc);
     document.body.dataset.bounds = doc ? 'served' : 'none';
   });
-  window.gripmap = { get state() { return store.state; }, get result() { return view.result; }, view, store, change };
+  window.gripmap = { get state() { return store.state; }, get result() { return view.result; }, view, store, change, library: libraryPanel };
   await compute(early);
   // The names of the built-in tyres, for the form (after the first MAP: not its cost).
   tyres.loadCatalogue().catch((err) => console.warn('no tyre list:', err.message));

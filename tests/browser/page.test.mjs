@@ -1648,6 +1648,135 @@ await step('stability: gp2\'s unstable parts dashed, its loss points marked, the
   await ctx.close();
 });
 
+await step('library: save, a second version, a conflict between two tabs (412, then on top), history of 3, diff v1 with v2, v1 into compare, errors in words, three sizes', async () => {
+  const ctx = await newContext({ viewport: { width: 1600, height: 1000 } });
+  const mine = [];
+  // The 412 and the 404 below are provoked on purpose; nothing else may fail.
+  const watch = (p, who) => {
+    p.setDefaultTimeout(STEP_TIMEOUT);
+    p.on('console', (m) => m.type() === 'error' && !/status of (412|404)/.test(m.text()) && mine.push(`console error (${who}): ${m.text()}`));
+    p.on('pageerror', (e) => mine.push(`page error (${who}): ${e.message}`));
+    p.on('requestfailed', (r) => !/ERR_ABORTED/.test(r.failure()?.errorText || '') && mine.push(`request failed (${who}): ${r.url()}`));
+    p.on('response', (r) => r.status() >= 400 && ![412, 404].includes(r.status()) && mine.push(`HTTP ${r.status()} (${who}) for ${r.url()}`));
+  };
+  const open = async (who) => {
+    const p = await ctx.newPage();
+    watch(p, who);
+    await p.goto(`${BASE}/`);
+    await p.waitForFunction(() => document.body.dataset.status === 'ready');
+    await p.click('#library-block > summary');
+    return p;
+  };
+  const set = async (p, selector, value) => {
+    await p.fill(selector, String(value));
+    await p.locator(selector).dispatchEvent('change');
+  };
+  const saved = (p, label) => p.waitForFunction((l) => document.body.dataset.library === `saved ${l}`, label);
+  const server = (p, path) => p.evaluate((u) => fetch(u).then((r) => r.json()), path);
+  const name = `browser-test ${Date.now()}`; // a fresh name even on a library kept between runs
+  const path = `/v1/setups/${encodeURIComponent(name)}`;
+
+  // Tab 1 saves the default set-up: version 1.
+  const p1 = await open('tab 1');
+  await p1.fill('#lib-name', 'monza/fp2');
+  check(/letters A–Z a–z, digits 0–9, space/.test(await p1.textContent('#lib-save-hint')), `an invalid name is not explained: ${await p1.textContent('#lib-save-hint')}`);
+  await p1.fill('#lib-name', name);
+  await p1.fill('#lib-tags', 'browser-test, monza');
+  await p1.fill('#lib-note', 'baseline');
+  await p1.click('#lib-save');
+  await saved(p1, `${name}@1`);
+  const v1 = await server(p1, path);
+  check(v1.version === 1 && v1.note === 'baseline' && v1.tags.includes('monza') && v1.author, `version 1 on the server: ${JSON.stringify({ ...v1, setup: undefined })}`);
+  check((await p1.textContent('#lib-save')) === 'Save as version 2', `the save button after a save: ${await p1.textContent('#lib-save')}`);
+
+  // Tab 2 finds it by prefix and tag, and loads it into its selected set-up.
+  const p2 = await open('tab 2');
+  await p2.fill('#lib-prefix', name.slice(0, 14));
+  await p2.fill('#lib-tag', 'monza');
+  await p2.click('#lib-search');
+  const item = p2.locator(`#lib-list li[data-name="${name}"]`);
+  await item.waitFor();
+  check(/v1/.test(await item.textContent()) && /UTC/.test(await item.textContent()), `the list's item: ${await item.textContent()}`);
+  await item.locator('button[data-act="load"]').click();
+  await p2.waitForFunction((l) => document.getElementById('lib-list-status').textContent.includes(`Loaded ${l}`), `${name}@1`);
+  const loaded = await p2.evaluate(() => ({ label: window.gripmap.state.entries[window.gripmap.state.active].label, n: window.gripmap.state.entries.length, name: document.getElementById('lib-name').value }));
+  check(loaded.label === `${name}@1` && loaded.n === 1 && loaded.name === name, `tab 2 loaded ${JSON.stringify(loaded)}`);
+
+  // Tab 1 stiffens the rear and saves version 2 (201) …
+  await set(p1, 'input[name="rear.roll_stiffness"]', 123);
+  await p1.fill('#lib-note', 'stiffer rear');
+  await p1.click('#lib-save');
+  await saved(p1, `${name}@2`);
+  // … tab 2, which read version 1, softens the front and saves: 412, said in words.
+  await set(p2, 'input[name="front.roll_stiffness"]', 61);
+  await p2.fill('#lib-note', 'softer front');
+  await p2.click('#lib-save');
+  await p2.waitForFunction(() => document.body.dataset.library === 'conflict');
+  const conflict = await p2.textContent('#lib-conflict-text');
+  check(conflict.includes(`saved version 2 of ${name} meanwhile`) && /load it, or save yours on top of it as version 3/.test(conflict), `the 412 message: ${conflict}`);
+  await p2.screenshot({ path: join(ARTIFACTS, '15-library-conflict.png') });
+  check((await p2.textContent('#lib-conflict-save')) === 'Save mine as version 3', 'no way to save on top');
+  await p2.click('#lib-conflict-save');
+  await saved(p2, `${name}@3`);
+  const v3 = await server(p2, path);
+  check(v3.version === 3 && v3.note === 'softer front' && v3.setup.front.roll_stiffness === 61000 && v3.setup.rear.roll_stiffness === v1.setup.rear.roll_stiffness, `version 3: ${JSON.stringify({ front: v3.setup.front.roll_stiffness, rear: v3.setup.rear.roll_stiffness, note: v3.note })}`);
+
+  // Tab 1: the history lists 3 versions, newest first, with who and why.
+  await p1.fill('#lib-prefix', name);
+  await p1.fill('#lib-tag', '');
+  await p1.click('#lib-search');
+  await p1.locator(`#lib-list li[data-name="${name}"] button[data-act="history"]`).click();
+  await p1.waitForFunction(() => document.querySelectorAll('#lib-versions li').length === 3);
+  const history = await p1.$$eval('#lib-versions li', (lis) => lis.map((li) => li.textContent.replace(/\s+/g, ' ').trim()));
+  check(/^v3 .*softer front/.test(history[0]) && /^v2 .*stiffer rear/.test(history[1]) && /^v1 .*baseline/.test(history[2]), `history: ${JSON.stringify(history)}`);
+
+  // Diff v1 with v2: the rear roll stiffness in the form's words, both values in kN·m/rad.
+  await p1.selectOption('#lib-diff-a', '1');
+  await p1.selectOption('#lib-diff-b', '2');
+  await p1.click('#lib-diff');
+  const row = p1.locator('#lib-diff-out tr[data-path="rear.roll_stiffness"]');
+  await row.waitFor();
+  const cells = await row.locator('th, td').allTextContents();
+  const before = v1.setup.rear.roll_stiffness / 1000;
+  check(cells[0] === 'Rear roll stiffness' && cells[1] === `${before} kN·m/rad` && cells[2] === '123 kN·m/rad', `diff row: ${JSON.stringify(cells)}`);
+  check((await p1.locator('#lib-diff-out tbody tr').count()) === 1, `diff v1 v2 has other rows: ${await p1.textContent('#lib-diff-out')}`);
+
+  // v1 into compare: a new entry name@1 beside the selected one, the set-up as saved.
+  const beforeCompare = await p1.evaluate(() => ({ n: window.gripmap.state.entries.length, active: window.gripmap.state.active, label: window.gripmap.state.entries[window.gripmap.state.active].label }));
+  await p1.click('#lib-versions button[data-act="compare"][data-version="1"]');
+  await p1.waitForFunction((n) => window.gripmap.state.entries.length === n + 1, beforeCompare.n);
+  const after = await p1.evaluate((l) => ({ entry: window.gripmap.state.entries.find((e) => e.label === l), active: window.gripmap.state.active, label: window.gripmap.state.entries[window.gripmap.state.active].label }), `${name}@1`);
+  check(after.entry && JSON.stringify(after.entry.setup) === JSON.stringify(v1.setup), `the compare entry ${name}@1 is not version 1 as saved`);
+  check(after.active === beforeCompare.active && after.label === beforeCompare.label, `the selected set-up changed: ${JSON.stringify([beforeCompare, after.label])}`);
+  check((await p1.locator('#entries .entry').count()) === beforeCompare.n + 1 && (await p1.textContent('#entries')).includes(`${name}@1`), 'no chip for the new entry');
+
+  // Errors in words: a version that does not exist is named.
+  await p1.fill('#lib-address', `${name}@99`);
+  await p1.click('#lib-address-compare');
+  await p1.waitForFunction((l) => document.getElementById('lib-list-status').textContent.includes(`${l}@99 does not exist`), name);
+
+  // Three sizes: the panel (in the drawer below 1100 px) with nothing scrolling sideways.
+  for (const [width, height] of [[1600, 1000], [1024, 768], [390, 844]]) {
+    await p1.setViewportSize({ width, height });
+    await p1.waitForTimeout(300);
+    if (width <= 1100) {
+      await p1.click('#drawer-toggle');
+      await p1.waitForFunction(() => document.getElementById('controls').getBoundingClientRect().left >= 0);
+    }
+    await p1.locator('#lib-history').scrollIntoViewIfNeeded();
+    const sideways = await p1.evaluate(() => [document.documentElement, document.body, document.getElementById('controls'), document.getElementById('library-block')].filter((el) => el.scrollWidth > el.clientWidth + 1).map((el) => `${el.id || el.tagName}: ${el.scrollWidth} > ${el.clientWidth}`));
+    check(sideways.length === 0, `${width}×${height} scrolls sideways: ${sideways.join(', ')}`);
+    check(await p1.isVisible('#lib-diff'), `${width}: the diff button is not visible`);
+    await p1.screenshot({ path: join(ARTIFACTS, `15-library-${width}x${height}.png`) });
+    if (width <= 1100) {
+      await p1.click('#drawer-close');
+      await p1.waitForFunction(() => getComputedStyle(document.getElementById('controls')).visibility === 'hidden');
+    }
+  }
+  await ctx.close();
+  check(mine.length === 0, mine.join('\n'));
+});
+
 await step('no console errors, page errors or failed requests', async () => {
   check(problems.length === 0, problems.join('\n'));
 });
