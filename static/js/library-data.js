@@ -101,8 +101,11 @@ export function libraryMessage(err, what = {}) {
       return `The library is locked: ${err.message}`;
     case 'setup_not_found':
       return `No saved set-up is called “${what.name || ''}”`;
-    case 'version_not_found':
-      return `${ref} does not exist: ${what.name} has no version ${what.version ?? ''}`.trim();
+    case 'version_not_found': {
+      // The server's message gives the latest version: "… (its latest is 3)".
+      const latest = /its latest is (\d+)/.exec(err.message || '');
+      return `${ref} does not exist${latest ? `: the latest is ${address(what.name, latest[1])}` : ''}`;
+    }
     case 'setup_gone':
       return `${what.name || 'The set-up'} was deleted (an admin can restore it)`;
     case 'setup_deleted':

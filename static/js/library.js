@@ -175,6 +175,8 @@ export class Library {
       : `“${p.name}” already exists (version ${p.version}, saved by ${p.author} ${L.when(p.saved_at)}) — load it, or save yours as version ${p.version + 1}`;
     $('lib-conflict-save').textContent = `Save mine as version ${p.version + 1}`;
     $('lib-conflict').hidden = false;
+    // Clear of the sticky Compute block below it.
+    $('lib-conflict').scrollIntoView({ block: 'center' });
     this.say('lib-save-status', err.code === 'precondition_failed' ? `Not saved: ${p.name} changed since you read it` : 'Not saved yet', 'error');
     document.body.dataset.library = err.code === 'precondition_failed' ? 'conflict' : 'exists';
   }
@@ -236,6 +238,7 @@ export class Library {
     } else {
       this.load(label, v.setup);
       $('lib-name').value = v.name;
+      $('lib-tags').value = (v.tags || []).join(', ');
       this.saveHint();
       this.say(statusId, `Loaded ${label} into the selected set-up`, 'ok');
     }

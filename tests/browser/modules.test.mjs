@@ -505,7 +505,8 @@ test('library: a conflict and the errors in words', async () => {
   assert.equal(L.conflictMessage({ name: 'monza', version: 4, author: 'pit-wall', note: '' }), 'pit-wall saved version 4 of monza meanwhile — load it, or save yours on top of it as version 5');
   assert.match(L.conflictMessage({ name: 'monza', version: 2, author: 'local', note: 'stiffer rear' }), /local saved version 2 of monza meanwhile \(“stiffer rear”\)/);
   const err = (code, message = '') => ({ code, message, status: 0 });
-  assert.equal(L.libraryMessage(err('version_not_found'), { name: 'monza', version: 99 }), 'monza@99 does not exist: monza has no version 99');
+  assert.equal(L.libraryMessage(err('version_not_found', 'set-up "monza" has no version 99 (its latest is 3)'), { name: 'monza', version: 99 }), 'monza@99 does not exist: the latest is monza@3');
+  assert.equal(L.libraryMessage(err('version_not_found'), { name: 'monza', version: 99 }), 'monza@99 does not exist');
   assert.match(L.libraryMessage(err('setup_gone'), { name: 'monza' }), /monza was deleted \(an admin can restore it\)/);
   assert.match(L.libraryMessage(err('setup_not_found'), { name: 'nope' }), /No saved set-up is called “nope”/);
   assert.match(L.libraryMessage(err('insufficient_role'), { action: 'save' }), /role is too low.*write token/);

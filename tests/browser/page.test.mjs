@@ -1714,6 +1714,7 @@ await step('library: save, a second version, a conflict between two tabs (412, t
   await p2.waitForFunction(() => document.body.dataset.library === 'conflict');
   const conflict = await p2.textContent('#lib-conflict-text');
   check(conflict.includes(`saved version 2 of ${name} meanwhile`) && /load it, or save yours on top of it as version 3/.test(conflict), `the 412 message: ${conflict}`);
+  check(await p2.isVisible('#lib-conflict-save'), 'the conflict box is not in view');
   await p2.screenshot({ path: join(ARTIFACTS, '15-library-conflict.png') });
   check((await p2.textContent('#lib-conflict-save')) === 'Save mine as version 3', 'no way to save on top');
   await p2.click('#lib-conflict-save');
@@ -1753,7 +1754,7 @@ await step('library: save, a second version, a conflict between two tabs (412, t
   // Errors in words: a version that does not exist is named.
   await p1.fill('#lib-address', `${name}@99`);
   await p1.click('#lib-address-compare');
-  await p1.waitForFunction((l) => document.getElementById('lib-list-status').textContent.includes(`${l}@99 does not exist`), name);
+  await p1.waitForFunction((l) => document.getElementById('lib-list-status').textContent.includes(`${l}@99 does not exist: the latest is ${l}@3`), name);
 
   // Three sizes: the panel (in the drawer below 1100 px) with nothing scrolling sideways.
   for (const [width, height] of [[1600, 1000], [1024, 768], [390, 844]]) {
@@ -1763,7 +1764,8 @@ await step('library: save, a second version, a conflict between two tabs (412, t
       await p1.click('#drawer-toggle');
       await p1.waitForFunction(() => document.getElementById('controls').getBoundingClientRect().left >= 0);
     }
-    await p1.locator('#lib-history').scrollIntoViewIfNeeded();
+    // The diff table in the middle of the column, clear of the sticky Compute block.
+    await p1.evaluate(() => document.getElementById('lib-diff-out').scrollIntoView({ block: 'center' }));
     const sideways = await p1.evaluate(() => [document.documentElement, document.body, document.getElementById('controls'), document.getElementById('library-block')].filter((el) => el.scrollWidth > el.clientWidth + 1).map((el) => `${el.id || el.tagName}: ${el.scrollWidth} > ${el.clientWidth}`));
     check(sideways.length === 0, `${width}×${height} scrolls sideways: ${sideways.join(', ')}`);
     check(await p1.isVisible('#lib-diff'), `${width}: the diff button is not visible`);
