@@ -89,6 +89,13 @@ export class Library {
       this.say(id, had ? 'The library refused the token of this tab: paste a valid one below' : L.libraryMessage(err, what), 'error');
       return;
     }
+    if (err.code === 'insufficient_role') {
+      // A token of another role may be at hand: the box takes it, and the request runs again.
+      this.retry = retry;
+      $('lib-token').hidden = false;
+      this.say(id, `${L.libraryMessage(err, what)} — paste one below`, 'error');
+      return;
+    }
     const fields = err.code === 'invalid_input' ? err.fields.map((f) => fieldMessage(f)) : [];
     this.say(id, fields.length ? `Not saved: ${fields.join('; ')}` : L.libraryMessage(err, what), 'error');
   }
