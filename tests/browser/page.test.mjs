@@ -1715,7 +1715,7 @@ await step('library: save, a second version, a conflict between two tabs (412, t
   const conflict = await p2.textContent('#lib-conflict-text');
   check(conflict.includes(`saved version 2 of ${name} meanwhile`) && /load it, or save yours on top of it as version 3/.test(conflict), `the 412 message: ${conflict}`);
   check(await p2.isVisible('#lib-conflict-save'), 'the conflict box is not in view');
-  await p2.screenshot({ path: join(ARTIFACTS, '15-library-conflict.png') });
+  await p2.screenshot({ path: join(ARTIFACTS, '16-library-conflict.png') });
   check((await p2.textContent('#lib-conflict-save')) === 'Save mine as version 3', 'no way to save on top');
   await p2.click('#lib-conflict-save');
   await saved(p2, `${name}@3`);
@@ -1769,7 +1769,7 @@ await step('library: save, a second version, a conflict between two tabs (412, t
     const sideways = await p1.evaluate(() => [document.documentElement, document.body, document.getElementById('controls'), document.getElementById('library-block')].filter((el) => el.scrollWidth > el.clientWidth + 1).map((el) => `${el.id || el.tagName}: ${el.scrollWidth} > ${el.clientWidth}`));
     check(sideways.length === 0, `${width}×${height} scrolls sideways: ${sideways.join(', ')}`);
     check(await p1.isVisible('#lib-diff'), `${width}: the diff button is not visible`);
-    await p1.screenshot({ path: join(ARTIFACTS, `15-library-${width}x${height}.png`) });
+    await p1.screenshot({ path: join(ARTIFACTS, `16-library-${width}x${height}.png`) });
     if (width <= 1100) {
       await p1.click('#drawer-close');
       await p1.waitForFunction(() => getComputedStyle(document.getElementById('controls')).visibility === 'hidden');
