@@ -314,13 +314,15 @@ export class Library {
     const name = this.shownName;
     const [a, b] = [$('lib-diff-a').value, $('lib-diff-b').value];
     const side = (v) => (v === 'selected' ? this.selected().setup : L.address(name, v));
-    const title = (v) => (v === 'selected' ? 'selected' : L.address(name, v));
+    const title = (v) => (v === 'selected' ? 'the selected set-up' : L.address(name, v));
+    // Column heads short (the name is the history's title), the address in the tooltip.
+    const head = (v) => (v === 'selected' ? 'selected' : `v${v}`);
     try {
       const { body } = await this.diffing.run((signal) => library('/v1/setups/diff', { method: 'POST', body: { a: side(a), b: side(b) }, signal }));
       const rows = L.diffRows(body.changes);
       const unit = (u) => (u ? (u === '°' ? u : ` ${esc(u)}`) : '');
       $('lib-diff-out').innerHTML = rows.length
-        ? `<div class="lib-diff-wrap"><table class="lib-diff"><thead><tr><th>Field</th><th>${esc(title(a))}</th><th>${esc(title(b))}</th></tr></thead><tbody>${rows.map((r) => `<tr data-path="${esc(r.path)}"><th title="${esc(r.path)}">${esc(r.label)}</th><td>${esc(r.a)}${unit(r.unit)}</td><td>${esc(r.b)}${unit(r.unit)}</td></tr>`).join('')}</tbody></table></div>`
+        ? `<div class="lib-diff-wrap"><table class="lib-diff"><thead><tr><th>Field</th><th title="${esc(title(a))}">${esc(head(a))}</th><th title="${esc(title(b))}">${esc(head(b))}</th></tr></thead><tbody>${rows.map((r) => `<tr data-path="${esc(r.path)}"><th title="${esc(r.path)}">${esc(r.label)}</th><td>${esc(r.a)}${unit(r.unit)}</td><td>${esc(r.b)}${unit(r.unit)}</td></tr>`).join('')}</tbody></table></div>`
         : `<p class="hint">${esc(title(a))} and ${esc(title(b))} are the same set-up</p>`;
       this.say('lib-history-status', `${rows.length} field${rows.length === 1 ? '' : 's'} differ`);
     } catch (err) {
