@@ -6694,10 +6694,19 @@ components:
       - tags
       - created_at
       - updated_at
+      - latest_author
       properties:
         created_at:
           type: string
           description: When it was created, RFC 3339 UTC.
+        latest_author:
+          type: string
+          description: Who saved the latest version (a token's name, `local` on an open library).
+        latest_note:
+          type:
+          - string
+          - 'null'
+          description: The latest version's note, null without one.
         latest_version:
           type: integer
           format: int64

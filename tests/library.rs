@@ -232,9 +232,17 @@ async fn tags_filter_and_pagination(lib: Library) {
             assert!(tags.contains(&"monza".to_string()), "{tags:?}");
         }
     }
-    lib.create(&name("Other"), &version("{}", "a", None))
+    let other = lib
+        .create(&name("Other"), &version("{}", "a", None))
         .await
         .unwrap();
+    lib.append(
+        &name("Other"),
+        &other.etag(),
+        &version("{\"v\":2}", "bob", Some("second")),
+    )
+    .await
+    .unwrap();
 
     // Pages of 10 cover everything once, in order.
     let mut seen = Vec::new();
@@ -258,6 +266,24 @@ async fn tags_filter_and_pagination(lib: Library) {
     let mut expected: Vec<String> = (0..25).map(|k| format!("Car {k:02}")).collect();
     expected.push("Other".into());
     assert_eq!(seen, expected);
+    // Each item names its latest version's author and note.
+    let last = lib
+        .list(&ListQuery {
+            prefix: Some("other".into()),
+            limit: 10,
+            ..ListQuery::default()
+        })
+        .await
+        .unwrap();
+    let o = &last.items[0];
+    assert_eq!(
+        (
+            o.latest_version,
+            o.latest_author.as_str(),
+            o.latest_note.as_deref()
+        ),
+        (2, "bob", Some("second"))
+    );
 
     let tagged = lib
         .list(&ListQuery {
@@ -276,6 +302,13 @@ async fn tags_filter_and_pagination(lib: Library) {
         ]
     );
     assert_eq!(tagged.items[0].tags, ["2026", "first", "monza"]);
+    assert_eq!(
+        (
+            tagged.items[0].latest_author.as_str(),
+            tagged.items[0].latest_note.as_deref()
+        ),
+        ("a", None)
+    );
     assert_eq!(tagged.next, None);
 
     let prefixed = lib

@@ -81,6 +81,10 @@ pub struct SetupSummary {
     pub created_at: String,
     /// When a version or its tags last changed, RFC 3339 UTC.
     pub updated_at: String,
+    /// Who saved the latest version (a token's name, `local` on an open library).
+    pub latest_author: String,
+    /// The latest version's note, null without one.
+    pub latest_note: Option<String>,
 }
 
 impl From<Summary> for SetupSummary {
@@ -91,6 +95,8 @@ impl From<Summary> for SetupSummary {
             tags: s.tags,
             created_at: rfc3339(s.created_at_ms),
             updated_at: rfc3339(s.updated_at_ms),
+            latest_author: s.latest_author,
+            latest_note: s.latest_note,
         }
     }
 }

@@ -166,6 +166,10 @@ pub struct Summary {
     pub created_at_ms: i64,
     /// When a version or its tags last changed, ms since the Unix epoch.
     pub updated_at_ms: i64,
+    /// Who saved the latest version (a token's name, `local` on an open library).
+    pub latest_author: String,
+    /// The latest version's note, if it has one.
+    pub latest_note: Option<String>,
 }
 
 /// A version to save.
@@ -516,9 +520,13 @@ impl Library {
         let tag = query.tag.clone().unwrap_or_default();
         let limit = i64::from(query.limit.max(1));
         let rows = sqlx::query(
-            "SELECT p.name_key, p.name, p.latest_version, p.created_at, p.updated_at, t.tag \
-             FROM (SELECT s.name_key, s.name, s.latest_version, s.created_at, s.updated_at \
+            "SELECT p.name_key, p.name, p.latest_version, p.created_at, p.updated_at, \
+                    p.author, p.note, t.tag \
+             FROM (SELECT s.name_key, s.name, s.latest_version, s.created_at, s.updated_at, \
+                          v.author, v.note \
                    FROM setups s \
+                   JOIN setup_versions v \
+                     ON v.name_key = s.name_key AND v.version = s.latest_version \
                    WHERE s.deleted_at IS NULL AND s.name_key > $1 \
                      AND substr(s.name_key, 1, length($2)) = $2 \
                      AND ($3 = '' OR EXISTS (SELECT 1 FROM setup_tags f \
@@ -544,6 +552,8 @@ impl Library {
                     tags: Vec::new(),
                     created_at_ms: row.try_get("created_at")?,
                     updated_at_ms: row.try_get("updated_at")?,
+                    latest_author: row.try_get("author")?,
+                    latest_note: row.try_get("note")?,
                 });
                 last_key = Some(key);
             }

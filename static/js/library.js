@@ -210,7 +210,8 @@ export class Library {
       this.cursor = body.next_cursor || null;
       const rows = body.items.map((s) => `<li class="lib-item" data-name="${esc(s.name)}">
         <div><b>${esc(s.name)}</b> <span class="lib-v">v${esc(s.latest_version)}</span>${s.tags.length ? ` <span class="lib-tags">${s.tags.map((t) => `<span class="tag">${esc(t)}</span>`).join(' ')}</span>` : ''}</div>
-        <div class="hint">updated ${esc(L.when(s.updated_at))}</div>
+        <div class="hint">saved by ${esc(s.latest_author)} · ${esc(L.when(s.updated_at))}</div>
+        ${s.latest_note ? `<div class="lib-note">${esc(s.latest_note)}</div>` : ''}
         <div class="lib-actions"><button type="button" data-act="load" data-name="${esc(s.name)}" title="Put its latest version into the selected set-up">Load</button><button type="button" data-act="compare" data-name="${esc(s.name)}" title="Add its latest version beside the selected set-up">Compare</button><button type="button" data-act="history" data-name="${esc(s.name)}">History</button></div>
       </li>`).join('');
       if (more) $('lib-list').insertAdjacentHTML('beforeend', rows);

@@ -1696,7 +1696,8 @@ await step('library: save, a second version, a conflict between two tabs (412, t
   await p2.click('#lib-search');
   const item = p2.locator(`#lib-list li[data-name="${name}"]`);
   await item.waitFor();
-  check(/v1/.test(await item.textContent()) && /UTC/.test(await item.textContent()), `the list's item: ${await item.textContent()}`);
+  const itemText = (await item.textContent()).replace(/\s+/g, ' ');
+  check(/v1/.test(itemText) && /UTC/.test(itemText) && itemText.includes(`saved by ${v1.author}`) && itemText.includes('baseline'), `the list's item (its latest version, who saved it, its note): ${itemText}`);
   await item.locator('button[data-act="load"]').click();
   await p2.waitForFunction((l) => document.getElementById('lib-list-status').textContent.includes(`Loaded ${l}`), `${name}@1`);
   const loaded = await p2.evaluate(() => ({ label: window.gripmap.state.entries[window.gripmap.state.active].label, n: window.gripmap.state.entries.length, name: document.getElementById('lib-name').value }));
@@ -1726,6 +1727,7 @@ await step('library: save, a second version, a conflict between two tabs (412, t
   await p1.fill('#lib-prefix', name);
   await p1.fill('#lib-tag', '');
   await p1.click('#lib-search');
+  await p1.waitForFunction((n) => /v3.*softer front/s.test(document.querySelector(`#lib-list li[data-name="${n}"]`)?.textContent || ''), name);
   await p1.locator(`#lib-list li[data-name="${name}"] button[data-act="history"]`).click();
   await p1.waitForFunction(() => document.querySelectorAll('#lib-versions li').length === 3);
   const history = await p1.$$eval('#lib-versions li', (lis) => lis.map((li) => li.textContent.replace(/\s+/g, ' ').trim()));

@@ -287,6 +287,20 @@ async fn versions_if_match_tags_diff_and_tombstones() {
     );
     let (_, _, list) = call(&s, Method::GET, "/v1/setups?tag=dry", None, None, &[]).await;
     assert_eq!(list["items"][0]["name"], "Monza FP2");
+    // The listing names the latest version's author and note, as its GET does.
+    let (_, _, latest) = call(&s, Method::GET, "/v1/setups/Monza%20FP2", None, None, &[]).await;
+    assert_eq!(
+        [
+            &list["items"][0]["latest_version"],
+            &list["items"][0]["latest_author"],
+            &list["items"][0]["latest_note"]
+        ],
+        [&latest["version"], &latest["author"], &latest["note"]]
+    );
+    assert!(
+        latest["author"].is_string() && latest["version"].as_i64() > Some(1),
+        "{latest}"
+    );
     let (_, _, list) = call(&s, Method::GET, "/v1/setups?tag=monza", None, None, &[]).await;
     assert_eq!(list["items"], json!([]));
     let (status, _, body) = call(&s, Method::GET, "/v1/setups?limit=0", None, None, &[]).await;
