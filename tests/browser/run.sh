@@ -54,6 +54,8 @@ if [ -z "$url" ]; then
 fi
 
 echo "== browser test against $url"
+# 30 steps took 165 to 247 s on this 2-core machine (idle, the same code): a bound
+# twice the slowest, so a slow machine does not fail a landing, a hung browser does.
 GRIPMAP_URL="$url" ARTIFACTS="$ARTIFACTS" CHROMIUM="$CHROMIUM" \
-  timeout 300 node tests/browser/page.test.mjs
+  timeout 600 node tests/browser/page.test.mjs
 echo "screenshots: $ARTIFACTS/"
