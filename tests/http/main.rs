@@ -2,6 +2,8 @@
 //! instead of nine): each module drives the real router on a loopback socket (or, for
 //! `robustness`, in process), sharing the helpers of `util`.
 
+#[path = "../support/postgres.rs"]
+mod support_postgres;
 mod util;
 
 mod analysis;

@@ -4,7 +4,7 @@
 //! (404, 410, 422 naming the member) and its access rules (item 4) apply. On SQLite
 //! always, and on PostgreSQL when `GRIPMAP_TEST_DATABASE_URL` names a server.
 
-use gripmap::library::{Library, Location, Role, SetupName};
+use gripmap::library::{Role, SetupName};
 use reqwest::{Method, StatusCode};
 use serde_json::{Value, json};
 
@@ -481,30 +481,6 @@ async fn without_a_library_a_saved_set_up_is_unavailable() {
 /// A server whose library is a new database on `GRIPMAP_TEST_DATABASE_URL`'s server,
 /// or `None` (with a message) when it names none.
 async fn postgres_server() -> Option<Server> {
-    let Ok(server) = std::env::var("GRIPMAP_TEST_DATABASE_URL") else {
-        assert!(
-            std::env::var_os("GRIPMAP_REQUIRE_POSTGRES").is_none(),
-            "GRIPMAP_REQUIRE_POSTGRES is set but GRIPMAP_TEST_DATABASE_URL is not"
-        );
-        eprintln!("SKIPPED on PostgreSQL: set GRIPMAP_TEST_DATABASE_URL to run it there");
-        return None;
-    };
-    sqlx::any::install_default_drivers();
-    let admin = sqlx::AnyPool::connect(&server)
-        .await
-        .expect("the test server answers");
-    let mut bytes = [0u8; 8];
-    getrandom::fill(&mut bytes).expect("random");
-    // A database per test: the name is ours, not input.
-    let db = format!("gripmap_test_{}", hex::encode(bytes));
-    sqlx::query(&format!("CREATE DATABASE {db}"))
-        .execute(&admin)
-        .await
-        .expect("creates a test database");
-    admin.close().await;
-    let (base, _) = server.rsplit_once('/').expect("a URL with a database");
-    let library = Library::open(&Location::Postgres(format!("{base}/{db}")))
-        .await
-        .expect("opens");
+    let library = crate::support_postgres::library().await?;
     Some(serve(library, tempfile::tempdir().expect("temp dir"), true, false).await)
 }
