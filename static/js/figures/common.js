@@ -540,18 +540,26 @@ export function ayLabels(entry, x, y, units) {
     }
     byKey.set(key, { x: placed.map((p) => p[0]), y: placed.map((p) => p[1]), levels });
   }
-  const d = byKey.get(key);
+  return levelTexts(byKey.get(key), units, { textposition: 'top right', cliponaxis: false });
+}
+
+/**
+ * Labels of ã_y levels at (`x`, `y`) (the same arrays each time, see cachedText): two
+ * text traces, in m/s² and in g, the one not shown in transparent ink, so that a
+ * change of units is a change of colour (a restyle) and not of text (which has
+ * Plotly compute the figure again); `extra`: their place (textposition, cliponaxis).
+ */
+export function levelTexts({ x, y, levels }, units, extra) {
   const t = theme();
   return ['ms2', 'g'].map((acc) => ({
     type: 'scatter',
     mode: 'text',
-    x: d.x,
-    y: d.y,
-    text: cachedText(d.levels, acc === 'g' ? 2 : 0, new Units({ acc })),
-    textposition: 'top right',
+    x,
+    y,
+    text: cachedText(levels, acc === 'g' ? 2 : 0, new Units({ acc })),
     textfont: { size: 9, color: acc === units.accUnit ? t.ayLine : 'rgba(0,0,0,0)' },
     hoverinfo: 'skip',
-    cliponaxis: false,
+    ...extra,
     meta: { role: 'ay_labels', unit: acc },
   }));
 }

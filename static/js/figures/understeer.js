@@ -6,7 +6,7 @@
 
 import * as U from '../units.js';
 import { theme } from '../colors.js';
-import { axis, ayLines, cachedText, draw, drawOrder, layout, markTrace, panels, right, speedColorbar, speedLines, unitTicks } from './common.js';
+import { axis, ayLines, draw, drawOrder, layout, levelTexts, markTrace, panels, right, speedColorbar, speedLines, unitTicks } from './common.js';
 
 /** The column the figure draws: handling_ay (rad per m/s²) in deg/g. */
 export const COLUMN = 'understeer_deg_g';
@@ -73,11 +73,9 @@ const levelPlaces = new WeakMap();
 
 /**
  * Labels of the ã_y levels at their high-speed end (at the low-speed end, near that
- * speed's limit, the gradient is beyond the axis): text traces, in m/s² and in g, the
- * one not shown in transparent ink (see common.js' ayLabels: a change of units is
- * then a change of colour, which Plotly restyles without drawing the figure again).
+ * speed's limit, the gradient is beyond the axis); see common.js' levelTexts.
  */
-function levelLabels(entry, t, units) {
+function levelLabels(entry, units) {
   if (!levelPlaces.has(entry.map)) {
     const lines = entry.map.lines.constant_ay.filter((l) => l.points.u.length > 0 && l.points[COLUMN].at(-1) != null);
     levelPlaces.set(entry.map, {
@@ -86,18 +84,7 @@ function levelLabels(entry, t, units) {
       levels: lines.map((l) => l.ay),
     });
   }
-  const { x, y, levels } = levelPlaces.get(entry.map);
-  return ['ms2', 'g'].map((acc) => ({
-    type: 'scatter',
-    mode: 'text',
-    x,
-    y,
-    text: cachedText(levels, acc === 'g' ? 2 : 0, new U.Units({ acc })),
-    textposition: 'top left',
-    textfont: { size: 9, color: acc === units.accUnit ? t.ayLine : 'rgba(0,0,0,0)' },
-    hoverinfo: 'skip',
-    meta: { role: 'ay_labels', unit: acc },
-  }));
+  return levelTexts(levelPlaces.get(entry.map), units, { textposition: 'top left' });
 }
 
 /**
@@ -134,7 +121,7 @@ export function render(el, { entries, scale, mark, units }) {
   for (const e of drawOrder(entries).map(prepare)) {
     traces.push(...speedLines(e, scale, 'ay', COLUMN, hover, units));
     traces.push(...ayLines(e, 'u', COLUMN, hover, units).map(right));
-    if (e.index === 0) traces.push(...levelLabels(e, t, units).map(right));
+    if (e.index === 0) traces.push(...levelLabels(e, units).map(right));
     const upTo = 1.5 * Math.max(...e.map.lines.constant_speed.map((l) => l.u));
     const marks = speedMarks(e, units, t, e.index === 0, upTo);
     shapes.push(...marks.shapes);
