@@ -384,7 +384,10 @@ impl Point {
         let vehicle: &Vehicle<T> = problem.vehicle;
         let u = problem.u;
         let (x, delta) = problem.si(&solution.y);
-        let eq = vehicle.equilibrium(u, problem.ax_pseudo, x, delta);
+        // The solver's own evaluation at the solution is this one, to the bit.
+        let eq = solution
+            .state
+            .unwrap_or_else(|| vehicle.equilibrium(u, problem.ax_pseudo, x, delta));
         let linearisation = linear::linearise(vehicle, u, problem.ax_pseudo, x, delta);
         Self::build(
             vehicle,
@@ -559,6 +562,44 @@ mod tests {
             .map(|d| solve_point(setup, 20.0, 0.5, Target::SteerDeg(d), &|| false))
             .collect::<Result<_, _>>()
             .expect("solved")
+    }
+
+    /// A point built from the solver's state at its solution is the point built by
+    /// evaluating the model there again, to the bit (Debug prints −0.0 and every
+    /// digit), at steers across every preset's line up to its fold, both turns.
+    #[test]
+    fn the_solvers_state_gives_the_same_point_as_a_new_evaluation() {
+        use crate::solve::{continuation, refine};
+        let mut compared = 0;
+        for preset in crate::setup::presets::presets() {
+            let vehicle = Vehicle::new(&preset.setup);
+            for (u, end_deg) in [(25.0, 12.0), (50.0, -12.0)] {
+                let problem = Problem {
+                    vehicle: &vehicle,
+                    u,
+                    ax_pseudo: 0.5,
+                };
+                let end = f64::to_radians(end_deg);
+                let branch = continuation::trace(&problem, end, &|| false).expect("not cancelled");
+                for k in 1..=40 {
+                    let Ok(s) = refine::at_delta(&problem, &branch, end * f64::from(k) / 40.0)
+                    else {
+                        continue;
+                    };
+                    let state = s.state.expect("a Newton solution carries its state");
+                    let (x, delta) = problem.si(&s.y);
+                    let again = vehicle.equilibrium(u, 0.5, x, delta);
+                    assert_eq!(format!("{state:?}"), format!("{again:?}"));
+                    let (f, _) = problem.evaluate(&s.y);
+                    assert_eq!(format!("{f:?}"), format!("{:?}", problem.residual(&s.y)));
+                    let with = Point::new(&problem, &s);
+                    let without = Point::new(&problem, &Solution { state: None, ..s });
+                    assert_eq!(format!("{with:?}"), format!("{without:?}"));
+                    compared += 1;
+                }
+            }
+        }
+        assert!(compared > 200, "only {compared} points compared");
     }
 
     /// The borrowed columns write exactly the owned ones, field for field and value

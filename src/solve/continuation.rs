@@ -42,6 +42,7 @@ impl BranchPoint {
             y: self.y,
             residual: self.residual,
             iterations: 0,
+            state: None,
         }
     }
 }

@@ -1,17 +1,21 @@
 //! The linearisation of a steady state that every reported point carries: its
 //! constant-speed modes (model.md section 13) and the gradients of its maps (section
 //! 14), both from one Jacobian of the scaled transient residuals with respect to
-//! (v, r, ω_h, Δω, N_X, v̇, u, δ) at zero rates: a 7-wide dual pass for all but u and
-//! a single dual for u (a dual u makes every product with it a dual product: the two
-//! passes cost about half of one 8-wide pass, 3.1 against 5.7 µs in
-//! `cargo bench --bench solver -- linearise`). The ṙ column is not differentiated:
-//! J_z ṙ enters the residuals only beside N_X (see [`yaw_acceleration_column`]). The point's own values come from its f64
+//! (v, r, ω_h, Δω, N_X, v̇, u, δ) at zero rates, from one 8-wide dual pass. It gives
+//! the same bits as the 7-wide pass plus a single dual for u that 17f34e8 split it
+//! into (see [`jacobian`]), so the choice is one of speed only: the split was faster
+//! when it was made (3.1 against 5.7 µs, idle), but since the model became generic
+//! over its constants (2aea1c8) the one pass was the faster in 7 of 8 alternate runs
+//! of both on 2026-12-17 (`cargo bench --bench solver -- linearise`, the machine
+//! shared); measure both again on an idle machine before changing it. The ṙ column
+//! is not differentiated: J_z ṙ enters the residuals only beside N_X (see
+//! [`yaw_acceleration_column`]). The point's own values come from its f64
 //! evaluation, not from this one's real part: num-dual divides by multiplying with
 //! the reciprocal, which rounds differently, and the reported steady state must not
 //! change by a bit.
 
 use nalgebra::{SMatrix, SVector};
-use num_dual::{Dual64, DualSVec64};
+use num_dual::DualSVec64;
 
 use super::gradients::{self, Gradients};
 use super::stability::{self, ConstantSpeedModes, StabilityError};
@@ -27,13 +31,8 @@ pub struct Linearisation {
     pub gradients: Option<Gradients>,
 }
 
-/// Width of the Jacobian: the five unknowns, v̇, u and δ (u's column from a pass of
-/// its own).
+/// Width of the Jacobian: the five unknowns, v̇, u and δ.
 const WIDTH: usize = 8;
-/// The dual number of the main pass: the five unknowns, v̇ and δ.
-type D = DualSVec64<7>;
-/// δ's place in the main pass.
-const STEER_SEED: usize = 6;
 /// Columns of the Jacobian after the five unknowns.
 const V_DOT: usize = 5;
 const SPEED: usize = 6;
@@ -54,41 +53,25 @@ pub fn linearise<T: Tyre>(
     x: [f64; 5],
     delta: f64,
 ) -> Linearisation {
-    let seed = |value: f64, k: usize| D::from_re(value).derivative(k);
-    let rates = Rates {
-        u_dot: D::from_re(0.0),
-        v_dot: seed(0.0, V_DOT),
-        r_dot: D::from_re(0.0),
-    };
-    // u as a constant here: a dual u makes every product with it a dual product, so
-    // its column costs less as a pass of its own (a single dual number) below.
-    let eq = vehicle.transient(
-        D::from_re(u),
-        ax_pseudo,
-        [0, 1, 2, 3, 4].map(|k| seed(x[k], k)),
-        seed(delta, STEER_SEED),
-        rates,
-    );
-    let scale = vehicle.residual_scale();
-    let mut jac = SMatrix::<f64, 5, WIDTH>::zeros();
-    for (k, r) in eq.residual.iter().enumerate() {
-        let row = r.eps.unwrap_generic(nalgebra::Const::<7>, nalgebra::U1) / scale[k];
-        for c in 0..=V_DOT {
-            jac[(k, c)] = row[c];
-        }
-        jac[(k, STEER)] = row[STEER_SEED];
-    }
-    let by_u = vehicle.transient(
-        Dual64::from_re(u).derivative(),
-        ax_pseudo,
-        x.map(Dual64::from_re),
-        Dual64::from_re(delta),
-        Rates::zero(),
-    );
-    for (k, r) in by_u.residual.iter().enumerate() {
-        jac[(k, SPEED)] = r.eps / scale[k];
-    }
+    from_jacobian(
+        vehicle,
+        u,
+        x,
+        delta,
+        &jacobian(vehicle, u, ax_pseudo, x, delta),
+    )
+}
+
+/// The modes and gradients from the 5 × 8 Jacobian `jac` of [`jacobian`].
+fn from_jacobian<T: Tyre>(
+    vehicle: &Vehicle<T>,
+    u: f64,
+    x: [f64; 5],
+    delta: f64,
+    jac: &SMatrix<f64, 5, WIDTH>,
+) -> Linearisation {
     let n_x = jac.column(N_X).into_owned();
+    let scale = vehicle.residual_scale();
     let r_dot = yaw_acceleration_column(vehicle.yaw_inertia, &scale, &n_x);
     // States (v, r), then the algebraic unknowns (v̇, ṙ, ω_h, Δω, N_X).
     let constant_speed = SMatrix::<f64, 5, 7>::from_columns(&[
@@ -107,6 +90,44 @@ pub fn linearise<T: Tyre>(
         modes: stability::constant_speed_from_jacobian(&constant_speed),
         gradients: gradients::from_jacobian(vehicle, u, x, delta, &j_x, &j_p),
     }
+}
+
+/// The Jacobian of the scaled transient residuals at zero rates, columns
+/// (v, r, ω_h, Δω, N_X, v̇, u, δ), SI (arguments as [`linearise`]), from one 8-wide
+/// dual pass. Each derivative component is computed by the same operations whatever
+/// else is seeded, so this is, to the bit and the sign of every zero, the Jacobian of
+/// the 7-wide pass with a single dual for u that it replaces (the test
+/// `one_pass_gives_the_two_pass_jacobian_to_the_bit` compares them); a split with u
+/// in a dual of its own but the unknowns held constant differs in the sign of some
+/// zero derivatives, so it is not used.
+pub fn jacobian<T: Tyre>(
+    vehicle: &Vehicle<T>,
+    u: f64,
+    ax_pseudo: f64,
+    x: [f64; 5],
+    delta: f64,
+) -> SMatrix<f64, 5, WIDTH> {
+    type D = DualSVec64<WIDTH>;
+    let seed = |value: f64, k: usize| D::from_re(value).derivative(k);
+    let rates = Rates {
+        u_dot: D::from_re(0.0),
+        v_dot: seed(0.0, V_DOT),
+        r_dot: D::from_re(0.0),
+    };
+    let eq = vehicle.transient(
+        seed(u, SPEED),
+        ax_pseudo,
+        [0, 1, 2, 3, 4].map(|k| seed(x[k], k)),
+        seed(delta, STEER),
+        rates,
+    );
+    let scale = vehicle.residual_scale();
+    let mut jac = SMatrix::<f64, 5, WIDTH>::zeros();
+    for (k, r) in eq.residual.iter().enumerate() {
+        let row = r.eps.unwrap_generic(nalgebra::Const::<WIDTH>, nalgebra::U1) / scale[k];
+        jac.set_row(k, &row.transpose());
+    }
+    jac
 }
 
 /// ∂R/∂ṙ of the scaled residuals from their ∂R/∂N_X column `n_x` (`scale` is
@@ -132,7 +153,7 @@ mod tests {
     use super::*;
     use crate::map::{Target, solve_point};
     use crate::setup::presets::preset;
-    use num_dual::jacobian;
+    use num_dual::{Dual64, jacobian};
 
     /// The steady states the tests linearise: a car with a locked differential (every
     /// unknown coupled), one with a limited-slip one, one with downforce; both sides
@@ -154,6 +175,84 @@ mod tests {
             }
         }
         out
+    }
+
+    /// The Jacobian as it was computed before (a 7-wide pass with u constant, and a
+    /// single dual for u with the rest constant), to check the one pass against.
+    fn two_passes(
+        vehicle: &Vehicle,
+        u: f64,
+        ax: f64,
+        x: [f64; 5],
+        delta: f64,
+    ) -> SMatrix<f64, 5, 8> {
+        type D = DualSVec64<7>;
+        let seed = |value: f64, k: usize| D::from_re(value).derivative(k);
+        let rates = Rates {
+            u_dot: D::from_re(0.0),
+            v_dot: seed(0.0, V_DOT),
+            r_dot: D::from_re(0.0),
+        };
+        let eq = vehicle.transient(
+            D::from_re(u),
+            ax,
+            [0, 1, 2, 3, 4].map(|k| seed(x[k], k)),
+            seed(delta, 6),
+            rates,
+        );
+        let scale = vehicle.residual_scale();
+        let mut jac = SMatrix::<f64, 5, WIDTH>::zeros();
+        for (k, r) in eq.residual.iter().enumerate() {
+            let row = r.eps.unwrap_generic(nalgebra::Const::<7>, nalgebra::U1) / scale[k];
+            for c in 0..=V_DOT {
+                jac[(k, c)] = row[c];
+            }
+            jac[(k, STEER)] = row[6];
+        }
+        let by_u = vehicle.transient(
+            Dual64::from_re(u).derivative(),
+            ax,
+            x.map(Dual64::from_re),
+            Dual64::from_re(delta),
+            Rates::zero(),
+        );
+        for (k, r) in by_u.residual.iter().enumerate() {
+            jac[(k, SPEED)] = r.eps / scale[k];
+        }
+        jac
+    }
+
+    /// The one 8-wide pass gives the Jacobian of the two passes it replaced to the
+    /// bit, signs of zeros included (so every mode and gradient reported is
+    /// unchanged), at the branch points and 61 steers of three lines of every preset.
+    #[test]
+    fn one_pass_gives_the_two_pass_jacobian_to_the_bit() {
+        use crate::solve::{Problem, continuation, refine};
+        let mut compared = 0;
+        for p in crate::setup::presets::presets() {
+            let vehicle = Vehicle::new(&p.setup);
+            for (u, end_deg) in [(20.0, 12.0), (45.0, -12.0), (70.0, 12.0)] {
+                let problem = Problem {
+                    vehicle: &vehicle,
+                    u,
+                    ax_pseudo: 0.5,
+                };
+                let end = f64::to_radians(end_deg);
+                let branch = continuation::trace(&problem, end, &|| false).expect("not cancelled");
+                let steers = (0..=60).filter_map(|k| {
+                    let delta = end * f64::from(k) / 60.0;
+                    refine::at_delta(&problem, &branch, delta).ok().map(|s| s.y)
+                });
+                for y in branch.points.iter().map(|b| b.y).chain(steers) {
+                    let (x, delta) = problem.si(&y);
+                    let want = two_passes(&vehicle, u, 0.5, x, delta).map(f64::to_bits);
+                    let got = super::jacobian(&vehicle, u, 0.5, x, delta).map(f64::to_bits);
+                    assert_eq!(got, want, "{} at {u} m/s, δ {delta}", p.id);
+                    compared += 1;
+                }
+            }
+        }
+        assert!(compared > 500, "only {compared} states compared");
     }
 
     /// One Jacobian gives the modes and gradients the separate evaluations give, to

@@ -2,6 +2,7 @@
 //! extended system square: fixed δ, fixed yaw rate, or the pseudo-arclength hyperplane.
 
 use super::problem::{DELTA, F, Jac, Problem, Y, YAW_RATE, inf_norm};
+use crate::model::Equilibrium;
 use crate::model::tyre::Tyre;
 use nalgebra::{SMatrix, SVector};
 
@@ -62,6 +63,10 @@ pub struct Solution {
     pub residual: f64,
     /// Newton iterations (Jacobian evaluations) used.
     pub iterations: u32,
+    /// The model's state at `y` (f64, [`Problem::evaluate`]) when the solver's last
+    /// evaluation was there, so that the reported point need not evaluate it again;
+    /// `None` for a solution rebuilt from a stored branch point.
+    pub state: Option<Equilibrium<f64>>,
 }
 
 /// Why a solve failed.
@@ -85,13 +90,16 @@ pub fn solve<T: Tyre>(
 ) -> Result<Solution, NewtonError> {
     let mut y = start;
     constraint.project(&mut y);
-    let mut f = problem.residual(&y);
+    // The state of every accepted evaluation is kept: the one of the returned `y` is
+    // what its reported point needs (the last evaluation is at the returned `y`).
+    let (mut f, mut state) = problem.evaluate(&y);
     let mut norm = merit(&f, &constraint, &y);
     if norm <= TOLERANCE {
         return Ok(Solution {
             y,
             residual: norm,
             iterations: 0,
+            state: Some(state),
         });
     }
     let row = constraint.row();
@@ -104,11 +112,12 @@ pub fn solve<T: Tyre>(
         loop {
             let mut trial = y + step * lambda;
             constraint.project(&mut trial);
-            let f_trial = problem.residual(&trial);
+            let (f_trial, state_trial) = problem.evaluate(&trial);
             let n_trial = merit(&f_trial, &constraint, &trial);
             if n_trial < norm * (1.0 - 0.25 * lambda) || n_trial <= TOLERANCE {
                 y = trial;
                 f = f_trial;
+                state = state_trial;
                 norm = n_trial;
                 break;
             }
@@ -122,6 +131,7 @@ pub fn solve<T: Tyre>(
                 y,
                 residual: norm,
                 iterations: iteration,
+                state: Some(state),
             });
         }
     }
@@ -130,6 +140,7 @@ pub fn solve<T: Tyre>(
             y,
             residual: norm,
             iterations: max_iterations,
+            state: Some(state),
         });
     }
     Err(NewtonError::NotConverged(norm))

@@ -2,8 +2,8 @@
 //! pseudo longitudinal acceleration, as a function of the extended unknown
 //! `y = [v/u, r l/u, ω_h r_2/u, Δω r_2/u, N_X/(m g l), δ]` (δ in rad).
 
-use crate::model::Vehicle;
 use crate::model::tyre::Tyre;
+use crate::model::{Equilibrium, Vehicle};
 use nalgebra::{SMatrix, SVector};
 use num_dual::{DualSVec64, jacobian};
 
@@ -42,6 +42,21 @@ impl<T: Tyre> Problem<'_, T> {
             y[DELTA],
         );
         F::from(r)
+    }
+
+    /// Scaled residuals at `y` with the model's state there (wheels, accelerations,
+    /// unscaled residuals), in f64: the same numbers as [`Self::residual`], to the
+    /// bit (the unknowns are unscaled by the same products, the residuals scaled by
+    /// the same quotients), and the same state as [`Vehicle::equilibrium`] at
+    /// [`Self::si`]`(y)`. Newton keeps the state of its last evaluation so that a
+    /// reported point does not evaluate the model at its solution once more.
+    #[inline]
+    pub fn evaluate(&self, y: &Y) -> (F, Equilibrium<f64>) {
+        let (x, delta) = self.si(y);
+        let state = self.vehicle.equilibrium(self.u, self.ax_pseudo, x, delta);
+        let rs = self.vehicle.residual_scale();
+        let f = F::from([0, 1, 2, 3, 4].map(|k| state.residual[k] / rs[k]));
+        (f, state)
     }
 
     /// Scaled residuals and their exact Jacobian (one pass of a 6-wide dual number).
