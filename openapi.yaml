@@ -41,6 +41,11 @@ paths:
       responses:
         '200':
           description: The comparison
+          headers:
+            X-Gripmap-Cache:
+              schema:
+                $ref: '#/components/schemas/CacheStatus'
+              description: Whether the answer came from the cache of answers naming saved versions
           content:
             application/json:
               schema:
@@ -474,6 +479,11 @@ paths:
       responses:
         '200':
           description: The MAP
+          headers:
+            X-Gripmap-Cache:
+              schema:
+                $ref: '#/components/schemas/CacheStatus'
+              description: Whether the answer came from the cache of answers naming saved versions
           content:
             application/json:
               schema:
@@ -3059,6 +3069,18 @@ components:
           description: |-
             On each speed's primary branch the first point with u r = ay, in increasing
             speed (only speeds whose limit reaches the level).
+    CacheStatus:
+      type: string
+      description: |-
+        Whether a `/v1/map` or `/v1/compare` answer came from the cache of answers that
+        name saved versions (the `X-Gripmap-Cache` header): `hit`, kept from an earlier
+        request naming the same versions with the same rest of the body (access and the
+        versions' existence are checked all the same; no solve, no encoding); `miss`,
+        computed for this request (as is every answer to a body naming no saved version,
+        and every answer while the cache is off).
+      enum:
+      - hit
+      - miss
     Change:
       type: object
       description: One differing field.

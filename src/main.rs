@@ -123,6 +123,11 @@ struct ServiceArgs {
     /// Log format on standard error: `text` or `json` (one object a line).
     #[arg(long, env = "GRIPMAP_LOG_FORMAT", value_enum, default_value_t = LogFormat::Text, global = true)]
     log_format: LogFormat,
+    /// Memory for `/v1/map` and `/v1/compare` answers that name saved versions, MiB
+    /// (answered again from memory while their versions exist); 0 disables the cache.
+    #[arg(long, env = "GRIPMAP_MAP_CACHE_MIB", default_value_t = Config::default().map_cache_bytes >> 20,
+          global = true, value_parser = clap::value_parser!(u64).range(0..=1 << 20))]
+    map_cache_mib: u64,
     /// Compute requests need a library token too (once the library has one).
     #[arg(long, env = "GRIPMAP_REQUIRE_TOKEN_FOR_COMPUTE", global = true)]
     require_token_for_compute: bool,
@@ -188,6 +193,8 @@ impl Cli {
             max_streams: self.service.max_streams as usize,
             // Known once bound (the port); see `serve`.
             allowed_hosts: self.service.allowed_hosts.clone(),
+            // At most 2^20 MiB (1 TiB), so the product fits.
+            map_cache_bytes: self.service.map_cache_mib << 20,
         }
     }
 }

@@ -7,11 +7,12 @@ use serde::Serialize;
 
 use super::access::Credentials;
 use super::body::JsonBody;
+use super::cache::{CacheStatus, compute_cached};
 use super::error::AppError;
 use super::error::MapErrors;
 use super::map::{MapResponse, map_body};
 use super::openapi::StreamLine;
-use super::{AppState, JobContext, Solves, compute_json, saved, stream};
+use super::{AppState, JobContext, Solves, saved, stream};
 use crate::map::compare::Entry;
 use crate::map::{self, Difference, Map, Stats, line_count};
 use crate::request::compare::CompareBody;
@@ -111,7 +112,8 @@ fn body<'a>(parsed: &'a ValidatedComparison, maps: &'a [Map]) -> CompareResponse
 /// version (`"saved": "name@3"`), fetched once per distinct address; its MAP's
 /// provenance names it.
 #[utoipa::path(post, path = "/v1/compare", tag = "maps", request_body = CompareBody, responses(
-        (status = 200, description = "The comparison", body = CompareResponse),
+        (status = 200, description = "The comparison", body = CompareResponse,
+            headers(("X-Gripmap-Cache" = CacheStatus, description = "Whether the answer came from the cache of answers naming saved versions"))),
         MapErrors,
 ))]
 pub async fn post_compare(
@@ -120,8 +122,8 @@ pub async fn post_compare(
     body: JsonBody,
 ) -> Result<Response, AppError> {
     let max_solves = state.config.max_solves;
-    let input = saved::input(&state, &credentials, body).await?;
-    compute_json(&state, move |job| {
+    let (input, key) = saved::cacheable_input(&state, &credentials, body, "/v1/compare").await?;
+    compute_cached(&state, key, move |job| {
         let parsed = read_compare(input, max_solves)?;
         let solves = Solves(planned_solves(&parsed));
         let maps = compute_all(&parsed, job, &|_, _| {})?;

@@ -105,7 +105,8 @@ async fn drop_bad_request_id(mut request: Request) -> Request {
 
 /// One `info` line per request, every part in its own field (client text never in
 /// the message): method, path, status, duration, request id and, when the handler
-/// reported it, the number of solves. Streams are logged when their head is sent.
+/// reported them, the number of solves and whether the MAP cache answered. Streams are
+/// logged when their head is sent.
 async fn log_request(request: Request, next: Next) -> Response {
     let start = Instant::now();
     let method = request.method().clone();
@@ -121,6 +122,10 @@ async fn log_request(request: Request, next: Next) -> Response {
     let span = tracing::info_span!("request", request_id = %id);
     let response = next.run(request).instrument(span).await;
     let solves = response.extensions().get::<Solves>().map(|s| s.0);
+    let cache = response
+        .headers()
+        .get(&super::cache::CACHE_STATUS)
+        .and_then(|v| v.to_str().ok());
     tracing::info!(
         method = %method,
         path = %path,
@@ -128,6 +133,7 @@ async fn log_request(request: Request, next: Next) -> Response {
         duration_ms = start.elapsed().as_secs_f64() * 1e3,
         request_id = %id,
         solves,
+        cache,
         "request"
     );
     response

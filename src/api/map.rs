@@ -6,10 +6,11 @@ use serde::Serialize;
 
 use super::access::Credentials;
 use super::body::JsonBody;
+use super::cache::{CacheStatus, compute_cached};
 use super::error::AppError;
 use super::error::MapErrors;
 use super::openapi::StreamLine;
-use super::{AppState, Solves, compute_json, saved, stream};
+use super::{AppState, Solves, saved, stream};
 use crate::map::{self, Columns, Map, MapRequest};
 use crate::request::map::MapBody;
 use crate::request::map::parse_map;
@@ -99,7 +100,8 @@ pub(crate) fn map_body<'a>(
 /// saved version of the set-up library (`"saved": "name@3"`; with tokens in the
 /// library that needs a bearer token of role `read`); its provenance then names it.
 #[utoipa::path(post, path = "/v1/map", tag = "maps", request_body = MapBody, responses(
-        (status = 200, description = "The MAP", body = MapResponse),
+        (status = 200, description = "The MAP", body = MapResponse,
+            headers(("X-Gripmap-Cache" = CacheStatus, description = "Whether the answer came from the cache of answers naming saved versions"))),
         MapErrors,
 ))]
 pub async fn post_map(
@@ -108,8 +110,8 @@ pub async fn post_map(
     body: JsonBody,
 ) -> Result<Response, AppError> {
     let max_solves = state.config.max_solves;
-    let input = saved::input(&state, &credentials, body).await?;
-    compute_json(&state, move |job| {
+    let (input, key) = saved::cacheable_input(&state, &credentials, body, "/v1/map").await?;
+    compute_cached(&state, key, move |job| {
         let parsed = read_map(input, max_solves)?;
         let solves = Solves(parsed.request.grid.solve_count(false));
         let map = map::compute(&parsed.request, &|_, _| {}, &|| job.cancelled())

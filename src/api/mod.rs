@@ -10,6 +10,7 @@ pub mod access;
 pub mod analysis;
 pub mod assets;
 pub mod body;
+pub mod cache;
 pub mod compare;
 pub mod error;
 pub mod layers;
@@ -69,6 +70,10 @@ pub struct Config {
     /// `Host` values accepted (`name` matches any port, `name:port` that port only);
     /// empty accepts every host. See [`default_allowed_hosts`].
     pub allowed_hosts: Vec<String>,
+    /// Budget of the cache of `/v1/map` and `/v1/compare` answers that name saved
+    /// versions, bytes (answers, keys and a fixed overhead per entry); 0 disables it.
+    /// See [`cache`].
+    pub map_cache_bytes: u64,
 }
 
 /// The hosts accepted by default on `addr`: on a loopback address `localhost`,
@@ -96,7 +101,8 @@ pub struct Solves(pub u64);
 
 impl Default for Config {
     /// 2 MiB bodies (32 MiB telemetry uploads), 250 000 solves, the default pool, no
-    /// CORS, 20 million output values, 32 streams, any host.
+    /// CORS, 20 million output values, 32 streams, any host, a 64 MiB MAP cache (13
+    /// answers of the formula preset's default grid, 4.8 MB each).
     ///
     /// 20 million values: a 32 MiB CSV log of six columns at 2–4 decimals has about
     /// 42 bytes a row, so 792 000 rows, times the 19 channels of
@@ -113,6 +119,7 @@ impl Default for Config {
             max_output_values: 20_000_000,
             max_streams: 32,
             allowed_hosts: Vec::new(),
+            map_cache_bytes: 64 * 1024 * 1024,
         }
     }
 }
@@ -128,6 +135,8 @@ pub struct AppState {
     pub streams: Arc<tokio::sync::Semaphore>,
     /// The set-up library, when the server runs one.
     pub library: Option<Arc<access::LibraryService>>,
+    /// Answers naming saved versions, when the budget is not 0.
+    pub map_cache: Option<Arc<cache::MapCache>>,
 }
 
 /// The service's router, with its limits. Fails (`InvalidInput`, naming the option)
@@ -148,6 +157,7 @@ pub fn app_with_library(
     let max_body = config.max_body_bytes;
     let state = AppState {
         streams: Arc::new(tokio::sync::Semaphore::new(config.max_streams.max(1))),
+        map_cache: cache::MapCache::new(config.map_cache_bytes).map(Arc::new),
         config: Arc::new(config),
         pool,
         library: library.map(Arc::new),

@@ -20,7 +20,7 @@ use crate::request::FieldError;
             SI units everywhere; angles in degrees where the name ends in `_deg`.",
         license(name = "MIT")
     ),
-    components(schemas(ErrorBody, ErrorCode, FieldError)),
+    components(schemas(ErrorBody, ErrorCode, FieldError, super::cache::CacheStatus)),
     tags(
         (name = "maps", description = "MAPs, comparisons and single steady states"),
         (name = "presets", description = "The built-in cars"),

@@ -13,6 +13,7 @@ use serde_json::Value;
 
 use super::access::Credentials;
 use super::body::JsonBody;
+use super::cache::{CacheKey, rest_bytes};
 use super::error::AppError;
 use super::{AppState, compute};
 use crate::library::{Address, Role, StoredVersion};
@@ -69,17 +70,48 @@ pub async fn input(
     credentials: &Credentials,
     body: JsonBody,
 ) -> Result<Input, AppError> {
+    Ok(fetch(state, credentials, body, None).await?.0)
+}
+
+/// [`input`], with the key of `route`'s answer in the MAP cache when the body names
+/// saved versions and the server has a cache ([`super::cache`]): the key's canonical
+/// JSON is written in the same pool job that reads the body. The same refusals, in
+/// the same order, whether or not the answer is cached.
+///
+/// # Errors
+/// As [`input`].
+pub async fn cacheable_input(
+    state: &AppState,
+    credentials: &Credentials,
+    body: JsonBody,
+    route: &'static str,
+) -> Result<(Input, Option<CacheKey>), AppError> {
+    let route = state.map_cache.is_some().then_some(route);
+    fetch(state, credentials, body, route).await
+}
+
+/// [`input`], and `route`'s cache key when asked for.
+async fn fetch(
+    state: &AppState,
+    credentials: &Credentials,
+    body: JsonBody,
+    route: Option<&'static str>,
+) -> Result<(Input, Option<CacheKey>), AppError> {
     if !may_name_saved(&body.0) {
-        return Ok(Input::Raw(body));
+        return Ok((Input::Raw(body), None));
     }
-    let (value, members) = compute(state, move |_| {
+    let (value, members, rest) = compute(state, move |_| {
         let value = body.value()?;
         let members = saved_members(&value);
-        Ok((value, members))
+        let rest = match route {
+            Some(_) if !members.is_empty() => Some(rest_bytes(&value)?),
+            _ => None,
+        };
+        Ok((value, members, rest))
     })
     .await?;
     if members.is_empty() {
-        return Ok(Input::Read(value, Vec::new()));
+        return Ok((Input::Read(value, Vec::new()), None));
     }
     let lib = super::library::service(state)?;
     lib.authorize(credentials, Role::Read).await?;
@@ -95,7 +127,10 @@ pub async fn input(
             .map_err(|e| naming(AppError::from(e), address, &members))?;
         fetched.push((address.clone(), stored));
     }
-    Ok(Input::Read(value, fetched))
+    let key = route
+        .zip(rest)
+        .and_then(|(route, rest)| CacheKey::new(route, rest, &members, &fetched));
+    Ok((Input::Read(value, fetched), key))
 }
 
 /// A refusal to read `address`, its message and fields naming it and every member

@@ -77,12 +77,7 @@ impl SavedSetUps {
 pub fn saved_members(body: &Value) -> Vec<(String, Address)> {
     let mut members = Vec::new();
     let mut look = |object: &Value, path: String| {
-        let given = |member: &str| object.get(member).is_some_and(|v| !v.is_null());
-        if let Some(Value::String(text)) = object.get("saved")
-            && !given("setup")
-            && !given("preset")
-            && let Ok(address) = text.parse::<Address>()
-        {
+        if let Some(address) = member_address(object) {
             members.push((path, address));
         }
     };
@@ -93,6 +88,38 @@ pub fn saved_members(body: &Value) -> Vec<(String, Address)> {
         }
     }
     members
+}
+
+/// The address of `object`'s `saved` member if [`saved_members`] counts it: a string
+/// that is an address, with no `setup` or `preset` beside it.
+fn member_address(object: &Value) -> Option<Address> {
+    let given = |member: &str| object.get(member).is_some_and(|v| !v.is_null());
+    match object.get("saved") {
+        Some(Value::String(text)) if !given("setup") && !given("preset") => text.parse().ok(),
+        _ => None,
+    }
+}
+
+/// The body without the `saved` members [`saved_members`] finds (and with every other
+/// member, a `saved` that is not one included): with the versions those name, all
+/// that the body's answer depends on. Two bodies with the same rest and members that
+/// resolve to the same versions validate alike and have one answer, whatever the
+/// addresses' spelling (`car`, `CAR@2`); a `saved` left in the rest is one the body's
+/// validation refuses.
+pub fn without_members(body: &Value) -> Value {
+    let mut rest = body.clone();
+    let strip = |object: &mut Value| {
+        if member_address(object).is_some()
+            && let Some(object) = object.as_object_mut()
+        {
+            object.remove("saved");
+        }
+    };
+    strip(&mut rest);
+    if let Some(Value::Array(entries)) = rest.get_mut("entries") {
+        entries.iter_mut().for_each(strip);
+    }
+    rest
 }
 
 /// Whether a body's bytes may name a saved version: they hold `saved`, or a `\u`
@@ -124,6 +151,22 @@ mod tests {
                 ("entries[0].saved".to_owned(), "b".to_owned())
             ]
         );
+    }
+
+    #[test]
+    fn the_rest_lacks_exactly_the_members() {
+        let body = json!({"saved": "a@2", "speeds": [20], "entries": [
+            {"saved": "b", "label": "x"}, {"saved": "bad@0"}, {"saved": 3},
+            {"saved": "c", "preset": "gp2"}, {"saved": "d", "setup": null}]});
+        assert_eq!(
+            without_members(&body),
+            json!({"speeds": [20], "entries": [
+                {"label": "x"}, {"saved": "bad@0"}, {"saved": 3},
+                {"saved": "c", "preset": "gp2"}, {"setup": null}]})
+        );
+        // Nothing to strip: the body itself.
+        let plain = json!({"preset": "formula", "entries": 3});
+        assert_eq!(without_members(&plain), plain);
     }
 
     #[test]

@@ -32,8 +32,26 @@ pub(crate) async fn serve(
     loopback: bool,
     require_token_for_compute: bool,
 ) -> Server {
+    serve_with(
+        Config::default(),
+        library,
+        dir,
+        loopback,
+        require_token_for_compute,
+    )
+    .await
+}
+
+/// [`serve`] with `config`.
+pub(crate) async fn serve_with(
+    config: Config,
+    library: Library,
+    dir: tempfile::TempDir,
+    loopback: bool,
+    require_token_for_compute: bool,
+) -> Server {
     let service = LibraryService::new(library.clone(), loopback, require_token_for_compute, false);
-    let router = app_with_library(Config::default(), Some(service)).expect("app");
+    let router = app_with_library(config, Some(service)).expect("app");
     let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
         .await
         .expect("bind");

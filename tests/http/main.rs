@@ -9,6 +9,7 @@ mod util;
 mod analysis;
 mod api;
 mod assets;
+mod cache;
 mod errors;
 mod hardening;
 mod library;

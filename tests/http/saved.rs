@@ -11,13 +11,13 @@ use serde_json::{Value, json};
 use super::library::{Server, call, code, etag, serve, start};
 
 /// A small grid, so that a debug build computes a MAP quickly.
-fn grid() -> Value {
+pub(super) fn grid() -> Value {
     json!({"speeds": [20, 40], "steer_deg": {"from": 0, "to": 3, "step": 0.5},
            "steer_lines_deg": [1], "ay_levels": [5]})
 }
 
 /// `base` with the members of `extra`.
-fn with(base: Value, extra: Value) -> Value {
+pub(super) fn with(base: Value, extra: Value) -> Value {
     let mut base = base;
     if let (Some(b), Value::Object(e)) = (base.as_object_mut(), extra) {
         b.extend(e);
