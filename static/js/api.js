@@ -53,20 +53,43 @@ export function setLibraryToken(token) {
 }
 
 /**
- * A request of the library (`/v1/setups…`): JSON in and out, `Authorization: Bearer`
- * when the tab holds a token, `If-Match` when given. Answers `{body, etag, status}`;
- * an error is an ApiError whose `etag` is the answer's (a 412 names the latest version's).
+ * Every request of the page: `fetch` with the tab's library token as `Authorization:
+ * Bearer` when it holds one (the library needs it once it has tokens, and so does a
+ * compute body naming a `saved` set-up, or any compute with
+ * `--require-token-for-compute`; the server reads it nowhere else). A token the
+ * server refuses (401) is forgotten, so it is asked for again, not sent again.
+ * Answers the response and whether a token went with it.
+ */
+async function send(path, options = {}) {
+  const headers = { ...options.headers };
+  const token = libraryToken();
+  if (token) headers.authorization = `Bearer ${token}`;
+  const response = await fetch(path, { ...options, headers });
+  // Only the token sent: another one given meanwhile stays.
+  if (response.status === 401 && token && libraryToken() === token) setLibraryToken('');
+  return { response, withToken: Boolean(token) };
+}
+
+/** The ApiError of a non-2xx answer, saying whether a token went with the request. */
+async function failure(response, withToken) {
+  const err = await ApiError.from(response);
+  err.withToken = withToken;
+  return err;
+}
+
+/**
+ * A request of the library (`/v1/setups…`): JSON in and out, the tab's token,
+ * `If-Match` when given. Answers `{body, etag, status}`; an error is an ApiError
+ * whose `etag` is the answer's (a 412 names the latest version's).
  */
 export async function library(path, { method = 'GET', body, ifMatch, signal } = {}) {
   const headers = { accept: 'application/json' };
   if (body !== undefined) headers['content-type'] = 'application/json';
   if (ifMatch) headers['if-match'] = ifMatch;
-  const token = libraryToken();
-  if (token) headers.authorization = `Bearer ${token}`;
-  const response = await fetch(path, { method, headers, body: body === undefined ? undefined : JSON.stringify(body), signal });
+  const { response, withToken } = await send(path, { method, headers, body: body === undefined ? undefined : JSON.stringify(body), signal });
   const etag = response.headers.get('etag');
   if (!response.ok) {
-    const err = await ApiError.from(response);
+    const err = await failure(response, withToken);
     err.etag = etag;
     throw err;
   }
@@ -74,8 +97,8 @@ export async function library(path, { method = 'GET', body, ifMatch, signal } = 
 }
 
 async function request(path, options) {
-  const response = await fetch(path, options);
-  if (!response.ok) throw await ApiError.from(response);
+  const { response, withToken } = await send(path, options);
+  if (!response.ok) throw await failure(response, withToken);
   return response.json();
 }
 
@@ -142,13 +165,13 @@ export function postJSON(path, body, signal) {
  * `error` line, with an AbortError when `signal` aborts).
  */
 export async function postStream(path, body, { signal, onProgress } = {}) {
-  const response = await fetch(path, {
+  const { response, withToken } = await send(path, {
     method: 'POST',
     headers: { 'content-type': 'application/json', accept: 'application/x-ndjson' },
     body: JSON.stringify(body),
     signal,
   });
-  if (!response.ok) throw await ApiError.from(response);
+  if (!response.ok) throw await failure(response, withToken);
   let outcome = null;
   for await (const line of ndjsonLines(response.body)) {
     const message = JSON.parse(line);

@@ -63,10 +63,13 @@ export function differences(baseline, setup) {
   return out;
 }
 
-/** The chip's second line: preset, condition, and what differs from the baseline. */
-function subLine(state, e, k) {
-  const base = presets.get(e.base)?.id ?? 'custom';
-  const parts = [base, condition(e.ax)];
+/**
+ * The chip's second line: preset (not for a saved version: its address is said
+ * before), condition, and what differs from the baseline.
+ */
+function subLine(state, e, k, from) {
+  const parts = [condition(e.ax)];
+  if (!from) parts.unshift(presets.get(e.base)?.id ?? 'custom');
   if (k > 0) {
     const d = differences(state.entries[0].setup, e.setup);
     if (d.length) parts.push(d.length > 2 ? `${d.slice(0, 2).join(', ')} +${d.length - 2}` : d.join(', '));
@@ -82,9 +85,10 @@ function sample(k) {
 
 /**
  * Renders the chips of `state.entries` into `container`; `onSelect(k)` and
- * `onRemove(k)` on clicks; `errors` holds the indexes of entries with errors.
+ * `onRemove(k)` on clicks; `errors` holds the indexes of entries with errors;
+ * `from(e)` the saved version (`name@3`) the figures of an entry come from, or null.
  */
-export function renderEntries(container, state, { onSelect, onRemove, errors = new Set() }) {
+export function renderEntries(container, state, { onSelect, onRemove, errors = new Set(), from = () => null }) {
   container.replaceChildren(
     ...state.entries.map((e, k) => {
       const chip = document.createElement('div');
@@ -94,7 +98,10 @@ export function renderEntries(container, state, { onSelect, onRemove, errors = n
       chip.classList.toggle('has-error', errors.has(k));
       chip.dataset.index = String(k);
       chip.tabIndex = 0;
-      chip.innerHTML = `${sample(k)}<span class="name">${esc(e.label)}</span><span class="sub">${esc(subLine(state, e, k))}</span>`;
+      const saved = from(e);
+      const origin = saved ? `<span class="from" title="The figures of ${esc(e.label)} come from the library's version ${esc(saved)}">${esc(saved)}</span> · ` : '';
+      chip.innerHTML = `${sample(k)}<span class="name">${esc(e.label)}</span><span class="sub">${origin}${esc(subLine(state, e, k, saved))}</span>`;
+      if (saved) chip.dataset.saved = saved;
       chip.title = k === 0 ? 'Baseline' : `Compared with ${state.entries[0].label}`;
       if (k > 0) {
         const remove = document.createElement('button');

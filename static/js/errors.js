@@ -18,7 +18,7 @@ export function distribute(err, multi) {
   };
   for (const f of err.fields || []) {
     const path = f.path || '';
-    const entry = multi ? /^entries\[(\d+)\](?:\.(.*))?$/.exec(path) : /^(setup(?:\..*)?|longitudinal_acceleration|preset)$/.exec(path);
+    const entry = multi ? /^entries\[(\d+)\](?:\.(.*))?$/.exec(path) : /^(setup(?:\..*)?|longitudinal_acceleration|preset|saved)$/.exec(path);
     if (entry) add(multi ? Number(entry[1]) : 0, { ...f, path: (multi ? entry[2] : entry[1]) || '' });
     else if (GRID.test(path)) out.grid.push(f);
     else out.other.push(f);

@@ -1,6 +1,8 @@
 // The Library panel's pure pieces (no DOM, no fetch), tested under node: names and
 // tags as the server accepts them, a version's address, the list's query, the rows
-// of a diff in the form's words, and the library's errors in words.
+// of a diff in the form's words, the library's errors in words, and whether a set-up
+// is still the version it was loaded from (then computed by its address, and the
+// answer's provenance named).
 
 import { WORDS } from './field-words.js';
 import { compact } from './units.js';
@@ -27,6 +29,57 @@ export function parseTags(text) {
 
 /** `name@3`. */
 export const address = (name, version) => `${name}@${version}`;
+
+/** Longest label of a compare entry (the server's, and the label input's maxlength). */
+export const MAX_LABEL = 60;
+
+/** An entry's label for a version: its address, the name cut short (`…`) to keep `@3` within MAX_LABEL. */
+export function entryLabel(addr) {
+  if (addr.length <= MAX_LABEL) return addr;
+  const at = addr.lastIndexOf('@');
+  const suffix = at > 0 ? addr.slice(at) : '';
+  return `${addr.slice(0, MAX_LABEL - suffix.length - 1)}…${suffix}`;
+}
+
+/** JSON with every object's keys sorted: two equal set-ups give one text whatever their keys' order. */
+export function canonicalJSON(value) {
+  return JSON.stringify(value, (key, v) => (v && typeof v === 'object' && !Array.isArray(v) ? Object.fromEntries(Object.keys(v).sort().map((k) => [k, v[k]])) : v));
+}
+
+/** What an entry loaded from the library keeps: the version's address and its set-up as canonical JSON. */
+export const loadedFrom = (addr, setup) => ({ address: addr, canon: canonicalJSON(setup) });
+
+/**
+ * The address `name@3` of the version `setup` still is (`loaded`: what `loadedFrom`
+ * kept when it was loaded), or null once any field differs from it: the set-up is
+ * then posted as it is.
+ */
+export function unmodifiedAddress(loaded, setup) {
+  return loaded && setup && canonicalJSON(setup) === loaded.canon ? loaded.address : null;
+}
+
+/** `name@3` of a compute answer's `provenance.saved` (`{name, version, etag}`), or null. */
+export function provenanceAddress(provenance) {
+  const s = provenance && provenance.saved;
+  return s && s.name && Number.isInteger(s.version) ? address(s.name, s.version) : null;
+}
+
+/**
+ * The line under the page's status that says which saved versions the figures come
+ * from: `list` holds [label, address or null] per entry; '' when none does.
+ */
+export function provenanceWords(list) {
+  const from = list.filter(([, a]) => a);
+  if (!from.length) return '';
+  // An entry labelled by its address (as the panel labels it) is named once.
+  const one = ([label, a]) => (list.length === 1 || sameAddress(label, a) ? a : `${label} = ${a}`);
+  return `Figures from the library: ${from.map(one).join(', ')}`;
+}
+
+/** Whether two addresses name the same version (names regardless of case, as the server). */
+export function sameAddress(a, b) {
+  return Boolean(a && b) && a.toLowerCase() === b.toLowerCase();
+}
 
 /** The path of a set-up, a version, or its list (`/v1/setups/a%20b/versions/3`). */
 export function setupPath(name, ...rest) {
@@ -94,9 +147,17 @@ export function libraryMessage(err, what = {}) {
   const ref = what.name ? (what.version ? address(what.name, what.version) : what.name) : 'the set-up';
   switch (err.code) {
     case 'unauthorized':
-      return 'The library needs a token: paste yours below (it is kept for this tab only)';
-    case 'insufficient_role':
-      return `Your token’s role is too low for this: ${what.action === 'save' ? 'saving needs a write token' : what.action === 'admin' ? 'this needs an admin token' : 'reading needs a read token'}`;
+      // `withToken`: the request carried the tab's token (api.js has forgotten it).
+      return err.withToken
+        ? 'The library refused that token (mistyped, or revoked): paste a valid one in the token box'
+        : 'The library needs a token: paste yours in the token box (it is kept for this tab only)';
+    case 'insufficient_role': {
+      // The server's message names the token and both roles: `token "ro" has role read; this needs write`.
+      const m = /token "([^"]*)" has role (\w+); this needs (\w+)/.exec(err.message || '');
+      const doing = what.action === 'save' ? 'saving' : what.action === 'admin' ? 'this' : 'reading';
+      const need = m ? m[3] : what.action === 'save' ? 'write' : what.action === 'admin' ? 'admin' : 'read';
+      return `Your token’s role is too low for this${m ? ` (“${m[1]}” is a ${m[2]} token)` : ''}: ${doing} needs a ${need} token — paste one in the token box`;
+    }
     case 'library_locked':
       return `The library is locked: ${err.message}`;
     case 'setup_not_found':

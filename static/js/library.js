@@ -4,9 +4,11 @@
 // `library` (which adds the tab's token); each kind aborts the one it supersedes.
 // Saving over a name uses the ETag this page last read for it (If-Match), so a
 // version somebody saved meanwhile is never overwritten: the 412 says who and offers
-// to load theirs or to save on top of it.
+// to load theirs or to save on top of it. A 401 (no token, or one refused, which
+// api.js then forgets) or a 403 of a role too low opens the token box, which says
+// why; the request runs again once a token is given (the page's Compute too).
 
-import { ApiError, Latest, isAbort, library, libraryToken, setLibraryToken } from './api.js';
+import { ApiError, Latest, isAbort, library, setLibraryToken } from './api.js';
 import { esc } from './html.js';
 import { fieldMessage } from './field-words.js';
 import * as L from './library-data.js';
@@ -15,9 +17,10 @@ const $ = (id) => document.getElementById(id);
 
 export class Library {
   /**
-   * `selected()`: the selected entry's {setup, label}; `compare(label, setup)`: adds an
-   * entry beside it (false when there is no room); `load(label, setup)`: puts a version
-   * into the selected entry.
+   * `selected()`: the selected entry's {setup, label}; `compare(address, setup)`: adds
+   * an entry `name@3` beside it (false when there is no room); `load(address, setup)`:
+   * puts a version into the selected entry. Both keep the address, so the page
+   * computes the version by it while the set-up is unmodified.
    */
   constructor({ selected, compare, load }) {
     this.selected = selected;
@@ -74,30 +77,38 @@ export class Library {
     el.dataset.kind = kind;
   }
 
-  /** Shows an error of a library request in words; a 401 asks for the token and keeps `retry`. */
+  /**
+   * Shows an error of a library request in words. A 401 (no token, or one refused) or
+   * a 403 of a role too low asks for a token, and `retry` runs once it is given.
+   */
   fail(id, err, what, retry) {
     if (isAbort(err)) return;
     if (!(err instanceof ApiError)) {
       this.say(id, `The library did not answer: ${err.message}`, 'error');
       return;
     }
-    if (err.code === 'unauthorized') {
-      this.retry = retry;
-      const had = libraryToken();
-      $('lib-token').hidden = false;
-      $('lib-token-input').focus();
-      this.say(id, had ? 'The library refused the token of this tab: paste a valid one below' : L.libraryMessage(err, what), 'error');
-      return;
-    }
-    if (err.code === 'insufficient_role') {
-      // A token of another role may be at hand: the box takes it, and the request runs again.
-      this.retry = retry;
-      $('lib-token').hidden = false;
-      this.say(id, `${L.libraryMessage(err, what)} — paste one below`, 'error');
+    if (err.code === 'unauthorized' || err.code === 'insufficient_role') {
+      const text = L.libraryMessage(err, what);
+      this.say(id, text, 'error');
+      this.askToken(text, retry);
       return;
     }
     const fields = err.code === 'invalid_input' ? err.fields.map((f) => fieldMessage(f)) : [];
     this.say(id, fields.length ? `Not saved: ${fields.join('; ')}` : L.libraryMessage(err, what), 'error');
+  }
+
+  /**
+   * Opens the panel at its token box, saying why (`text`); `retry` runs once a token
+   * is given (also for the page's compute requests naming a saved version).
+   */
+  askToken(text, retry) {
+    this.retry = retry;
+    $('library-block').open = true;
+    $('lib-token').hidden = false;
+    this.say('lib-token-status', text, 'error');
+    // Clear of the sticky Compute block, on a phone too.
+    $('lib-token').scrollIntoView({ block: 'center' });
+    $('lib-token-input').focus({ preventScroll: true });
   }
 
   useToken() {
@@ -106,6 +117,7 @@ export class Library {
     setLibraryToken(token);
     $('lib-token-input').value = '';
     $('lib-token').hidden = true;
+    this.say('lib-token-status', '');
     const retry = this.retry;
     this.retry = null;
     if (retry) retry();

@@ -23,6 +23,7 @@ import { Ymd } from './ymd.js';
 import { WhatToChange } from './change.js';
 import { Manoeuvre } from './manoeuvre.js';
 import { Library } from './library.js';
+import { entryLabel, loadedFrom, libraryMessage, provenanceAddress, provenanceWords, sameAddress, unmodifiedAddress } from './library-data.js';
 import { distribute, noErrors } from './errors.js';
 import { esc } from './html.js';
 import { plotly2d } from './figures/plotly.js';
@@ -37,7 +38,10 @@ const $ = (id) => document.getElementById(id);
  * the selected one, the grid, the units; `unread`: per entry id, the text of its
  * inputs that cannot be read (`fields`: field id → {text, message}; `ax`; `json`),
  * kept with its entry until fixed; `errors`: the API's last errors; `shown`: the
- * request (JSON) whose result the figures show.
+ * request (JSON) whose result the figures show; `provenance`: per entry id, the
+ * saved version (`name@3`) its figures were computed from, as the answer named it.
+ * An entry loaded from the library keeps `loaded` (its address and set-up): while
+ * its set-up is that version unmodified, it is computed by its address.
  */
 const store = new Store();
 let computing = null; // the compute() call whose result is awaited
@@ -54,7 +58,7 @@ const withId = (e) => ({ ...e, id: ++entryIds });
 
 /** The state of the store from a saved or default state (S.restore, S.defaultState). */
 function fromSaved(saved) {
-  return { ...saved, entries: saved.entries.map(withId), unread: {}, errors: noErrors(), shown: null };
+  return { ...saved, entries: saved.entries.map(withId), unread: {}, errors: noErrors(), shown: null, provenance: {} };
 }
 
 const setupForm = new SetupForm($('setup-fields'), {
@@ -116,7 +120,7 @@ function fillEntry(s, { switched = false } = {}) {
 
 function fillEntries(s) {
   const withErrors = new Set(s.entries.map((e, k) => k).filter((k) => (s.errors.entries.get(k) || []).length || hasUnread(s, s.entries[k])));
-  renderEntries($('entries'), s, { onSelect: selectEntry, onRemove: removeEntry, errors: withErrors });
+  renderEntries($('entries'), s, { onSelect: selectEntry, onRemove: removeEntry, errors: withErrors, from: (e) => shownFrom(s, e) });
   $('entry-add').disabled = !roomFor(s.entries.length, 1);
   $('entry-power-pair').disabled = !roomFor(s.entries.length, 2);
   $('entries-hint').textContent = s.entries.length > 1 ? `${s.entries[0].label} is the baseline` : 'add a set-up to compare';
@@ -149,6 +153,8 @@ function saveSoon(s) {
 function subscribeRenders() {
   store.subscribe(when((s) => s.units, (units, s) => {
     const u = new U.Units(units);
+    // Which of the figures' two sets of ã_y labels the CSS shows (figures/common.js' levelTexts).
+    document.documentElement.dataset.acc = u.accUnit;
     fillUnits(units);
     view.units = panel.units = u;
     analysis.setUnits(u);
@@ -160,7 +166,13 @@ function subscribeRenders() {
     manoeuvre.setUnits(u);
     telemetry.drawMap();
   }));
-  store.subscribe(when((s) => [s.entries.map((e) => [e.label, e.base, e.ax, e.setup]), s.active, s.entries.map((e) => hasUnread(s, e)), s.errors.version], (v, s) => fillEntries(s)));
+  store.subscribe(when((s) => [s.entries.map((e) => [e.label, e.base, e.ax, e.setup, shownFrom(s, e)]), s.active, s.entries.map((e) => hasUnread(s, e)), s.errors.version], (v, s) => fillEntries(s)));
+  // Under the status line: the saved versions the figures come from (gone once edited).
+  store.subscribe(when((s) => s.entries.map((e) => [e.label, shownFrom(s, e)]), (list) => {
+    const words = provenanceWords(list);
+    $('provenance').textContent = words;
+    $('provenance').hidden = !words;
+  }));
   let selected = null;
   store.subscribe(when((s) => [active(s).id, active(s), s.unread[active(s).id], s.errors.version], (v, s) => {
     const switched = selected !== active(s).id;
@@ -175,16 +187,31 @@ function subscribeRenders() {
   store.subscribe(markStale);
 }
 
+/** The saved version (`name@3`) entry `e` holds unmodified, or null. */
+const savedOf = (e) => unmodifiedAddress(e.loaded, e.setup);
+
+/** The car of entry `e` in a request: the saved version by its address while unmodified (the answer then names it), else the set-up as it is. */
+const carOf = (e) => {
+  const saved = savedOf(e);
+  return saved ? { saved } : { setup: e.setup };
+};
+
+/** The saved version the figures of entry `e` come from, while the entry still holds it; else null. */
+function shownFrom(s, e) {
+  const from = s.provenance[e.id];
+  return from && sameAddress(from, savedOf(e)) ? from : null;
+}
+
 function requestBody(s = store.state) {
   const g = s.grid;
   const grid = { speeds: g.speeds, steer_deg: g.steer_deg, steer_lines_deg: g.steer_lines_deg, ay_levels: g.ay_levels };
   if (s.entries.length === 1) {
     const e = s.entries[0];
-    return { path: '/v1/map/stream', body: { setup: e.setup, longitudinal_acceleration: e.ax, ...grid } };
+    return { path: '/v1/map/stream', body: { ...carOf(e), longitudinal_acceleration: e.ax, ...grid } };
   }
   return {
     path: '/v1/compare/stream',
-    body: { entries: s.entries.map((e) => ({ label: e.label, setup: e.setup, longitudinal_acceleration: e.ax })), ...grid },
+    body: { entries: s.entries.map((e) => ({ label: e.label, ...carOf(e), longitudinal_acceleration: e.ax })), ...grid },
   };
 }
 
@@ -265,7 +292,7 @@ function bindControls() {
   $('entry-add').addEventListener('click', () => {
     const s = store.state;
     const e = active(s);
-    addEntries([{ label: S.nextLabel(s.entries), base: e.base, setup: S.clone(e.setup), ax: e.ax }]);
+    addEntries([{ label: S.nextLabel(s.entries), base: e.base, setup: S.clone(e.setup), ax: e.ax, loaded: e.loaded }]);
   });
   $('entry-power-pair').addEventListener('click', () => {
     // A power-on and a power-off copy of the selected set-up, next to it; the
@@ -285,7 +312,7 @@ function bindControls() {
       setStatus(`A comparison holds at most ${limits.maxEntries} set-ups.`, 'error');
       return;
     }
-    addEntries(copies.map((c) => ({ base: e.base, setup: S.clone(e.setup), ...c })), { select: false });
+    addEntries(copies.map((c) => ({ base: e.base, setup: S.clone(e.setup), loaded: e.loaded, ...c })), { select: false });
   });
   $('entry-label').addEventListener('change', () => {
     store.update((s) => {
@@ -298,6 +325,7 @@ function bindControls() {
       const e = active(s);
       e.base = id;
       e.setup = S.clone(S.presets.get(id).setup);
+      delete e.loaded;
       // A new set-up: the text typed for the old one goes with it.
       delete s.unread[e.id];
       if (s.active === 0 && !s.gridCustom) {
@@ -451,10 +479,12 @@ async function compute(early = null) {
     // Where the time goes, for the browser test's report (with view.js's draw measures).
     performance.measure('map request', { start: started, end: performance.now() });
     setStatus('Drawing…');
+    const result = normalise(raw, entries);
     store.update((s) => {
       s.shown = snapshot;
+      // The saved versions the answer says it computed, by entry (none for a set-up posted as it is).
+      s.provenance = Object.fromEntries(result.entries.map((r, k) => [entries[k].id, provenanceAddress(r.map.provenance)]).filter(([, a]) => a));
     });
-    const result = normalise(raw, entries);
     const drawn = await view.draw(result);
     if (computing !== job || drawn === false) return;
     const seconds = ((performance.now() - started) / 1000).toFixed(1);
@@ -468,6 +498,14 @@ async function compute(early = null) {
     if (isAbort(err)) {
       setStatus('Cancelled.');
       document.body.dataset.status = 'cancelled';
+    } else if (err instanceof ApiError && (err.code === 'unauthorized' || err.code === 'insufficient_role')) {
+      // A saved version (or, with --require-token-for-compute, any computation) needs
+      // the library's token: the Library panel asks for it, and Compute runs again.
+      const text = `Not computed: ${libraryMessage(err, { action: 'read' })}`;
+      setStatus(text, 'error');
+      document.body.dataset.status = 'error';
+      if (narrow()) drawer(true);
+      libraryPanel.askToken(text, () => compute());
     } else if (err instanceof ApiError) {
       setErrors(distribute(err, entries.length > 1));
       setStatus(err.code === 'invalid_input' ? 'The set-up or the grid has errors, shown at their fields.' : err.message, 'error');
@@ -631,18 +669,20 @@ const manoeuvre = new Manoeuvre({
 });
 // The set-up library: a version goes into compare as a new entry beside the selected
 // one (in its condition, on its preset for the share link), or into the selected one.
+// Either way the entry keeps the version's address and is computed by it until edited.
 const libraryPanel = new Library({
   selected: () => ({ setup: active().setup, label: active().label }),
-  compare: (label, setup) => {
+  compare: (address, setup) => {
     if (!roomFor(store.state.entries.length, 1)) return false;
     const a = active();
-    addEntries([{ label, base: a.base, setup: S.clone(setup), ax: a.ax }], { select: false });
+    addEntries([{ label: entryLabel(address), base: a.base, setup: S.clone(setup), ax: a.ax, loaded: loadedFrom(address, setup) }], { select: false });
     return true;
   },
-  load: (label, setup) => store.update((s) => {
+  load: (address, setup) => store.update((s) => {
     const e = active(s);
     e.setup = S.clone(setup);
-    e.label = label;
+    e.label = entryLabel(address);
+    e.loaded = loadedFrom(address, setup);
     delete s.unread[e.id];
   }),
 });
