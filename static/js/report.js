@@ -5,7 +5,7 @@
 // data: and blob: images this needs.)
 
 import { FIGURES } from './view.js';
-import { MARGIN } from './figures/common.js';
+import { MARGIN, exportable } from './figures/common.js';
 import { plotly2d, plotly3d } from './figures/plotly.js';
 import { theme } from './colors.js';
 
@@ -51,7 +51,7 @@ async function figureImages() {
     const { width, height } = el._fullLayout;
     try {
       const Plotly = id === 'fig-surface' ? await plotly3d() : await plotly2d();
-      const url = await Plotly.toImage(el, { format: 'png', width, height, scale: 1 });
+      const url = await Plotly.toImage(exportable(el), { format: 'png', width, height, scale: 1 });
       out.push({ title, img: await image(url), bars: el.colorBars || [], wide: card.classList.contains('wide') });
     } catch (err) {
       out.push({ title, error: `not drawn: ${err.message}`, width, height, wide: card.classList.contains('wide') });

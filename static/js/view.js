@@ -7,7 +7,7 @@ import * as U from './units.js';
 import { ENTRY_DASHARRAY, SpeedScale, theme } from './colors.js';
 import { renderDifferences } from './compare.js';
 import { condition } from './entries.js';
-import { onPointClick, STACKED } from './figures/common.js';
+import { onPointClick, settle, STACKED } from './figures/common.js';
 import { plotly2d, plotly3d } from './figures/plotly.js';
 import * as rhoDelta from './figures/rho-delta.js';
 import * as betaRho from './figures/beta-rho.js';
@@ -187,8 +187,10 @@ export class View {
   }
 
   /** Draws every stale figure, on screen or not (before a download of figures, in tests). */
-  drawAll() {
-    return this.drawQueued([...this.stale], this.generation);
+  async drawAll() {
+    const drawn = await this.drawQueued([...this.stale], this.generation);
+    await settle(); // and the redraws of hover texts that wait for an idle moment
+    return drawn;
   }
 
   /** Draws `result` (or redraws the current one, after a change of units or theme). */

@@ -510,7 +510,37 @@ test('library: a conflict and the errors in words', async () => {
   assert.match(L.libraryMessage(err('setup_gone'), { name: 'monza' }), /monza was deleted \(an admin can restore it\)/);
   assert.match(L.libraryMessage(err('setup_not_found'), { name: 'nope' }), /No saved set-up is called “nope”/);
   assert.match(L.libraryMessage(err('insufficient_role'), { action: 'save' }), /role is too low.*write token/);
-  assert.match(L.libraryMessage(err('unauthorized')), /needs a token/);
+  // The server's message names the token and both roles.
+  assert.equal(L.libraryMessage(err('insufficient_role', 'token "ro" has role read; this needs write'), { action: 'save' }), 'Your token’s role is too low for this (“ro” is a read token): saving needs a write token — paste one in the token box');
+  assert.match(L.libraryMessage(err('unauthorized')), /needs a token: paste yours in the token box/);
+  // A token sent and refused is said so (api.js has forgotten it).
+  assert.match(L.libraryMessage({ ...err('unauthorized'), withToken: true }), /refused that token.*paste a valid one/);
   assert.match(L.libraryMessage(err('invalid_path')), /letters A–Z/);
   assert.equal(L.libraryMessage(err('other', 'as the server says')), 'as the server says');
+});
+
+test('library: a set-up loaded from a version is that version until a field differs; the answer\'s provenance in words', async () => {
+  const L = await import('../../static/js/library-data.js');
+  const setup = { mass: 600, rear: { roll_stiffness: 90000, tire: { friction: 1.6 } }, tags: [1, 2] };
+  const loaded = L.loadedFrom('monza@3', setup);
+  assert.equal(L.unmodifiedAddress(loaded, structuredClone(setup)), 'monza@3');
+  // The keys' order is no difference; a changed value, an array's order, a new key are.
+  assert.equal(L.unmodifiedAddress(loaded, { rear: { tire: { friction: 1.6 }, roll_stiffness: 90000 }, tags: [1, 2], mass: 600 }), 'monza@3');
+  assert.equal(L.unmodifiedAddress(loaded, { ...setup, mass: 601 }), null);
+  assert.equal(L.unmodifiedAddress(loaded, { ...setup, tags: [2, 1] }), null);
+  assert.equal(L.unmodifiedAddress(loaded, { ...setup, aero: {} }), null);
+  assert.equal(L.unmodifiedAddress(undefined, setup), null);
+  assert.equal(L.provenanceAddress({ saved: { name: 'Monza', version: 3, etag: '"3-ab"' } }), 'Monza@3');
+  assert.equal(L.provenanceAddress({ setup: {} }), null);
+  assert.equal(L.provenanceAddress(undefined), null);
+  assert.ok(L.sameAddress('Monza@3', 'monza@3'));
+  assert.ok(!L.sameAddress('monza@3', null));
+  // A label within the server's 60 characters, the version kept.
+  assert.equal(L.entryLabel('monza@3'), 'monza@3');
+  const long = L.entryLabel(`${'x'.repeat(100)}@12`);
+  assert.equal(long.length, 60);
+  assert.match(long, /^x+…@12$/);
+  assert.equal(L.provenanceWords([['A', null]]), '');
+  assert.equal(L.provenanceWords([['my car', 'monza@3']]), 'Figures from the library: monza@3');
+  assert.equal(L.provenanceWords([['A', null], ['monza@1', 'monza@1'], ['C', 'monza@3']]), 'Figures from the library: monza@1, C = monza@3');
 });

@@ -84,8 +84,15 @@ const browser = await chromium.launch({
 async function newContext(options) {
   const ctx = await browser.newContext({ colorScheme: 'light', ...options });
   await ctx.route((url) => url.pathname === '/', async (route) => {
-    const response = await route.fetch();
-    await route.fulfill({ response, headers: { ...response.headers(), 'content-security-policy': CSP } });
+    // A page request that cannot be fetched fails the run as a problem (with its
+    // address), not as an unhandled rejection that ends it.
+    try {
+      const response = await route.fetch();
+      await route.fulfill({ response, headers: { ...response.headers(), 'content-security-policy': CSP } });
+    } catch (err) {
+      problems.push(`page request ${route.request().url()} failed: ${err.message.split('\n')[0]}`);
+      await route.abort().catch(() => {});
+    }
   });
   return ctx;
 }
@@ -569,6 +576,48 @@ await step(`units toggle to km/h and g, and tabs, redraw without recomputing (go
   const limitTicks = await page.evaluate(() => document.getElementById('fig-limits')._fullLayout.xaxis.ticktext);
   const [t0, t1] = limitTicks.map(Number);
   check(limitTicks.length >= 3 && Number.isFinite(t0) && t1 - t0 >= 5, `limits speed ticks in km/h: ${limitTicks}`);
+  // What is drawn, not only the layout: the figures keep their data revision across a
+  // change of units (so Plotly does not compute them again), and the axes must still
+  // be drawn again with the new ticks.
+  const drawnTicks = () => page.evaluate(() => ({
+    limitsY: [...document.querySelectorAll('#fig-limits .ytick text')].map((t) => t.textContent),
+    limitsYLayout: document.getElementById('fig-limits')._fullLayout.yaxis.ticktext,
+    handlingX: [...document.querySelectorAll('#fig-handling .xtick text')].map((t) => t.textContent),
+    handlingXLayout: document.getElementById('fig-handling')._fullLayout.xaxis.ticktext,
+  }));
+  const inG = await drawnTicks();
+  check(JSON.stringify(inG.limitsY) === JSON.stringify(inG.limitsYLayout) && JSON.stringify(inG.handlingX) === JSON.stringify(inG.handlingXLayout), `drawn ticks are not the layout's: ${JSON.stringify(inG)}`);
+  check(Math.max(...inG.handlingX.map(Number)) < 6, `the handling curves' ã_y ticks are not in g: ${inG.handlingX}`);
+  await checkRedraw('ã_y back in m/s²', '.seg[data-unit="acc"] button[data-value="ms2"]');
+  const inSI = await drawnTicks();
+  check(Math.max(...inSI.handlingX.map(Number)) > 10 && Math.max(...inSI.limitsY.map(Number)) > 10, `ticks not back in m/s²: ${JSON.stringify(inSI)}`);
+  await checkRedraw('ã_y in g again', '.seg[data-unit="acc"] button[data-value="g"]');
+  // Plotly draws the ã_y labels in both units, the page shows the chosen one's; the
+  // exports (the PNG button, the report) take that one only; the hover texts, which a
+  // change of units leaves to an idle moment on these figures, follow once settled.
+  const labels = await page.evaluate(async () => {
+    await window.gripmap.view.drawAll();
+    const { exportable } = await import('/static/js/figures/common.js');
+    return ['fig-rho-delta', 'fig-beta-rho'].map((id) => {
+      const el = document.getElementById(id);
+      const group = (unit) => el.querySelector(`g.trace[class~="traceay-labels-${unit}"]`);
+      const texts = (unit) => [...group(unit).querySelectorAll('text')].map((t) => t.textContent);
+      return {
+        id,
+        shown: ['ms2', 'g'].filter((u) => getComputedStyle(group(u)).display !== 'none'),
+        g: texts('g'),
+        exported: exportable(el).data.filter((t) => t.meta?.role === 'ay_labels').map((t) => t.meta.unit),
+        hover: el.data.find((t) => t.meta?.role === 'constant_speed').hovertemplate,
+      };
+    });
+  });
+  for (const l of labels) {
+    check(JSON.stringify(l.shown) === '["g"]' && JSON.stringify(l.exported) === '["g"]', `${l.id}: ã_y labels shown ${l.shown}, exported ${l.exported}`);
+    check(l.g.length >= 3 && l.g.every((t) => /^\d\.\d\d$/.test(t)), `${l.id}: the g labels read ${l.g}`);
+    check(l.hover.includes('g') && l.hover.includes('km/h'), `${l.id}: hover not in km/h and g after settling: ${l.hover}`);
+  }
+  const [png] = await Promise.all([page.waitForEvent('download'), page.click('#fig-rho-delta .modebar-btn[data-title="Download plot as a PNG"]')]);
+  check(/^gripmap-.*\.png$/.test(png.suggestedFilename()) && (await readFile(await png.path())).length > 20_000, `the figure's PNG ${png.suggestedFilename()}`);
   await page.click('#tab-analysis-button');
   // Once the analysis tab has its tables (its request is not the MAP tab's to pay for).
   await page.waitForFunction(() => document.body.dataset.analysis === 'ready');
@@ -1777,6 +1826,212 @@ await step('library: save, a second version, a conflict between two tabs (412, t
       await p1.waitForFunction(() => getComputedStyle(document.getElementById('controls')).visibility === 'hidden');
     }
   }
+  await ctx.close();
+  check(mine.length === 0, mine.join('\n'));
+});
+
+await step('library with tokens: asked for on first use (401), a wrong one refused and asked again, the right one kept for the tab (a reload too), a read token\'s save refused in words (403), never in the URL, the link or local storage; a saved version computed by its address, its provenance shown until an edit, in compare too, and a compute asking for a forgotten token', async () => {
+  // The second server of run.sh: its library holds a write and a read token.
+  const [TOKENS, WRITE, READ] = [process.env.GRIPMAP_TOKENS_URL, process.env.GRIPMAP_WRITE_TOKEN, process.env.GRIPMAP_READ_TOKEN];
+  check(TOKENS && WRITE && READ, 'GRIPMAP_TOKENS_URL, GRIPMAP_WRITE_TOKEN and GRIPMAP_READ_TOKEN are not set: run this step through tests/browser/run.sh');
+  const WRONG = `gm_${'0'.repeat(64)}`;
+  const mine = [];
+  const sent = []; // every request: {url, method, auth, body}
+  const refused = []; // the 401s and 403s, provoked on purpose: `status path`
+  const watch = (p, who) => {
+    p.setDefaultTimeout(STEP_TIMEOUT);
+    p.on('console', (m) => m.type() === 'error' && !/status of (401|403)/.test(m.text()) && mine.push(`console error (${who}): ${m.text()}`));
+    p.on('pageerror', (e) => mine.push(`page error (${who}): ${e.message}`));
+    p.on('request', (r) => sent.push({ url: r.url(), method: r.method(), auth: r.headers().authorization || '', body: r.postData() || '' }));
+    p.on('requestfailed', (r) => !/ERR_ABORTED/.test(r.failure()?.errorText || '') && mine.push(`request failed (${who}): ${r.url()}`));
+    p.on('response', (r) => {
+      if (r.status() < 400) return;
+      if ([401, 403].includes(r.status())) refused.push(`${r.status()} ${new URL(r.url()).pathname}`);
+      else mine.push(`HTTP ${r.status()} (${who}) for ${r.url()}`);
+    });
+  };
+  const ready = (p) => p.waitForFunction(() => ['ready', 'error'].includes(document.body.dataset.status)).then(() => p.evaluate(() => document.body.dataset.status));
+  const open = async (ctx, who, { drawer = false } = {}) => {
+    const p = await ctx.newPage();
+    watch(p, who);
+    await p.goto(`${TOKENS}/`);
+    check((await ready(p)) === 'ready', `${who}: the first MAP is not computed without a token (compute stays open)`);
+    if (drawer) {
+      await p.click('#drawer-toggle');
+      await p.waitForFunction(() => document.getElementById('controls').getBoundingClientRect().left >= 0);
+    }
+    await p.click('#library-block > summary');
+    return p;
+  };
+  const tabToken = (p) => p.evaluate(() => sessionStorage.getItem('gripmap.libraryToken'));
+  const tokenBox = (p, pattern) => p.waitForFunction((re) => !document.getElementById('lib-token').hidden && new RegExp(re).test(document.getElementById('lib-token-status').textContent), pattern.source);
+  const lastTo = (path) => [...sent].reverse().find((r) => new URL(r.url).pathname === path);
+  const computeOn = async (p, path) => {
+    const before = sent.length;
+    await p.evaluate(() => { document.body.dataset.status = 'clicked'; });
+    await p.click('#compute');
+    check((await ready(p)) === 'ready', `the MAP is not computed: ${await p.textContent('#status')}`);
+    const r = sent.slice(before).find((x) => new URL(x.url).pathname === path);
+    check(r, `no request to ${path}`);
+    return { ...r, json: JSON.parse(r.body) };
+  };
+  const shownProvenance = (p) => p.evaluate(() => ({
+    line: document.getElementById('provenance').hidden ? '' : document.getElementById('provenance').textContent,
+    chips: [...document.querySelectorAll('#entries .entry')].map((c) => c.dataset.saved || ''),
+    from: [...document.querySelectorAll('#entries .entry .from')].map((el) => el.textContent),
+  }));
+  const ctx = await newContext({ viewport: { width: 1600, height: 1000 } });
+  const p = await open(ctx, 'write tab');
+
+  // First use: 401, the token is asked for; the request carried none.
+  await p.click('#lib-search');
+  await tokenBox(p, /The library needs a token: paste yours in the token box/);
+  check(lastTo('/v1/setups').auth === '', 'the first library request sent a token the tab does not have');
+  check(await p.evaluate(() => document.activeElement.id === 'lib-token-input'), 'the token input has no focus');
+  await p.screenshot({ path: join(ARTIFACTS, '17-library-token-asked.png') });
+  // A wrong token: refused in words, asked again, and forgotten (not sent again).
+  await p.fill('#lib-token-input', WRONG);
+  await p.click('#lib-token-use');
+  await tokenBox(p, /The library refused that token \(mistyped, or revoked\): paste a valid one/);
+  check(lastTo('/v1/setups').auth === `Bearer ${WRONG}`, 'the wrong token was not sent');
+  check((await tabToken(p)) === null, 'the refused token is kept in the tab');
+  check((await p.inputValue('#lib-token-input')) === '', 'the token box still holds the refused token');
+  check(/refused that token/.test(await p.textContent('#lib-list-status')), `the search's status: ${await p.textContent('#lib-list-status')}`);
+  // The right one (Enter): the search runs again, the token kept in session storage.
+  await p.fill('#lib-token-input', WRITE);
+  await p.press('#lib-token-input', 'Enter');
+  await p.waitForFunction(() => /set-ups?|No saved set-up matches/.test(document.getElementById('lib-list-status').textContent));
+  check(await p.isHidden('#lib-token'), 'the token box stays open after a valid token');
+  check((await tabToken(p)) === WRITE, 'the token is not kept in session storage');
+  check(lastTo('/v1/setups').auth === `Bearer ${WRITE}`, 'the search did not send the token');
+  check(JSON.stringify(refused) === JSON.stringify(['401 /v1/setups', '401 /v1/setups']), `refusals so far: ${refused}`);
+
+  // The next library call (a save) is not asked again.
+  const name = `token-test ${Date.now()}`;
+  await p.fill('#lib-name', name);
+  await p.fill('#lib-note', 'with a write token');
+  await p.click('#lib-save');
+  await p.waitForFunction((l) => document.body.dataset.library === `saved ${l}`, `${name}@1`);
+  check(await p.isHidden('#lib-token'), 'the token was asked for again on a save');
+  const stored = await (await fetch(`${TOKENS}/v1/setups/${encodeURIComponent(name)}`, { headers: { authorization: `Bearer ${READ}` } })).json();
+  check(stored.version === 1 && stored.author === 'browser-write', `the saved version: ${JSON.stringify({ ...stored, setup: undefined })}`);
+
+  // A reload of the tab keeps it: the search is not asked again.
+  await p.reload();
+  check((await ready(p)) === 'ready', 'the page after a reload');
+  await p.click('#library-block > summary');
+  await p.fill('#lib-prefix', name);
+  await p.click('#lib-search');
+  const item = p.locator(`#lib-list li[data-name="${name}"]`);
+  await item.waitFor();
+  check(await p.isHidden('#lib-token'), 'the token was asked for again after a reload');
+  check(lastTo('/v1/setups').auth === `Bearer ${WRITE}`, 'the search after a reload did not send the token');
+
+  // Loaded from the library, the set-up is computed by its address (with the token),
+  // and the answer's provenance is shown in the status line and on the chip.
+  await item.locator('button[data-act="load"]').click();
+  await p.waitForFunction((l) => document.getElementById('lib-list-status').textContent.includes(`Loaded ${l}`), `${name}@1`);
+  check((await shownProvenance(p)).line === '', 'a provenance is shown before the version is computed');
+  let req = await computeOn(p, '/v1/map/stream');
+  check(req.json.saved === `${name}@1` && !('setup' in req.json) && !('preset' in req.json), `the MAP request does not name the version: ${req.body.slice(0, 200)}`);
+  check(req.auth === `Bearer ${WRITE}`, 'the compute request naming a saved version did not send the token');
+  const answered = await p.evaluate(() => window.gripmap.result.raw.provenance.saved);
+  check(answered.name === name && answered.version === 1 && answered.etag === stored.etag, `the answer's provenance: ${JSON.stringify(answered)}`);
+  let shown = await shownProvenance(p);
+  check(shown.line === `Figures from the library: ${name}@1` && shown.chips[0] === `${name}@1` && shown.from[0] === `${name}@1`, `the provenance shown: ${JSON.stringify(shown)}`);
+  await p.screenshot({ path: join(ARTIFACTS, '17-library-provenance-1600x1000.png') });
+  // An edit: the provenance goes at once, and the set-up is posted as it is.
+  await p.fill('input[name="rear.roll_stiffness"]', '111');
+  await p.locator('input[name="rear.roll_stiffness"]').dispatchEvent('change');
+  shown = await shownProvenance(p);
+  check(shown.line === '' && shown.chips[0] === '' && shown.from.length === 0, `the provenance stays after an edit: ${JSON.stringify(shown)}`);
+  req = await computeOn(p, '/v1/map/stream');
+  check(!('saved' in req.json) && req.json.setup?.rear?.roll_stiffness === 111000, `the edited set-up is not posted as it is: ${req.body.slice(0, 200)}`);
+  check(!(await p.evaluate(() => window.gripmap.result.raw.provenance.saved)) && (await shownProvenance(p)).line === '', 'an inline set-up has a provenance');
+
+  // Compare: the version beside the edited set-up, named by its address in the entry.
+  await p.fill('#lib-address', `${name}@1`);
+  await p.click('#lib-address-compare');
+  await p.waitForFunction(() => window.gripmap.state.entries.length === 2);
+  req = await computeOn(p, '/v1/compare/stream');
+  check(req.json.entries[1].saved === `${name}@1` && !('setup' in req.json.entries[1]) && req.json.entries[0].setup && !('saved' in req.json.entries[0]), `the compare request: ${req.body.slice(0, 300)}`);
+  shown = await shownProvenance(p);
+  check(shown.line === `Figures from the library: ${name}@1` && shown.chips[0] === '' && shown.chips[1] === `${name}@1`, `the compare's provenance: ${JSON.stringify(shown)}`);
+  check((await p.evaluate(() => window.gripmap.result.raw.entries[1].map.provenance.saved.version)) === 1, 'the compare entry\'s MAP does not name its version');
+  // The chips and the status line at three sizes (in the drawer below 1100 px), nothing scrolling sideways.
+  for (const [width, height] of [[1600, 1000], [1024, 768], [390, 844]]) {
+    await p.setViewportSize({ width, height });
+    await p.waitForTimeout(300);
+    if (width <= 1100) {
+      await p.click('#drawer-toggle');
+      await p.waitForFunction(() => document.getElementById('controls').getBoundingClientRect().left >= 0);
+    }
+    await p.evaluate(() => document.getElementById('entries-block').scrollIntoView({ block: 'start' }));
+    const sideways = await p.evaluate(() => [document.documentElement, document.getElementById('controls'), document.getElementById('entries')].filter((el) => el.scrollWidth > el.clientWidth + 1).map((el) => el.id || el.tagName));
+    check(sideways.length === 0, `${width}×${height} scrolls sideways: ${sideways}`);
+    check(await p.isVisible(`#entries .entry[data-saved="${name}@1"] .from`), `${width}: the chip's provenance is not visible`);
+    await p.screenshot({ path: join(ARTIFACTS, `17-library-provenance-chips-${width}x${height}.png`) });
+    if (width <= 1100) {
+      await p.click('#drawer-close');
+      await p.waitForFunction(() => getComputedStyle(document.getElementById('controls')).visibility === 'hidden');
+    }
+  }
+  await p.setViewportSize({ width: 1600, height: 1000 });
+
+  // The token stays out of the URL, the link and local storage (and no request's URL holds it).
+  await ctx.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: TOKENS });
+  await p.click('#share-link');
+  await p.waitForFunction(() => /Link copied/.test(document.getElementById('status').textContent));
+  const link = await p.evaluate(() => navigator.clipboard.readText());
+  check(link.startsWith(TOKENS) && link.includes('#s='), `the copied link: ${link.slice(0, 80)}`);
+  const kept = await p.evaluate(() => ({ url: location.href, local: Object.keys(localStorage).map((k) => `${k}=${localStorage.getItem(k)}`).join('\n'), cookie: document.cookie }));
+  for (const [where, text] of [['the URL', kept.url], ['the copied link', link], ['local storage', kept.local], ['a cookie', kept.cookie], ['a request URL', sent.map((r) => r.url).join('\n')]]) {
+    check(!text.includes(WRITE) && !text.includes(WRONG), `the token is in ${where}`);
+  }
+
+  // A read token: it reads, but a save is refused in words (403), and nothing is saved.
+  const ctx2 = await newContext({ viewport: { width: 1024, height: 768 } });
+  const q = await open(ctx2, 'read tab', { drawer: true });
+  check((await tabToken(q)) === null, 'a new tab has a token');
+  await q.click('#lib-search');
+  await tokenBox(q, /needs a token/);
+  await q.fill('#lib-token-input', READ);
+  await q.click('#lib-token-use');
+  await q.waitForFunction(() => /set-ups?/.test(document.getElementById('lib-list-status').textContent));
+  const other = `${name} read`;
+  await q.fill('#lib-name', other);
+  await q.click('#lib-save');
+  await tokenBox(q, /Your token’s role is too low for this \(“browser-read” is a read token\): saving needs a write token — paste one in the token box/);
+  check(/saving needs a write token/.test(await q.textContent('#lib-save-status')), `the save's status: ${await q.textContent('#lib-save-status')}`);
+  check(await q.isEnabled('#lib-save'), 'the save button stays disabled after a 403');
+  check((await tabToken(q)) === READ, 'the read token was dropped after a 403 (it still reads)');
+  await q.screenshot({ path: join(ARTIFACTS, '17-library-read-token-1024x768.png') });
+  const none = await fetch(`${TOKENS}/v1/setups/${encodeURIComponent(other)}`, { headers: { authorization: `Bearer ${READ}` } });
+  check(none.status === 404, `a read token's save saved something: ${none.status}`);
+  // The read token still reads: the version goes into compare, computed by its
+  // address; a token forgotten meanwhile (the session cleared) is asked for by
+  // Compute, which then runs again.
+  await q.fill('#lib-address', `${name}@1`);
+  await q.click('#lib-address-compare');
+  await q.waitForFunction(() => window.gripmap.state.entries.length === 2);
+  await q.evaluate(() => sessionStorage.clear());
+  await q.evaluate(() => { document.body.dataset.status = 'clicked'; });
+  await q.click('#compute');
+  await tokenBox(q, /Not computed: The library needs a token/);
+  check(/Not computed: The library needs a token/.test(await q.textContent('#status')), `the status: ${await q.textContent('#status')}`);
+  await q.fill('#lib-token-input', READ);
+  await q.click('#lib-token-use');
+  check((await ready(q)) === 'ready', `Compute did not run again with the token: ${await q.textContent('#status')}`);
+  check(lastTo('/v1/compare/stream').auth === `Bearer ${READ}` && JSON.parse(lastTo('/v1/compare/stream').body).entries[1].saved === `${name}@1`, 'the compute after the token');
+  check((await shownProvenance(q)).chips[1] === `${name}@1`, 'the read tab shows no provenance');
+  const kept2 = await q.evaluate(() => location.href + Object.values(localStorage).join(''));
+  check(!kept2.includes(READ), 'the read token is in the URL or local storage');
+
+  // 401: the first search, the wrong token, the search of the read tab, its compute
+  // after the session was cleared; 403: the read token's save. No other refusal.
+  const expectedRefusals = ['401 /v1/setups', '401 /v1/setups', '401 /v1/setups', '403 /v1/setups/' + encodeURIComponent(other), '401 /v1/compare/stream'];
+  check(JSON.stringify(refused) === JSON.stringify(expectedRefusals), `refusals: ${JSON.stringify(refused)}`);
+  await ctx2.close();
   await ctx.close();
   check(mine.length === 0, mine.join('\n'));
 });

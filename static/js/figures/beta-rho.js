@@ -15,7 +15,7 @@ export function render(el, { entries, scale, mark, units }) {
     const loss = lossMarkers(e, scale, 'rho', 'beta_deg', units);
     if (loss) traces.push(loss);
   }
-  traces.push(...ayLabels(entries[0], 'rho', 'beta_deg', units));
+  traces.push(...ayLabels(entries[0], 'rho', 'beta_deg'));
   if (mark) traces.push(markTrace(mark.rho, mark.beta_deg));
   const lay = layout({
     xaxis: axis('curvature ρ (1/m)', { rangemode: 'tozero' }),

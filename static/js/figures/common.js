@@ -8,14 +8,42 @@ import { plotly2d } from './plotly.js';
 import { colorBars } from './colorbar.js';
 import { hasUnstable, lossPlace, splitStable, valueAt } from './stability.js';
 
-/** Plotly config of a figure; `name` names its PNG export. */
-export function config(name) {
+const configs = new Map();
+
+/**
+ * Plotly config of a figure; `name` names its PNG export. The same object for the
+ * same name: Plotly.react starts the figure anew when its config changes, and the
+ * export button's function would be a new one each time.
+ */
+export function config(name, Plotly = globalThis.Plotly) {
+  if (!configs.has(name)) {
+    const options = { format: 'png', filename: `gripmap-${name}`, scale: 2 };
+    configs.set(name, {
+      responsive: true,
+      displaylogo: false,
+      scrollZoom: false,
+      // Plotly's own PNG button would export both sets of ã_y labels (see exportable).
+      modeBarButtonsToRemove: ['select2d', 'lasso2d', 'toImage'],
+      modeBarButtonsToAdd: [{
+        name: 'Download plot as a PNG',
+        icon: Plotly.Icons.camera,
+        click: (gd) => Plotly.downloadImage(exportable(gd), options),
+      }],
+    });
+  }
+  return configs.get(name);
+}
+
+/**
+ * The figure drawn in `gd` as Plotly's toImage and downloadImage take it: the data
+ * without the ã_y labels of the unit not shown (the page hides them by CSS, see
+ * levelTexts), copies that Plotly may write into.
+ */
+export function exportable(gd) {
+  const shown = document.documentElement.dataset.acc === 'g' ? 'g' : 'ms2';
   return {
-    responsive: true,
-    displaylogo: false,
-    scrollZoom: false,
-    modeBarButtonsToRemove: ['select2d', 'lasso2d'],
-    toImageButtonOptions: { format: 'png', filename: `gripmap-${name}`, scale: 2 },
+    data: gd.data.filter((t) => t.meta?.role !== 'ay_labels' || t.meta.unit === shown).map((t) => ({ ...t })),
+    layout: structuredClone(gd.layout),
   };
 }
 
@@ -62,21 +90,134 @@ export function layout(extra = {}, uirevision = 'map') {
  * Draws (or redraws in place) a figure. Plotly.react compares the data arrays by
  * reference: the builders answer the same arrays for the same result (lineXY and its
  * kind cache them), so a redraw after a change of units or theme, which leaves the
- * data alone, skips computing it again.
+ * data alone, skips computing it again. A redraw that changes nothing drawn, only
+ * hover texts (a change of units on a figure whose axes do not show that unit: the
+ * ã_y labels are both drawn, the page's CSS shows one, see levelTexts), draws its
+ * colour bars at once and leaves Plotly's work, as long as drawing the figure, to
+ * the browser's next idle moment (`settle` runs it at once).
  */
 export async function draw(el, name, traces, lay, bars = []) {
   const Plotly = await plotly2d();
   el.classList.toggle('empty', traces.length === 0);
+  // A trace without a uid takes the one of the trace drawn before at its place: the
+  // ã_y labels' own (levelTexts) would then be another's, and Plotly give them others.
+  traces.forEach((t, k) => { t.uid ??= `t${k}`; });
   keepSameArrays(el.data, traces);
   // The layout too: Plotly compares tick arrays by reference (new ones, equal in
   // value, draw the axes again). Plotly writes the ranges it found into the layout
   // it was given, so the old one has members the new lacks and is never taken whole.
   if (el.layout) reuse(el.layout, lay);
-  const started = performance.now();
-  const drawn = await Plotly.react(el, traces, lay, config(name));
-  performance.measure(`react ${el.id}`, { start: started, end: performance.now() });
+  lay.datarevision = dataRevision(el, traces, lay);
+  const job = async () => {
+    if (waiting.get(el) !== job) { // a newer draw took over
+      pending.delete(job);
+      return el;
+    }
+    // Not while another tab hides it (Plotly would lay it out at a default size): later.
+    if (pending.has(job) && !(el.checkVisibility ? el.checkVisibility() : el.getBoundingClientRect().width > 0)) {
+      setTimeout(() => idle().then(job), 1000);
+      return el;
+    }
+    pending.delete(job);
+    waiting.delete(el);
+    const started = performance.now();
+    const drawn = await Plotly.react(el, traces, lay, config(name, Plotly));
+    performance.measure(`react ${el.id}`, { start: started, end: performance.now() });
+    return drawn;
+  };
+  waiting.set(el, job);
+  const later = el._fullLayout && hoverOnly(el, traces, lay);
+  if (later) {
+    pending.add(job);
+    idle().then(job);
+  }
+  const drawn = later ? el : await job();
   colorBars(el, bars.filter(Boolean), theme(), MARGIN);
   return drawn;
+}
+
+/** Each figure's latest draw (a later one makes an earlier one that waits do nothing). */
+const waiting = new WeakMap();
+/** The draws that wait for an idle moment. */
+const pending = new Set();
+
+/**
+ * Once the frame that shows this draw's other figures is painted (a task queued from a
+ * frame's callback runs after its paint), in the browser's next idle moment.
+ */
+const idle = () => new Promise((resolve) => {
+  requestAnimationFrame(() => setTimeout(() => {
+    if (window.requestIdleCallback) requestIdleCallback(() => resolve(), { timeout: 500 });
+    else setTimeout(resolve, 50);
+  }, 0));
+});
+
+/** Runs the draws that wait for an idle moment now (before a download of figures, in tests). */
+export function settle() {
+  return Promise.all([...pending].map((job) => job()));
+}
+
+/** Whether `neu`'s members are `old`'s (the same objects, or objects whose members are), except `ignore`. */
+function covered(old, neu, ignore = null) {
+  for (const [k, v] of Object.entries(neu)) {
+    if (k === ignore || v === old[k]) continue;
+    const before = old[k];
+    if (v === null || before == null || typeof v !== 'object' || typeof before !== 'object' || Array.isArray(v) || !covered(before, v)) return false;
+  }
+  return true;
+}
+
+/**
+ * Whether `traces` and `lay`, after keepSameArrays and reuse, differ from what `el`
+ * shows only in the traces' hover texts: the same traces, each member the same but
+ * `hovertemplate`, and a layout of the same members (Plotly's own additions aside).
+ */
+function hoverOnly(el, traces, lay) {
+  const old = el.data;
+  if (!Array.isArray(old) || old.length !== traces.length) return false;
+  for (let k = 0; k < traces.length; k++) {
+    const [t, o] = [traces[k], old[k]];
+    if (!covered(o, t, 'hovertemplate')) return false;
+    // Nothing taken away (Plotly adds uid to each trace it is given).
+    for (const key of Object.keys(o)) if (key !== 'uid' && !(key in t)) return false;
+  }
+  return covered(el.layout, lay);
+}
+
+const drawnArrays = new WeakMap();
+const revisions = new WeakMap();
+
+/** The arrays a trace holds (x, y, customdata, marker.color, ...), in a fixed order. */
+function arraysOf(value, into, depth = 0) {
+  for (const v of Object.values(value)) {
+    if (Array.isArray(v)) into.push(v);
+    else if (v !== null && typeof v === 'object' && depth < 3) arraysOf(v, into, depth + 1);
+  }
+  return into;
+}
+
+/**
+ * The figure's `layout.datarevision`: the same number while its traces hold the same
+ * arrays (after keepSameArrays), a new one when any array is new. Without a
+ * datarevision Plotly.react takes every new array as new data, the layout's tick
+ * arrays included: a change of units (new ticks, the same data) made it compute the
+ * whole figure again (100–200 ms for the handling curves' 46 traces). With one, it
+ * compares arrays only through the revision; a layout's new tick arrays then redraw
+ * the axes only together with another change of that axis (its title, which names the
+ * unit), so ticks that change alone, the title unchanged, take a new revision too.
+ */
+function dataRevision(el, traces, lay) {
+  const arrays = traces.flatMap((t) => arraysOf(t, []));
+  const before = drawnArrays.get(el);
+  drawnArrays.set(el, arrays);
+  const sameData = before !== undefined && before.length === arrays.length && arrays.every((a, k) => a === before[k]);
+  const old = el.layout || {};
+  const ticksAlone = Object.keys(lay).some((k) => /^[xy]axis\d*$/.test(k) && old[k]
+    && (lay[k].tickvals !== old[k].tickvals || lay[k].ticktext !== old[k].ticktext)
+    && lay[k].title?.text === old[k].title?.text);
+  const revision = (revisions.get(el) ?? 0) + (sameData && !ticksAlone ? 0 : 1);
+  revisions.set(el, revision);
+  return revision;
 }
 
 /** Whether two arrays (of numbers, strings, or arrays of them) hold the same values. */
@@ -92,10 +233,16 @@ function sameValues(a, b) {
   return true;
 }
 
+/** Whether the arrays `old` and `neu` hold objects (a layout's annotations, shapes) each of the same members (see reuse). */
+function sameObjects(old, neu) {
+  if (!Array.isArray(old) || old.length !== neu.length) return false;
+  return neu.every((v, k) => v !== null && typeof v === 'object' && !Array.isArray(v) && old[k] !== null && typeof old[k] === 'object' && reuse(old[k], v));
+}
+
 /**
  * In `neu` (an object), each member equal in value to `old`'s member of the same name
- * replaced by `old`'s: arrays of the same values, and objects (a trace's `line`,
- * `marker`, `meta`, ...) whose members are all the same. Answers whether every member
+ * replaced by `old`'s: arrays of the same values or of objects of the same members,
+ * and objects (a trace's `line`, `marker`, `meta`, ...) whose members are all the same. Answers whether every member
  * of `neu` is now `old`'s (and `old` has no other), so the caller can take `old` whole.
  */
 function reuse(old, neu) {
@@ -105,7 +252,7 @@ function reuse(old, neu) {
     if (v === before) continue;
     if (before != null && typeof v === 'object' && v !== null) {
       if (Array.isArray(v)) {
-        if (sameValues(v, before)) {
+        if (sameValues(v, before) || sameObjects(before, v)) {
           neu[k] = before;
           continue;
         }
@@ -518,11 +665,9 @@ const labelPlaces = new WeakMap();
  * Labels of the constant-ã_y lines at their low-speed end, skipping a label that
  * would sit on one already placed (within 4 % of both axis spans): text traces (not
  * annotations, whose change of text redraws the whole figure). Two of them, the
- * levels in m/s² and in g, the one not shown in transparent ink: a change of units
- * then changes a colour only, which Plotly restyles without computing the figure
- * again (a new `text` would make it compute and draw every trace).
+ * levels in m/s² and in g, of which the page shows one (see levelTexts).
  */
-export function ayLabels(entry, x, y, units) {
+export function ayLabels(entry, x, y) {
   let byKey = labelPlaces.get(entry.map);
   if (!byKey) labelPlaces.set(entry.map, (byKey = new Map()));
   const key = `${x}|${y}`;
@@ -540,16 +685,17 @@ export function ayLabels(entry, x, y, units) {
     }
     byKey.set(key, { x: placed.map((p) => p[0]), y: placed.map((p) => p[1]), levels });
   }
-  return levelTexts(byKey.get(key), units, { textposition: 'top right', cliponaxis: false });
+  return levelTexts(byKey.get(key), { textposition: 'top right', cliponaxis: false });
 }
 
 /**
  * Labels of ã_y levels at (`x`, `y`) (the same arrays each time, see cachedText): two
- * text traces, in m/s² and in g, the one not shown in transparent ink, so that a
- * change of units is a change of colour (a restyle) and not of text (which has
- * Plotly compute the figure again); `extra`: their place (textposition, cliponaxis).
+ * text traces, in m/s² and in g, both drawn, the page's CSS showing the one of the
+ * chosen unit, so that a change of units changes nothing Plotly draws (a new text has
+ * it compute the figure again, a new colour restyle every trace); exports leave the
+ * other out (exportable). `extra`: their place (textposition, cliponaxis).
  */
-export function levelTexts({ x, y, levels }, units, extra) {
+export function levelTexts({ x, y, levels }, extra) {
   const t = theme();
   return ['ms2', 'g'].map((acc) => ({
     type: 'scatter',
@@ -557,9 +703,12 @@ export function levelTexts({ x, y, levels }, units, extra) {
     x,
     y,
     text: cachedText(levels, acc === 'g' ? 2 : 0, new Units({ acc })),
-    textfont: { size: 9, color: acc === units.accUnit ? t.ayLine : 'rgba(0,0,0,0)' },
+    textfont: { size: 9, color: t.ayLine },
     hoverinfo: 'skip',
     ...extra,
+    // Plotly names the trace's group `trace<uid>`: the page's CSS shows the group of
+    // the unit chosen (html[data-acc]) and hides the other.
+    uid: `ay-labels-${acc}`,
     meta: { role: 'ay_labels', unit: acc },
   }));
 }

@@ -15,7 +15,7 @@ export function render(el, { entries, scale, mark, units }) {
     const loss = lossMarkers(e, scale, 'delta_deg', 'rho', units);
     if (loss) traces.push(loss);
   }
-  traces.push(...ayLabels(entries[0], 'delta_deg', 'rho', units));
+  traces.push(...ayLabels(entries[0], 'delta_deg', 'rho'));
   if (mark) traces.push(markTrace(mark.delta_deg, mark.rho));
   const lay = layout({
     xaxis: axis('steer angle δ (deg)', { rangemode: 'tozero' }),

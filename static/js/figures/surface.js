@@ -99,5 +99,5 @@ export async function render(el, { entries, scale, surfaceEntry = 0, units }) {
   }, units.key);
   const Plotly = await plotly3d();
   el.classList.remove('empty');
-  return Plotly.react(el, traces, lay, config('handling-surface'));
+  return Plotly.react(el, traces, lay, config('handling-surface', Plotly));
 }

@@ -75,7 +75,7 @@ const levelPlaces = new WeakMap();
  * Labels of the ã_y levels at their high-speed end (at the low-speed end, near that
  * speed's limit, the gradient is beyond the axis); see common.js' levelTexts.
  */
-function levelLabels(entry, units) {
+function levelLabels(entry) {
   if (!levelPlaces.has(entry.map)) {
     const lines = entry.map.lines.constant_ay.filter((l) => l.points.u.length > 0 && l.points[COLUMN].at(-1) != null);
     levelPlaces.set(entry.map, {
@@ -84,7 +84,7 @@ function levelLabels(entry, units) {
       levels: lines.map((l) => l.ay),
     });
   }
-  return levelTexts(levelPlaces.get(entry.map), units, { textposition: 'top left' });
+  return levelTexts(levelPlaces.get(entry.map), { textposition: 'top left' });
 }
 
 /**
@@ -121,7 +121,7 @@ export function render(el, { entries, scale, mark, units }) {
   for (const e of drawOrder(entries).map(prepare)) {
     traces.push(...speedLines(e, scale, 'ay', COLUMN, hover, units));
     traces.push(...ayLines(e, 'u', COLUMN, hover, units).map(right));
-    if (e.index === 0) traces.push(...levelLabels(e, units).map(right));
+    if (e.index === 0) traces.push(...levelLabels(e).map(right));
     const upTo = 1.5 * Math.max(...e.map.lines.constant_speed.map((l) => l.u));
     const marks = speedMarks(e, units, t, e.index === 0, upTo);
     shapes.push(...marks.shapes);
