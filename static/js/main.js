@@ -153,8 +153,10 @@ function saveSoon(s) {
 function subscribeRenders() {
   store.subscribe(when((s) => s.units, (units, s) => {
     const u = new U.Units(units);
-    // Which of the figures' two sets of ã_y labels the CSS shows (figures/common.js' levelTexts).
+    // Which of the figures' two sets of ã_y labels, and of their two axes of a speed or
+    // an ã_y, the CSS shows (figures/common.js' levelTexts and unitAxes).
     document.documentElement.dataset.acc = u.accUnit;
+    document.documentElement.dataset.speed = u.speedUnit;
     fillUnits(units);
     view.units = panel.units = u;
     analysis.setUnits(u);

@@ -147,10 +147,40 @@ async function compute() {
 }
 
 /** What each figure holds: traces by role, and how many carry real numbers. */
+/**
+ * In the page: for each `[figure id, axis id]`, the axis as shown: its title and tick
+ * labels, and the ticks of its layout. An axis of a speed or an ã_y is drawn twice, in
+ * SI and (its twin, the axis number + 10) in the other unit, and the CSS shows one
+ * (figures/common.js' unitAxes); `pair`: whether it has a twin; `id`: the one shown.
+ */
+function shownAxes(list) {
+  return page.evaluate((wanted) => wanted.map(([fig, axis]) => {
+    const el = document.getElementById(fig);
+    const twin = `${axis[0]}${Number(axis.slice(1) || 1) + 10}`;
+    const key = (a) => `${a[0]}axis${a.slice(1)}`;
+    const pair = Boolean(el._fullLayout?.[key(twin)]);
+    const seen = (a) => {
+      const g = el.querySelector(`.g-${a}title`);
+      return g !== null && getComputedStyle(g).visibility === 'visible';
+    };
+    const shown = [axis, ...(pair ? [twin] : [])].filter(seen);
+    const id = shown.length === 1 ? shown[0] : null;
+    return {
+      pair,
+      id,
+      shown,
+      title: id ? el.querySelector(`.g-${id}title text`).textContent : '',
+      ticks: id ? [...el.querySelectorAll(`.${id}tick text`)].filter((t) => getComputedStyle(t).visibility === 'visible').map((t) => t.textContent) : [],
+      layoutTicks: id ? el._fullLayout[key(id)].ticktext : null,
+    };
+  }), list);
+}
+
 async function figureSummary() {
   await drawAll();
-  return page.evaluate(() => {
-    const ids = ['fig-rho-delta', 'fig-beta-rho', 'fig-surface', 'fig-limits', 'fig-handling', 'fig-understeer', 'fig-yaw'];
+  const ids = ['fig-rho-delta', 'fig-beta-rho', 'fig-surface', 'fig-limits', 'fig-handling', 'fig-understeer', 'fig-yaw'];
+  const axes = await shownAxes(ids.flatMap((id) => [[id, 'x'], [id, 'y']]));
+  const out = await page.evaluate((ids) => {
     const out = {};
     for (const id of ids) {
       const el = document.getElementById(id);
@@ -169,12 +199,13 @@ async function figureSummary() {
         roles,
         dashes: [...new Set(data.map((t) => t.line?.dash).filter(Boolean))],
         mesh: data.filter((t) => t.type === 'mesh3d').map((t) => ({ x: t.x.length, i: t.i.length })),
-        xTitle: el._fullLayout?.xaxis?.title?.text || el._fullLayout?.scene?.xaxis?.title?.text || '',
-        yTitle: el._fullLayout?.yaxis?.title?.text || '',
+        sceneTitle: el._fullLayout?.scene?.xaxis?.title?.text || '',
       };
     }
     return out;
-  });
+  }, ids);
+  ids.forEach((id, k) => Object.assign(out[id], { xTitle: axes[2 * k].title || out[id].sceneTitle, yTitle: axes[2 * k + 1].title }));
+  return out;
 }
 
 /** Sets a number input and fires its change event, as typing and Tab would. */
@@ -573,24 +604,26 @@ await step(`units toggle to km/h and g, and tabs, redraw without recomputing (go
   // The colour bars and tick labels say the new units.
   const bar = await page.textContent('.cbars[data-for="fig-rho-delta"] .cbar-title');
   check(bar === 'u (km/h)', `ρ–δ colour bar titled ${bar}`);
-  const limitTicks = await page.evaluate(() => document.getElementById('fig-limits')._fullLayout.xaxis.ticktext);
-  const [t0, t1] = limitTicks.map(Number);
-  check(limitTicks.length >= 3 && Number.isFinite(t0) && t1 - t0 >= 5, `limits speed ticks in km/h: ${limitTicks}`);
-  // What is drawn, not only the layout: the figures keep their data revision across a
-  // change of units (so Plotly does not compute them again), and the axes must still
-  // be drawn again with the new ticks.
-  const drawnTicks = () => page.evaluate(() => ({
-    limitsY: [...document.querySelectorAll('#fig-limits .ytick text')].map((t) => t.textContent),
-    limitsYLayout: document.getElementById('fig-limits')._fullLayout.yaxis.ticktext,
-    handlingX: [...document.querySelectorAll('#fig-handling .xtick text')].map((t) => t.textContent),
-    handlingXLayout: document.getElementById('fig-handling')._fullLayout.xaxis.ticktext,
-  }));
+  // What is drawn, not only the layout: each axis of a speed or an ã_y is drawn in both
+  // units, the CSS shows the chosen one's title, ticks and grid (so a change of units
+  // leaves Plotly nothing to draw again): one of each pair shown, with its layout's ticks.
+  const drawnTicks = async () => {
+    const [limitsX, limitsY, handlingX, handlingX2] = await shownAxes([['fig-limits', 'x'], ['fig-limits', 'y'], ['fig-handling', 'x'], ['fig-handling', 'x2']]);
+    const axes = { limitsX, limitsY, handlingX, handlingX2 };
+    for (const [name, a] of Object.entries(axes)) {
+      check(a.pair && a.id !== null && a.ticks.length >= 3 && JSON.stringify(a.ticks) === JSON.stringify(a.layoutTicks), `${name}: shown ${a.shown}, ticks ${a.ticks}, its layout's ${a.layoutTicks}`);
+    }
+    return axes;
+  };
   const inG = await drawnTicks();
-  check(JSON.stringify(inG.limitsY) === JSON.stringify(inG.limitsYLayout) && JSON.stringify(inG.handlingX) === JSON.stringify(inG.handlingXLayout), `drawn ticks are not the layout's: ${JSON.stringify(inG)}`);
-  check(Math.max(...inG.handlingX.map(Number)) < 6, `the handling curves' ã_y ticks are not in g: ${inG.handlingX}`);
+  const [t0, t1] = inG.limitsX.ticks.map(Number);
+  check(Number.isFinite(t0) && t1 - t0 >= 5 && inG.limitsX.title.includes('km/h'), `limits speed axis in km/h: ${inG.limitsX.title}: ${inG.limitsX.ticks}`);
+  for (const a of [inG.limitsY, inG.handlingX, inG.handlingX2]) {
+    check(Math.max(...a.ticks.map(Number)) < 6 && a.title.includes('(g)'), `an ã_y axis not in g: ${a.title}: ${a.ticks}`);
+  }
   await checkRedraw('ã_y back in m/s²', '.seg[data-unit="acc"] button[data-value="ms2"]');
   const inSI = await drawnTicks();
-  check(Math.max(...inSI.handlingX.map(Number)) > 10 && Math.max(...inSI.limitsY.map(Number)) > 10, `ticks not back in m/s²: ${JSON.stringify(inSI)}`);
+  check(Math.max(...inSI.handlingX.ticks.map(Number)) > 10 && Math.max(...inSI.limitsY.ticks.map(Number)) > 10 && inSI.limitsY.title.includes('m/s²'), `ticks not back in m/s²: ${JSON.stringify(inSI)}`);
   await checkRedraw('ã_y in g again', '.seg[data-unit="acc"] button[data-value="g"]');
   // Plotly draws the ã_y labels in both units, the page shows the chosen one's; the
   // exports (the PNG button, the report) take that one only; the hover texts, which a
@@ -616,6 +649,25 @@ await step(`units toggle to km/h and g, and tabs, redraw without recomputing (go
     check(l.g.length >= 3 && l.g.every((t) => /^\d\.\d\d$/.test(t)), `${l.id}: the g labels read ${l.g}`);
     check(l.hover.includes('g') && l.hover.includes('km/h'), `${l.id}: hover not in km/h and g after settling: ${l.hover}`);
   }
+  // The exports show the axes in the units chosen only (the limits' in km/h and g).
+  const exportedAxes = await page.evaluate(async () => {
+    const { exportable } = await import('/static/js/figures/common.js');
+    const lay = exportable(document.getElementById('fig-limits')).layout;
+    return ['xaxis', 'xaxis11', 'yaxis', 'yaxis11'].map((k) => [lay[k].showticklabels !== false, lay[k].title.text]);
+  });
+  check(JSON.stringify(exportedAxes.map(([shown]) => shown)) === '[false,true,false,true]' && exportedAxes[1][1].includes('km/h') && exportedAxes[3][1].includes('(g)'), `the limits' export shows the axes ${JSON.stringify(exportedAxes)}`);
+  // Its note of the ã_y every speed reaches is drawn in both units too: one shown, in g, and exported.
+  const notes = await page.evaluate(async () => {
+    const { exportable } = await import('/static/js/figures/common.js');
+    const el = document.getElementById('fig-limits');
+    const every = (texts) => texts.filter((t) => t.includes('every speed'));
+    return {
+      drawn: every([...el.querySelectorAll('.annotation')].map((a) => a.textContent)).length,
+      shown: every([...el.querySelectorAll('.annotation')].filter((a) => getComputedStyle(a).visibility === 'visible').map((a) => a.textContent)),
+      exported: every(exportable(el).layout.annotations.map((a) => a.text)),
+    };
+  });
+  check(notes.drawn === 2 && notes.shown.length === 1 && /\d g( \(at least\))?$/.test(notes.shown[0]) && JSON.stringify(notes.exported) === JSON.stringify(notes.shown), `the limits' note of the ã_y every speed reaches: ${JSON.stringify(notes)}`);
   const [png] = await Promise.all([page.waitForEvent('download'), page.click('#fig-rho-delta .modebar-btn[data-title="Download plot as a PNG"]')]);
   check(/^gripmap-.*\.png$/.test(png.suggestedFilename()) && (await readFile(await png.path())).length > 20_000, `the figure's PNG ${png.suggestedFilename()}`);
   await page.click('#tab-analysis-button');
@@ -624,13 +676,8 @@ await step(`units toggle to km/h and g, and tabs, redraw without recomputing (go
   await page.waitForTimeout(200);
   await checkRedraw('back to the MAP tab', '.tabs button[data-tab="map"]');
   await drawAll(); // the figures off screen too
-  await page.waitForFunction(() => {
-    const axes = document.getElementById('fig-limits')._fullLayout;
-    const yaw = document.getElementById('fig-yaw')._fullLayout;
-    return axes.xaxis.title.text.includes('km/h') && axes.yaxis.title.text.includes('(g)') && yaw.xaxis.title.text.includes('(g)');
-  });
   const figs = await figureSummary();
-  check(figs['fig-limits'].yTitle.includes('(g)'), `limits y title ${figs['fig-limits'].yTitle}`);
+  check(figs['fig-limits'].xTitle.includes('km/h') && figs['fig-limits'].yTitle.includes('(g)') && figs['fig-yaw'].xTitle.includes('(g)'), `titles of limits ${figs['fig-limits'].xTitle}, ${figs['fig-limits'].yTitle}, yaw ${figs['fig-yaw'].xTitle}`);
   // The grid's inputs follow the toggles; the analysis inputs say their unit.
   const speedsText = await page.inputValue('#g-speeds');
   const siSpeeds = await page.evaluate(() => window.gripmap.state.grid.speeds);

@@ -43,7 +43,7 @@ export function exportable(gd) {
   const shown = document.documentElement.dataset.acc === 'g' ? 'g' : 'ms2';
   return {
     data: gd.data.filter((t) => t.meta?.role !== 'ay_labels' || t.meta.unit === shown).map((t) => ({ ...t })),
-    layout: structuredClone(gd.layout),
+    layout: exportedAxes(structuredClone(gd.layout), gd.layout),
   };
 }
 
@@ -102,6 +102,8 @@ export async function draw(el, name, traces, lay, bars = []) {
   // A trace without a uid takes the one of the trace drawn before at its place: the
   // ã_y labels' own (levelTexts) would then be another's, and Plotly give them others.
   traces.forEach((t, k) => { t.uid ??= `t${k}`; });
+  if (traces.length) traces.push(...twinTraces(lay, traces));
+  unitCss(el, lay);
   keepSameArrays(el.data, traces);
   // The layout too: Plotly compares tick arrays by reference (new ones, equal in
   // value, draw the axes again). Plotly writes the ranges it found into the layout
@@ -782,6 +784,132 @@ export function steerColorbar(entries, { len = 1, y = 0 } = {}) {
     y,
     len,
   };
+}
+
+/** The two units of each quantity the toggles choose, SI first, and the `<html>` attribute that says the chosen one (main.js). */
+const UNIT_CHOICES = Object.freeze({
+  speed: { attr: 'speed', units: [new Units({ speed: 'ms' }), new Units({ speed: 'kmh' })], factor: (u) => u.speedFactor, unit: (u) => u.speedUnit },
+  acc: { attr: 'acc', units: [new Units({ acc: 'ms2' }), new Units({ acc: 'g' })], factor: (u) => u.accFactor, unit: (u) => u.accUnit },
+});
+
+/** The id of the twin of axis `id` (see unitAxes): 'x' → 'x11', 'y2' → 'y12'. */
+const twinOf = (id) => `${id[0]}${Number(id.slice(1) || 1) + 10}`;
+/** The layout member of axis `id`: 'x' → 'xaxis', 'y2' → 'yaxis2'. */
+const axisKey = (id) => `${id[0]}axis${id.slice(1)}`;
+
+/** The twins unitAxes made, by their layout object: `{kind, id, twin}`. */
+const twins = new WeakMap();
+
+/**
+ * The axis `id` ('x', 'y2', ...) of a quantity whose unit the toggles choose (`kind`:
+ * 'speed' or 'acc'), as two axes: in SI, and overlaid on it with the same range (its
+ * `matches`) in the other unit (id twinOf(id)). Plotly draws both; the page's CSS shows
+ * the chosen one's title, tick labels and grid (unitCss, from `<html data-speed
+ * data-acc>`). So a change of units changes nothing in the layout and Plotly draws
+ * nothing again (a new axis title or ticks had it run its defaults over every trace and
+ * redraw the axes: about 100 ms for the handling curves' 46 traces), and a zoom stays.
+ * `title(units)`: the title in `units`; `values`: the SI data the ticks span; `extra`:
+ * the axis' other members (domain, anchor, rangemode); `ticks`: unitTicks' options.
+ * Answers both layout members, to spread into the layout.
+ */
+export function unitAxes(id, kind, title, values, extra = {}, ticks = {}) {
+  const { units: [si, other], factor } = UNIT_CHOICES[kind];
+  const twin = twinOf(id);
+  const { domain, ...placed } = extra; // an overlaying axis takes the domain of the one it overlays
+  const over = axis(title(other), { ...placed, ...unitTicks(values, factor(other), ticks), overlaying: id, matches: id, zeroline: false });
+  const members = {
+    [axisKey(id)]: axis(title(si), { ...extra, ...unitTicks(values, factor(si), ticks) }),
+    [axisKey(twin)]: over,
+  };
+  twins.set(over, { kind, id, twin });
+  return members;
+}
+
+/** The twins (see unitAxes) of layout `lay`. */
+const twinsIn = (lay) => Object.values(lay).map((v) => v !== null && typeof v === 'object' && twins.get(v)).filter(Boolean);
+
+/** No data: the axis of a trace without points is drawn, its twin's ticks kept apart. */
+const NO_POINTS = Object.freeze([]);
+
+/**
+ * An empty trace on each twin axis of `lay` (Plotly draws an axis that no trace uses
+ * only if it overlays none), paired with the axis that the traces of its SI axis use.
+ */
+function twinTraces(lay, traces) {
+  return twinsIn(lay).map(({ id, twin }) => {
+    const letter = id[0];
+    const other = letter === 'x' ? 'y' : 'x';
+    const user = traces.find((t) => (t[`${letter}axis`] || letter) === id);
+    const counter = user?.[`${other}axis`] || lay[axisKey(id)]?.anchor || other;
+    return {
+      type: 'scatter', mode: 'markers', x: NO_POINTS, y: NO_POINTS,
+      [`${letter}axis`]: twin, [`${other}axis`]: counter,
+      hoverinfo: 'skip', showlegend: false, uid: `unit-axis-${twin}`, meta: { role: 'unit_axis' },
+    };
+  });
+}
+
+/** The annotations unitNotes made, by their object: `{kind, si}` (whether in SI). */
+const notes = new WeakMap();
+
+/**
+ * An annotation that says a speed or an ã_y, as two: `make(units)` in SI and in the
+ * other unit, both drawn, the CSS showing the chosen unit's (unitCss; a text that
+ * changed with the units would have Plotly draw the figure again), the exports only it.
+ */
+export function unitNotes(kind, make) {
+  const { units } = UNIT_CHOICES[kind];
+  return units.map((u, k) => {
+    const note = make(u);
+    notes.set(note, { kind, si: k === 0 });
+    return note;
+  });
+}
+
+/** The annotations of `lay` that unitNotes made and the unit chosen hides, by index. */
+function hiddenNotes(lay, chosen = (attr, value) => document.documentElement.dataset[attr] === value) {
+  return (lay.annotations || []).flatMap((a, k) => {
+    const note = a !== null && typeof a === 'object' ? notes.get(a) : undefined;
+    if (!note) return [];
+    const { attr, units: [, other], unit } = UNIT_CHOICES[note.kind];
+    return [{ k, attr, other: unit(other), si: note.si }];
+  }).filter((n) => chosen === null || n.si === chosen(n.attr, n.other));
+}
+
+/** The style sheet of unitCss, and its rules by figure. */
+let unitSheet = null;
+const unitRules = new Map();
+
+/**
+ * Shows, in figure `el`, each axis pair's title, tick labels and grid in the unit chosen
+ * (hidden by `visibility`, not `display`: Plotly places labels by their measured size).
+ */
+function unitCss(el, lay) {
+  const rules = twinsIn(lay).map(({ kind, id, twin }) => {
+    const { attr, units: [, other], unit } = UNIT_CHOICES[kind];
+    const parts = (a) => [`${a}tick`, `${a}grid`, `g-${a}title`].map((c) => `#${el.id} .${c}`).join(', ');
+    const chosen = `[data-${attr}="${unit(other)}"]`;
+    return `html${chosen} :is(${parts(id)}), html:not(${chosen}) :is(${parts(twin)}) { visibility: hidden; }`;
+  }).concat(hiddenNotes(lay, null).map(({ k, attr, other, si }) => {
+    const chosen = `[data-${attr}="${other}"]`;
+    return `html${si ? chosen : `:not(${chosen})`} #${el.id} .annotation[data-index="${k}"] { visibility: hidden; }`;
+  })).join('\n');
+  if ((unitRules.get(el.id) ?? '') === rules) return;
+  unitRules.set(el.id, rules);
+  unitSheet ??= document.head.appendChild(document.createElement('style'));
+  unitSheet.textContent = [...unitRules.values()].join('\n');
+}
+
+/** `copy`, a copy of the layout `drawn`, as exported: of each axis pair (unitAxes) the unit chosen only. */
+function exportedAxes(copy, drawn) {
+  for (const { kind, id, twin } of twinsIn(drawn)) {
+    const { attr, units: [, other], unit } = UNIT_CHOICES[kind];
+    const hidden = document.documentElement.dataset[attr] === unit(other) ? id : twin;
+    copy[axisKey(hidden)] = { ...copy[axisKey(hidden)], showticklabels: false, showgrid: false, title: { text: '' } };
+  }
+  const hidden = new Set(hiddenNotes(drawn).map((n) => n.k));
+  if (hidden.size) copy.annotations = copy.annotations.filter((a, k) => !hidden.has(k));
+  return copy;
 }
 
 /** An axis of a quantity drawn in SI whose ticks read in the display unit (`factor` display per SI) over the data's [lo, hi]. */

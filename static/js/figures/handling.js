@@ -2,7 +2,7 @@
 // and from constant-steer tests (right); the two are sections of one surface.
 // Unstable parts dashed and lighter, stability-loss points open diamonds.
 
-import { axis, draw, drawOrder, layout, lossMarkers, markTrace, panels, right, speedColorbar, speedLines, steerColorbar, steerLines, unitTicks } from './common.js';
+import { axis, draw, drawOrder, layout, lossMarkers, markTrace, panels, right, speedColorbar, speedLines, steerColorbar, steerLines, unitAxes } from './common.js';
 
 export function render(el, { entries, scale, mark, units }) {
   const traces = [];
@@ -14,14 +14,14 @@ export function render(el, { entries, scale, mark, units }) {
     if (loss) traces.push(loss);
   }
   if (mark) traces.push(markTrace(mark.ay, mark.handling_deg), markTrace(mark.ay, mark.handling_deg, { xaxis: 'x2', yaxis: 'y2' }));
-  // ã_y in m/s² (the ticks say the display unit): a change of units leaves the data as it is.
-  const acc = `lateral acceleration ã<sub>y</sub> (${units.accLabel()})`;
-  const ticks = (axes) => unitTicks(traces.filter((t) => (t.xaxis || 'x') === axes && t.meta?.role !== 'colorbar').flatMap((t) => t.x), units.accFactor, { toZero: true });
+  // ã_y in m/s², on an axis in m/s² and its twin in g (unitAxes): a change of units leaves data and layout as they are.
+  const acc = (u) => `lateral acceleration ã<sub>y</sub> (${u.accLabel()})`;
+  const xs = (axes) => traces.filter((t) => (t.xaxis || 'x') === axes && t.meta?.role !== 'colorbar').flatMap((t) => t.x);
   const p = panels([0.45, 0.55]);
   const lay = layout({
-    xaxis: axis(acc, { ...p.x, rangemode: 'tozero', ...ticks('x') }),
+    ...unitAxes('x', 'acc', acc, xs('x'), { ...p.x, rangemode: 'tozero' }, { toZero: true }),
     yaxis: axis('δ − lρ (deg)', p.y),
-    xaxis2: axis(acc, { ...p.x2, rangemode: 'tozero', ...ticks('x2') }),
+    ...unitAxes('x2', 'acc', acc, xs('x2'), { ...p.x2, rangemode: 'tozero' }, { toZero: true }),
     yaxis2: axis('δ − lρ (deg)', p.y2),
     annotations: [
       { text: 'constant-speed tests', xref: 'x domain', yref: 'y domain', x: 0.02, y: 0.98, showarrow: false, xanchor: 'left', font: { size: 11 } },

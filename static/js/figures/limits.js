@@ -4,7 +4,7 @@
 
 import * as U from '../units.js';
 import { entryColor, entrySymbol, theme } from '../colors.js';
-import { CD_ACC, CD_SPEED, axis, draw, drawOrder, layout, lineStyle, markTrace, pointDatum, speedColorbar, unitTicks } from './common.js';
+import { CD_ACC, CD_SPEED, draw, drawOrder, layout, lineStyle, markTrace, pointDatum, speedColorbar, unitAxes, unitNotes } from './common.js';
 
 /**
  * The limits of one set-up: coloured by speed when it is alone; in a comparison each
@@ -46,10 +46,10 @@ function gripMarks(e, t, annotate, compare, units) {
     const y = g.reached_by_all.ay;
     shapes.push({ type: 'line', xref: 'paper', x0: 0, x1: 1, y0: y, y1: y, line: { color: own, width: 1, dash: e.index ? 'dot' : 'dash' } });
     if (annotate) {
-      annotations.push({
+      annotations.push(...unitNotes('acc', (u) => ({
         xref: 'paper', x: 1, y, xanchor: 'right', yanchor: 'bottom', showarrow: false, font: { size: 11, color: t.accent },
-        text: `reached at every speed: ${units.fmtAcc(g.reached_by_all.ay)}${g.reached_by_all.is_bound ? ' (at least)' : ''}`,
-      });
+        text: `reached at every speed: ${u.fmtAcc(g.reached_by_all.ay)}${g.reached_by_all.is_bound ? ' (at least)' : ''}`,
+      })));
     }
   }
   if (g.no_downforce) {
@@ -88,8 +88,8 @@ export function render(el, { entries, scale, mark, units }) {
   if (mark) traces.push(markTrace(mark.u, mark.ay));
   const data = traces.filter((tr) => tr.meta?.role !== 'colorbar');
   const lay = layout({
-    xaxis: axis(`forward speed u (${units.speedLabel()})`, unitTicks(data.flatMap((tr) => tr.x), units.speedFactor)),
-    yaxis: axis(`limit lateral acceleration ã<sub>y</sub> (${units.accLabel()})`, { rangemode: 'tozero', ...unitTicks(data.flatMap((tr) => tr.y), units.accFactor, { toZero: true }) }),
+    ...unitAxes('x', 'speed', (u) => `forward speed u (${u.speedLabel()})`, data.flatMap((tr) => tr.x)),
+    ...unitAxes('y', 'acc', (u) => `limit lateral acceleration ã<sub>y</sub> (${u.accLabel()})`, data.flatMap((tr) => tr.y), { rangemode: 'tozero' }, { toZero: true }),
     annotations,
     shapes,
   });

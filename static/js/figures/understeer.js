@@ -6,7 +6,7 @@
 
 import * as U from '../units.js';
 import { theme } from '../colors.js';
-import { axis, ayLines, draw, drawOrder, layout, levelTexts, markTrace, panels, right, speedColorbar, speedLines, unitTicks } from './common.js';
+import { axis, ayLines, draw, drawOrder, layout, levelTexts, markTrace, panels, right, speedColorbar, speedLines, unitAxes, unitNotes } from './common.js';
 
 /** The column the figure draws: handling_ay (rad per m/s²) in deg/g. */
 export const COLUMN = 'understeer_deg_g';
@@ -39,7 +39,7 @@ export function prepare(entry) {
  * right subplot) and their labels, for the speeds up to `upTo` (m/s; the summary line
  * names those beyond); none when the answer has no summary.
  */
-export function speedMarks(entry, units, t, annotate, upTo) {
+export function speedMarks(entry, t, annotate, upTo) {
   const s = entry.map.understeer;
   const shapes = [];
   const annotations = [];
@@ -52,7 +52,7 @@ export function speedMarks(entry, units, t, annotate, upTo) {
     if (u == null || !(u <= upTo)) continue;
     shapes.push({ type: 'line', xref: 'x2', yref: 'y2 domain', x0: u, x1: u, y0: 0, y1: 1, line: { color: t.accent, width: 1.2, dash } });
     if (annotate) {
-      annotations.push({ xref: 'x2', yref: 'y2 domain', x: u, y: 1, yanchor: 'top', xanchor: 'left', showarrow: false, font: { size: 11, color: t.accent }, text: ` ${name} ${units.fmtSpeed(u)}` });
+      annotations.push(...unitNotes('speed', (su) => ({ xref: 'x2', yref: 'y2 domain', x: u, y: 1, yanchor: 'top', xanchor: 'left', showarrow: false, font: { size: 11, color: t.accent }, text: ` ${name} ${su.fmtSpeed(u)}` })));
     }
   }
   return { shapes, annotations };
@@ -123,7 +123,7 @@ export function render(el, { entries, scale, mark, units }) {
     traces.push(...ayLines(e, 'u', COLUMN, hover, units).map(right));
     if (e.index === 0) traces.push(...levelLabels(e).map(right));
     const upTo = 1.5 * Math.max(...e.map.lines.constant_speed.map((l) => l.u));
-    const marks = speedMarks(e, units, t, e.index === 0, upTo);
+    const marks = speedMarks(e, t, e.index === 0, upTo);
     shapes.push(...marks.shapes);
     annotations.push(...marks.annotations);
   }
@@ -138,9 +138,9 @@ export function render(el, { entries, scale, mark, units }) {
   const speeds = onRight.flatMap((tr) => tr.x);
   const p = panels();
   const lay = layout({
-    xaxis: axis(`lateral acceleration ã<sub>y</sub> (${units.accLabel()})`, { ...p.x, rangemode: 'tozero', ...unitTicks(left.flatMap((tr) => tr.x), units.accFactor, { toZero: true }) }),
+    ...unitAxes('x', 'acc', (u) => `lateral acceleration ã<sub>y</sub> (${u.accLabel()})`, left.flatMap((tr) => tr.x), { ...p.x, rangemode: 'tozero' }, { toZero: true }),
     yaxis: axis('understeer gradient (deg/g)', { ...p.y, zeroline: true, range }),
-    xaxis2: axis(`forward speed u (${units.speedLabel()})`, { ...p.x2, ...unitTicks([...speeds, ...marked], units.speedFactor) }),
+    ...unitAxes('x2', 'speed', (u) => `forward speed u (${u.speedLabel()})`, [...speeds, ...marked], p.x2),
     yaxis2: axis('understeer gradient (deg/g)', { ...p.y2, zeroline: true, range }),
     shapes,
     annotations,

@@ -2,7 +2,7 @@
 // (left) and versus steer δ (right). Zero throughout with an open differential.
 // Unstable parts dashed and lighter, stability-loss points open diamonds.
 
-import { axis, draw, drawOrder, layout, lossMarkers, markTrace, panels, right, speedColorbar, speedLines, unitTicks } from './common.js';
+import { axis, draw, drawOrder, layout, lossMarkers, markTrace, panels, right, speedColorbar, speedLines, unitAxes } from './common.js';
 
 export function render(el, { entries, scale, mark, units }) {
   const traces = [];
@@ -21,8 +21,8 @@ export function render(el, { entries, scale, mark, units }) {
   const flat = largest < 1 ? { range: [-10, 10] } : {};
   const p = panels();
   const lay = layout({
-    // ã_y in m/s² (the ticks say the display unit): a change of units leaves the data as it is.
-    xaxis: axis(`lateral acceleration ã<sub>y</sub> (${units.accLabel()})`, { ...p.x, rangemode: 'tozero', ...unitTicks(traces.filter((t) => !t.xaxis && t.meta?.role !== 'colorbar').flatMap((t) => t.x), units.accFactor, { toZero: true }) }),
+    // ã_y in m/s², on an axis in m/s² and its twin in g (unitAxes): a change of units leaves data and layout as they are.
+    ...unitAxes('x', 'acc', (u) => `lateral acceleration ã<sub>y</sub> (${u.accLabel()})`, traces.filter((t) => !t.xaxis && t.meta?.role !== 'colorbar').flatMap((t) => t.x), { ...p.x, rangemode: 'tozero' }, { toZero: true }),
     yaxis: axis('yaw moment N<sub>d</sub> (N·m)', { ...p.y, ...flat }),
     xaxis2: axis('steer angle δ (deg)', { ...p.x2, rangemode: 'tozero' }),
     yaxis2: axis('yaw moment N<sub>d</sub> (N·m)', { ...p.y2, ...flat }),
