@@ -151,10 +151,12 @@ async function compute() {
  * In the page: for each `[figure id, axis id]`, the axis as shown: its title and tick
  * labels, and the ticks of its layout. An axis of a speed or an ã_y is drawn twice, in
  * SI and (its twin, the axis number + 10) in the other unit, and the CSS shows one
- * (figures/common.js' unitAxes); `pair`: whether it has a twin; `id`: the one shown.
+ * (figures/common.js' unitAxes; a figure's first draw has only the axis of the unit
+ * chosen, its twin comes at the next idle moment); `pair`: whether it has a twin; `id`:
+ * the one shown. `on`: the page (the test's own by default).
  */
-function shownAxes(list) {
-  return page.evaluate((wanted) => wanted.map(([fig, axis]) => {
+function shownAxes(list, on = page) {
+  return on.evaluate((wanted) => wanted.map(([fig, axis]) => {
     const el = document.getElementById(fig);
     const twin = `${axis[0]}${Number(axis.slice(1) || 1) + 10}`;
     const key = (a) => `${a[0]}axis${a.slice(1)}`;
@@ -723,6 +725,13 @@ await step('a reload restores the comparison from the URL', async () => {
   const units = await fresh.evaluate(() => window.gripmap.state.units);
   check(entries.length === 2 && entries[1][1] > entries[0][1], `restored entries ${JSON.stringify(entries)}`);
   check(units.speed === 'kmh' && units.acc === 'g', `restored units ${JSON.stringify(units)}`);
+  // Drawn in those units at once (the first draw, one axis each), and after the figures'
+  // axes are paired (drawAll settles the pairing).
+  for (const when of ['first', 'paired']) {
+    if (when === 'paired') await fresh.evaluate(() => window.gripmap.view.drawAll());
+    const [x, y] = await shownAxes([['fig-limits', 'x'], ['fig-limits', 'y']], fresh);
+    check(x.id !== null && x.title.includes('km/h') && y.title.includes('(g)') && Math.max(...y.ticks.map(Number)) < 6 && (when === 'first' || (x.pair && y.pair)), `${when}: the restored limits' axes ${JSON.stringify([x, y])}`);
+  }
   await fresh.close();
 });
 

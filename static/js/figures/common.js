@@ -97,13 +97,76 @@ export function layout(extra = {}, uirevision = 'map') {
  * the browser's next idle moment (`settle` runs it at once).
  */
 export async function draw(el, name, traces, lay, bars = []) {
+  const call = {};
+  calls.set(el, call);
   const Plotly = await plotly2d();
   el.classList.toggle('empty', traces.length === 0);
   // A trace without a uid takes the one of the trace drawn before at its place: the
   // ã_y labels' own (levelTexts) would then be another's, and Plotly give them others.
   traces.forEach((t, k) => { t.uid ??= `t${k}`; });
+  // A figure not drawn with its pairs of unit axes yet (unitAxes) is drawn first in the
+  // chosen units only, and with the pairs at the next idle moment: the twins' labels
+  // cost the first screen about 45 ms of measuring and drawing.
+  const pairs = twinsIn(lay);
+  if (pairs.length && !el._fullLayout?.[axisKey(pairs[0].twin)]) {
+    const [paired, full] = [[...traces], lay];
+    const upgrade = () => {
+      if (calls.get(el) !== call) { // a newer draw took over
+        upgrades.delete(upgrade);
+        return null;
+      }
+      if (!visible(el)) { // not while another tab hides it (see react): later
+        setTimeout(() => idle().then(upgrade), 1000);
+        return null;
+      }
+      upgrades.delete(upgrade);
+      return withPairs(el, name, paired, full, bars, Plotly);
+    };
+    upgrades.add(upgrade);
+    unitCss(el, {});
+    const drawn = await react(el, name, traces, oneUnit(lay), bars, Plotly);
+    idle().then(upgrade);
+    return drawn;
+  }
+  return withPairs(el, name, traces, lay, bars, Plotly);
+}
+
+/** Draws a figure with its pairs of unit axes, if it has any (see draw). */
+function withPairs(el, name, traces, lay, bars, Plotly) {
   if (traces.length) traces.push(...twinTraces(lay, traces));
   unitCss(el, lay);
+  return react(el, name, traces, lay, bars, Plotly);
+}
+
+/** Each figure's latest draw() call (a pending upgrade of an earlier one does nothing). */
+const calls = new WeakMap();
+/** The figures' redraws with their unit axes paired that wait for an idle moment. */
+const upgrades = new Set();
+
+/** Whether `el` is shown (not in a hidden tab). */
+const visible = (el) => (el.checkVisibility ? el.checkVisibility() : el.getBoundingClientRect().width > 0);
+
+/**
+ * `lay` with each pair of unit axes (unitAxes) as one axis in the unit chosen, and of
+ * its notes in two units (unitNotes) the chosen one's only.
+ */
+function oneUnit(lay) {
+  const one = { ...lay };
+  for (const { kind, id, twin } of twinsIn(lay)) {
+    const { attr, units: [, other], unit } = UNIT_CHOICES[kind];
+    const [main, over] = [lay[axisKey(id)], lay[axisKey(twin)]];
+    delete one[axisKey(twin)];
+    if (document.documentElement.dataset[attr] === unit(other)) {
+      one[axisKey(id)] = { ...main, title: over.title, tickvals: over.tickvals, ticktext: over.ticktext };
+    }
+  }
+  const hidden = new Set(hiddenNotes(lay).map((n) => n.k));
+  if (hidden.size) one.annotations = lay.annotations.filter((a, k) => !hidden.has(k));
+  return one;
+}
+
+/** Draws the traces and layout of draw() (after its choice of axes): see draw. */
+async function react(el, name, traces, lay, bars, Plotly) {
   keepSameArrays(el.data, traces);
   // The layout too: Plotly compares tick arrays by reference (new ones, equal in
   // value, draw the axes again). Plotly writes the ranges it found into the layout
@@ -116,7 +179,7 @@ export async function draw(el, name, traces, lay, bars = []) {
       return el;
     }
     // Not while another tab hides it (Plotly would lay it out at a default size): later.
-    if (pending.has(job) && !(el.checkVisibility ? el.checkVisibility() : el.getBoundingClientRect().width > 0)) {
+    if (pending.has(job) && !visible(el)) {
       setTimeout(() => idle().then(job), 1000);
       return el;
     }
@@ -154,8 +217,12 @@ const idle = () => new Promise((resolve) => {
   }, 0));
 });
 
-/** Runs the draws that wait for an idle moment now (before a download of figures, in tests). */
-export function settle() {
+/**
+ * Runs the draws that wait for an idle moment now, the figures' first with their unit
+ * axes paired included (before a download of figures, in tests).
+ */
+export async function settle() {
+  await Promise.all([...upgrades].map((upgrade) => upgrade()));
   return Promise.all([...pending].map((job) => job()));
 }
 
