@@ -14,19 +14,8 @@ use gripmap::library::{Library, Location};
 use serde_json::json;
 
 fn round_trip(c: &mut Criterion) {
-    let runtime = tokio::runtime::Builder::new_multi_thread()
-        .enable_all()
-        .build()
-        .expect("runtime");
-    let base = runtime.block_on(async {
-        let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
-            .await
-            .expect("bind");
-        let addr = listener.local_addr().expect("address");
-        let router = app(Config::default()).expect("pool");
-        tokio::spawn(async move { axum::serve(listener, router).await.expect("serves") });
-        format!("http://{addr}/v1/map")
-    });
+    let runtime = runtime();
+    let base = runtime.block_on(serve(app(Config::default()).expect("pool")));
     let client = reqwest::Client::new();
     let mut group = c.benchmark_group("http_map");
     group.sample_size(20);
@@ -42,22 +31,40 @@ fn round_trip(c: &mut Criterion) {
     for (name, body) in bodies {
         let body = body.to_string();
         group.bench_function(name, |b| {
-            b.iter(|| {
-                runtime.block_on(async {
-                    let response = client
-                        .post(&base)
-                        .header("content-type", "application/json")
-                        .body(body.clone())
-                        .send()
-                        .await
-                        .expect("request");
-                    assert!(response.status().is_success());
-                    response.bytes().await.expect("body").len()
-                })
-            })
+            b.iter(|| post_map(&runtime, &client, &base, &body))
         });
     }
     group.finish();
+}
+
+/// The benchmarks' runtime: the server's tasks and the client's.
+fn runtime() -> tokio::runtime::Runtime {
+    tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .expect("runtime")
+}
+
+/// `POST {base}/v1/map` with the JSON `body`, read to its end: the answer's
+/// `X-Gripmap-Cache` and its length, bytes. Panics unless it is a success.
+fn post_map(
+    runtime: &tokio::runtime::Runtime,
+    client: &reqwest::Client,
+    base: &str,
+    body: &str,
+) -> (Option<reqwest::header::HeaderValue>, usize) {
+    runtime.block_on(async {
+        let response = client
+            .post(format!("{base}/v1/map"))
+            .header("content-type", "application/json")
+            .body(body.to_owned())
+            .send()
+            .await
+            .expect("request");
+        assert!(response.status().is_success());
+        let cache = response.headers().get("x-gripmap-cache").cloned();
+        (cache, response.bytes().await.expect("body").len())
+    })
 }
 
 /// Serves `router` on a loopback port; its base URL.
@@ -78,10 +85,7 @@ async fn serve(router: axum::Router) -> String {
 /// and fetch) on a server without the MAP cache, and on one with it, warm: a miss
 /// against a hit.
 fn saved_round_trip(c: &mut Criterion) {
-    let runtime = tokio::runtime::Builder::new_multi_thread()
-        .enable_all()
-        .build()
-        .expect("runtime");
+    let runtime = runtime();
     let dir = tempfile::tempdir().expect("temp dir");
     let client = reqwest::Client::new();
     let (uncached, cached) = runtime.block_on(async {
@@ -108,20 +112,7 @@ fn saved_round_trip(c: &mut Criterion) {
         (uncached, cached)
     });
     let body = json!({"saved": "formula"}).to_string();
-    let post = |base: &str| {
-        runtime.block_on(async {
-            let response = client
-                .post(format!("{base}/v1/map"))
-                .header("content-type", "application/json")
-                .body(body.clone())
-                .send()
-                .await
-                .expect("request");
-            assert!(response.status().is_success());
-            let cache = response.headers().get("x-gripmap-cache").cloned();
-            (cache, response.bytes().await.expect("body").len())
-        })
-    };
+    let post = |base: &str| post_map(&runtime, &client, base, &body);
     // Warm the cache, and check that the two servers are what the names say.
     assert_eq!(
         post(&cached).0.as_ref().map(|v| v.as_bytes()),

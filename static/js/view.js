@@ -7,7 +7,7 @@ import * as U from './units.js';
 import { ENTRY_DASHARRAY, SpeedScale, theme } from './colors.js';
 import { renderDifferences } from './compare.js';
 import { condition } from './entries.js';
-import { onPointClick, settle, STACKED } from './figures/common.js';
+import { onPointClick, settle, STACKED, visible } from './figures/common.js';
 import { plotly2d, plotly3d } from './figures/plotly.js';
 import * as rhoDelta from './figures/rho-delta.js';
 import * as betaRho from './figures/beta-rho.js';
@@ -132,8 +132,7 @@ export class View {
         const el = document.getElementById(id);
         // Not while another tab hides it: Plotly would lay it out at a default size,
         // and the MAP tab would have to lay it out again (shown() draws it then).
-        // (checkVisibility needs the styles only, not the page laid out.)
-        if (el.checkVisibility ? !el.checkVisibility() : el.getBoundingClientRect().width === 0) continue;
+        if (!visible(el)) continue;
         this.stale.delete(id);
         const started = performance.now();
         await module.render(el, this.context());

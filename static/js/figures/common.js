@@ -143,8 +143,8 @@ const calls = new WeakMap();
 /** The figures' redraws with their unit axes paired that wait for an idle moment. */
 const upgrades = new Set();
 
-/** Whether `el` is shown (not in a hidden tab). */
-const visible = (el) => (el.checkVisibility ? el.checkVisibility() : el.getBoundingClientRect().width > 0);
+/** Whether `el` is shown (not in a hidden tab; checkVisibility needs the styles only, not the page laid out). */
+export const visible = (el) => (el.checkVisibility ? el.checkVisibility() : el.getBoundingClientRect().width > 0);
 
 /**
  * `lay` with each pair of unit axes (unitAxes) as one axis in the unit chosen, and of
