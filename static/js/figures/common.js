@@ -40,7 +40,7 @@ export function config(name, Plotly = globalThis.Plotly) {
  * levelTexts), copies that Plotly may write into.
  */
 export function exportable(gd) {
-  const shown = document.documentElement.dataset.acc === 'g' ? 'g' : 'ms2';
+  const shown = otherChosen('acc') ? 'g' : 'ms2';
   return {
     data: gd.data.filter((t) => t.meta?.role !== 'ay_labels' || t.meta.unit === shown).map((t) => ({ ...t })),
     layout: exportedAxes(structuredClone(gd.layout), gd.layout),
@@ -153,16 +153,11 @@ export const visible = (el) => (el.checkVisibility ? el.checkVisibility() : el.g
 function oneUnit(lay) {
   const one = { ...lay };
   for (const { kind, id, twin } of twinsIn(lay)) {
-    const { attr, units: [, other], unit } = UNIT_CHOICES[kind];
     const [main, over] = [lay[axisKey(id)], lay[axisKey(twin)]];
     delete one[axisKey(twin)];
-    if (document.documentElement.dataset[attr] === unit(other)) {
-      one[axisKey(id)] = { ...main, title: over.title, tickvals: over.tickvals, ticktext: over.ticktext };
-    }
+    if (otherChosen(kind)) one[axisKey(id)] = { ...main, title: over.title, tickvals: over.tickvals, ticktext: over.ticktext };
   }
-  const hidden = new Set(hiddenNotes(lay).map((n) => n.k));
-  if (hidden.size) one.annotations = lay.annotations.filter((a, k) => !hidden.has(k));
-  return one;
+  return withoutHiddenNotes(one, lay);
 }
 
 /** Draws the traces and layout of draw() (after its choice of axes): see draw. */
@@ -853,11 +848,20 @@ export function steerColorbar(entries, { len = 1, y = 0 } = {}) {
   };
 }
 
-/** The two units of each quantity the toggles choose, SI first, and the `<html>` attribute that says the chosen one (main.js). */
+/**
+ * The two units of each quantity the toggles choose, SI first; `attr`: the `<html>`
+ * data attribute that names the chosen one (main.js), `other`: its value for the non-SI unit.
+ */
 const UNIT_CHOICES = Object.freeze({
-  speed: { attr: 'speed', units: [new Units({ speed: 'ms' }), new Units({ speed: 'kmh' })], factor: (u) => u.speedFactor, unit: (u) => u.speedUnit },
-  acc: { attr: 'acc', units: [new Units({ acc: 'ms2' }), new Units({ acc: 'g' })], factor: (u) => u.accFactor, unit: (u) => u.accUnit },
+  speed: { attr: 'speed', other: 'kmh', units: [new Units({ speed: 'ms' }), new Units({ speed: 'kmh' })], factor: (u) => u.speedFactor },
+  acc: { attr: 'acc', other: 'g', units: [new Units({ acc: 'ms2' }), new Units({ acc: 'g' })], factor: (u) => u.accFactor },
 });
+
+/** Whether the toggles chose the non-SI unit of `kind` ('speed' or 'acc'). */
+const otherChosen = (kind) => document.documentElement.dataset[UNIT_CHOICES[kind].attr] === UNIT_CHOICES[kind].other;
+
+/** The CSS attribute selector of `<html>` when the non-SI unit of `kind` is chosen (see unitCss). */
+const otherSelector = (kind) => `[data-${UNIT_CHOICES[kind].attr}="${UNIT_CHOICES[kind].other}"]`;
 
 /** The id of the twin of axis `id` (see unitAxes): 'x' → 'x11', 'y2' → 'y12'. */
 const twinOf = (id) => `${id[0]}${Number(id.slice(1) || 1) + 10}`;
@@ -933,14 +937,19 @@ export function unitNotes(kind, make) {
   });
 }
 
-/** The annotations of `lay` that unitNotes made and the unit chosen hides, by index. */
-function hiddenNotes(lay, chosen = (attr, value) => document.documentElement.dataset[attr] === value) {
+/** The annotations of `lay` that unitNotes made: `{k, kind, si}` (`k` the index). */
+function notesIn(lay) {
   return (lay.annotations || []).flatMap((a, k) => {
     const note = a !== null && typeof a === 'object' ? notes.get(a) : undefined;
-    if (!note) return [];
-    const { attr, units: [, other], unit } = UNIT_CHOICES[note.kind];
-    return [{ k, attr, other: unit(other), si: note.si }];
-  }).filter((n) => chosen === null || n.si === chosen(n.attr, n.other));
+    return note ? [{ k, ...note }] : [];
+  });
+}
+
+/** `copy` (a copy of `lay`, or `lay` itself) without the notes of `lay` (unitNotes) that the chosen units hide. */
+function withoutHiddenNotes(copy, lay) {
+  const hidden = new Set(notesIn(lay).filter((n) => n.si === otherChosen(n.kind)).map((n) => n.k));
+  if (hidden.size) copy.annotations = copy.annotations.filter((a, k) => !hidden.has(k));
+  return copy;
 }
 
 /** The style sheet of unitCss, and its rules by figure. */
@@ -952,15 +961,11 @@ const unitRules = new Map();
  * (hidden by `visibility`, not `display`: Plotly places labels by their measured size).
  */
 function unitCss(el, lay) {
-  const rules = twinsIn(lay).map(({ kind, id, twin }) => {
-    const { attr, units: [, other], unit } = UNIT_CHOICES[kind];
-    const parts = (a) => [`${a}tick`, `${a}grid`, `g-${a}title`].map((c) => `#${el.id} .${c}`).join(', ');
-    const chosen = `[data-${attr}="${unit(other)}"]`;
-    return `html${chosen} :is(${parts(id)}), html:not(${chosen}) :is(${parts(twin)}) { visibility: hidden; }`;
-  }).concat(hiddenNotes(lay, null).map(({ k, attr, other, si }) => {
-    const chosen = `[data-${attr}="${other}"]`;
-    return `html${si ? chosen : `:not(${chosen})`} #${el.id} .annotation[data-index="${k}"] { visibility: hidden; }`;
-  })).join('\n');
+  const parts = (a) => [`${a}tick`, `${a}grid`, `g-${a}title`].map((c) => `#${el.id} .${c}`).join(', ');
+  const note = (k) => `#${el.id} .annotation[data-index="${k}"]`;
+  const rules = twinsIn(lay).map(({ kind, id, twin }) => `html${otherSelector(kind)} :is(${parts(id)}), html:not(${otherSelector(kind)}) :is(${parts(twin)}) { visibility: hidden; }`)
+    .concat(notesIn(lay).map(({ k, kind, si }) => `html${si ? otherSelector(kind) : `:not(${otherSelector(kind)})`} ${note(k)} { visibility: hidden; }`))
+    .join('\n');
   if ((unitRules.get(el.id) ?? '') === rules) return;
   unitRules.set(el.id, rules);
   unitSheet ??= document.head.appendChild(document.createElement('style'));
@@ -970,13 +975,10 @@ function unitCss(el, lay) {
 /** `copy`, a copy of the layout `drawn`, as exported: of each axis pair (unitAxes) the unit chosen only. */
 function exportedAxes(copy, drawn) {
   for (const { kind, id, twin } of twinsIn(drawn)) {
-    const { attr, units: [, other], unit } = UNIT_CHOICES[kind];
-    const hidden = document.documentElement.dataset[attr] === unit(other) ? id : twin;
+    const hidden = otherChosen(kind) ? id : twin;
     copy[axisKey(hidden)] = { ...copy[axisKey(hidden)], showticklabels: false, showgrid: false, title: { text: '' } };
   }
-  const hidden = new Set(hiddenNotes(drawn).map((n) => n.k));
-  if (hidden.size) copy.annotations = copy.annotations.filter((a, k) => !hidden.has(k));
-  return copy;
+  return withoutHiddenNotes(copy, drawn);
 }
 
 /** An axis of a quantity drawn in SI whose ticks read in the display unit (`factor` display per SI) over the data's [lo, hi]. */
