@@ -1,8 +1,8 @@
-// The first thing the page runs (index.html loads it `async`, ahead of main.js and its
-// two dozen modules): on a first visit (nothing saved) it asks for the default
-// preset's MAP at once, so it is computed while the rest of the page loads (its
-// only imports are two small modules). main.js takes the request over (`firstMap`): the form's request,
-// once the presets are loaded, is the same one, which it checks.
+// The first thing the page runs (main.js imports it before its other modules but three
+// small ones, so in the bundle, static/dist/app.js, it runs first): on a first visit
+// (nothing saved) it asks for the default preset's MAP at once, so it is computed
+// while the rest of the page starts. main.js takes the request over (`firstMap`): the
+// form's request, once the presets are loaded, is the same one, which it checks.
 
 import { postStream } from './api.js';
 import { FIRST_PRESET, hasSaved } from './state.js';

@@ -27,6 +27,7 @@ import { entryLabel, loadedFrom, libraryMessage, provenanceAddress, provenanceWo
 import { distribute, noErrors } from './errors.js';
 import { esc } from './html.js';
 import { plotly2d } from './figures/plotly.js';
+import { exportable } from './figures/common.js';
 import { limits, loadLimits, roomFor } from './limits.js';
 import { fieldMessage } from './field-words.js';
 import { loadSchema } from './bounds.js';
@@ -700,7 +701,7 @@ async function start() {
   // A first visit (nothing saved) shows the default preset on its own grid: ask for
   // that MAP at once, while the presets load (the request of the form, once loaded,
   // is the same; compute checks the answer's provenance).
-  // (boot.js sent it, before this module had loaded.)
+  // (boot.js sent it, before the modules of the page ran.)
   let early = null;
   if (firstMap) {
     mapping.adopt(firstMap.controller);
@@ -732,7 +733,8 @@ async function start() {
     manoeuvre.setBounds(doc);
     document.body.dataset.bounds = doc ? 'served' : 'none';
   });
-  window.gripmap = { get state() { return store.state; }, get result() { return view.result; }, view, store, change, library: libraryPanel };
+  // For the console and the browser test; `exportable`: what the PNG button and the report draw.
+  window.gripmap = { get state() { return store.state; }, get result() { return view.result; }, view, store, change, library: libraryPanel, exportable };
   await compute(early);
   // The names of the built-in tyres, for the form (after the first MAP: not its cost).
   tyres.loadCatalogue().catch((err) => console.warn('no tyre list:', err.message));

@@ -5,6 +5,10 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync, readdirSync } from 'node:fs';
+import { relative } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { build } from 'esbuild';
+import { options } from '../../scripts/bundle-page.mjs';
 
 import { expand, formatList, parseList } from '../../static/js/grid-form.js';
 import { applyDiff, diff, flatten } from '../../static/js/state.js';
@@ -213,12 +217,21 @@ test('telemetry: channels as CSV (empty cells for null) and the synthetic sample
   assert.ok(rows.every((r) => Math.abs(r[2]) < 1.5), 'small slip angle');
 });
 
-test('index.html preloads every module of the page (they then load at once, not import by import)', () => {
+test('index.html loads the bundle, and the bundle is what scripts/bundle-page.mjs makes of static/js/ (after editing a module: npm run bundle)', async () => {
   const root = new URL('../../static/', import.meta.url);
   const html = readFileSync(new URL('index.html', root), 'utf8');
-  for (const dir of ['js', 'js/figures']) {
-    for (const file of readdirSync(new URL(`${dir}/`, root)).filter((f) => f.endsWith('.js') && f !== 'main.js')) {
-      assert.ok(html.includes(`<link rel="modulepreload" href="/static/${dir}/${file}">`), `index.html does not preload ${dir}/${file}`);
+  assert.deepEqual([...html.matchAll(/<script[^>]*>/g)].map((m) => m[0]), ['<script type="module" src="/static/dist/app.js">']);
+  const { outputFiles } = await build(options(false));
+  assert.deepEqual(outputFiles.map((f) => relative(fileURLToPath(root), f.path)).sort(), ['dist/app.js', 'dist/app.js.map']);
+  for (const file of outputFiles) {
+    const committed = readFileSync(file.path, 'utf8');
+    assert.ok(committed === file.text, `static/${relative(fileURLToPath(root), file.path)} is not the bundle of today's static/js/: run npm run bundle`);
+  }
+  // Every module of static/js/ is in it (none is left for the page to fetch on its own).
+  const sources = JSON.parse(outputFiles.find((f) => f.path.endsWith('.map')).text).sources.map((s) => s.replace('../js/', ''));
+  for (const dir of ['', 'figures/']) {
+    for (const file of readdirSync(new URL(`js/${dir}`, root)).filter((f) => f.endsWith('.js'))) {
+      assert.ok(sources.includes(`${dir}${file}`), `the bundle leaves out js/${dir}${file}`);
     }
   }
 });

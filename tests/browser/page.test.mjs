@@ -21,13 +21,13 @@ mkdirSync(ARTIFACTS, { recursive: true });
 /** The Content-Security-Policy the service sends (the hardening branch); added here to the page's response so a violation (a console error) fails the test. */
 const CSP = "default-src 'self'; script-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:; connect-src 'self'; worker-src 'self' blob:; object-src 'none'; base-uri 'none'; form-action 'self'; frame-ancestors 'none'";
 /**
- * First screen drawn (median of 3): the goal, and where the test fails. Issue 9 set the
- * gate at 3 s; on this 2-core machine, idle, the medians of one afternoon were 2.1, 2.9
- * and 2.95 s with the same code, so a 3 s gate failed on noise, not on regressions: 4 s
- * until the first screen is nearer its 1.5 s goal.
+ * First screen drawn (median of 3): the goal, and where the test fails (issue 9's 3 s).
+ * On this 2-core machine a median moved by a second between minutes of one afternoon
+ * with the same code, so a median beyond the gate is measured once more (3 more runs)
+ * and the test fails only if the median of all six is beyond it too.
  */
 const FIRST_DRAW_GOAL_MS = 1500;
-const FIRST_DRAW_FAIL_MS = 4000;
+const FIRST_DRAW_FAIL_MS = 3000;
 /**
  * Runs of the first-screen measure (3 in CI). `FIRST_SCREEN_RUNS=9 FIRST_SCREEN_ONLY=1`
  * runs that measure alone, more often, to compare two builds of the page.
@@ -234,10 +234,12 @@ function firstScreenDrawn(atLeast) {
   return shown.length >= atLeast && drawn ? performance.now() : false;
 }
 
-await step(`first screen drawn in a fresh browser at 1600×1000: median of ${FIRST_SCREEN_RUNS} ≤ ${FIRST_DRAW_GOAL_MS} ms (fails beyond ${FIRST_DRAW_FAIL_MS} ms)`, async () => {
+await step(`first screen drawn in a fresh browser at 1600×1000: median of ${FIRST_SCREEN_RUNS} ≤ ${FIRST_DRAW_GOAL_MS} ms (fails beyond ${FIRST_DRAW_FAIL_MS} ms, twice)`, async () => {
   const times = [];
   let figures = 0;
-  for (let run = 0; run < FIRST_SCREEN_RUNS; run++) {
+  const median = () => [...times].sort((a, b) => a - b)[Math.floor(times.length / 2)];
+  let runs = FIRST_SCREEN_RUNS;
+  for (let run = 0; run < runs; run++) {
     const ctx = await newContext({ viewport: { width: 1600, height: 1000 } });
     const p = await ctx.newPage();
     const errors = [];
@@ -258,10 +260,11 @@ await step(`first screen drawn in a fresh browser at 1600×1000: median of ${FIR
     if (run === 0) await p.screenshot({ path: join(ARTIFACTS, '00-first-screen-1600.png') });
     await ctx.close();
     check(errors.length === 0, `errors in run ${run + 1}: ${errors.join('; ')}`);
+    // Beyond the gate: as many runs again, and the median of all.
+    if (run === FIRST_SCREEN_RUNS - 1 && !FIRST_SCREEN_ONLY && median() > FIRST_DRAW_FAIL_MS) runs = 2 * FIRST_SCREEN_RUNS;
   }
-  const median = [...times].sort((a, b) => a - b)[Math.floor(times.length / 2)];
-  console.log(`     first screen (${figures.join(', ')}) drawn in ${times.join(', ')} ms: median ${median} ms (goal ${FIRST_DRAW_GOAL_MS} ms)`);
-  check(median <= FIRST_DRAW_FAIL_MS, `median ${median} ms is beyond ${FIRST_DRAW_FAIL_MS} ms`);
+  console.log(`     first screen (${figures.join(', ')}) drawn in ${times.join(', ')} ms: median ${median()} ms (goal ${FIRST_DRAW_GOAL_MS} ms)`);
+  check(median() <= FIRST_DRAW_FAIL_MS, `median ${median()} ms of ${times.length} runs is beyond ${FIRST_DRAW_FAIL_MS} ms`);
 });
 
 if (FIRST_SCREEN_ONLY) {
@@ -632,7 +635,7 @@ await step(`units toggle to km/h and g, and tabs, redraw without recomputing (go
   // change of units leaves to an idle moment on these figures, follow once settled.
   const labels = await page.evaluate(async () => {
     await window.gripmap.view.drawAll();
-    const { exportable } = await import('/static/js/figures/common.js');
+    const { exportable } = window.gripmap; // the page's own (its module state knows the axis pairs)
     return ['fig-rho-delta', 'fig-beta-rho'].map((id) => {
       const el = document.getElementById(id);
       const group = (unit) => el.querySelector(`g.trace[class~="traceay-labels-${unit}"]`);
@@ -653,14 +656,14 @@ await step(`units toggle to km/h and g, and tabs, redraw without recomputing (go
   }
   // The exports show the axes in the units chosen only (the limits' in km/h and g).
   const exportedAxes = await page.evaluate(async () => {
-    const { exportable } = await import('/static/js/figures/common.js');
+    const { exportable } = window.gripmap; // the page's own (its module state knows the axis pairs)
     const lay = exportable(document.getElementById('fig-limits')).layout;
     return ['xaxis', 'xaxis11', 'yaxis', 'yaxis11'].map((k) => [lay[k].showticklabels !== false, lay[k].title.text]);
   });
   check(JSON.stringify(exportedAxes.map(([shown]) => shown)) === '[false,true,false,true]' && exportedAxes[1][1].includes('km/h') && exportedAxes[3][1].includes('(g)'), `the limits' export shows the axes ${JSON.stringify(exportedAxes)}`);
   // Its note of the ã_y every speed reaches is drawn in both units too: one shown, in g, and exported.
   const notes = await page.evaluate(async () => {
-    const { exportable } = await import('/static/js/figures/common.js');
+    const { exportable } = window.gripmap; // the page's own (its module state knows the axis pairs)
     const el = document.getElementById('fig-limits');
     const every = (texts) => texts.filter((t) => t.includes('every speed'));
     return {

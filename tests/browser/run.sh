@@ -4,7 +4,7 @@
 # tokens, and one holding a write and a read token for the token flow), drives the
 # page in headless Debian chromium with playwright-core, saves screenshots in
 # ci-artifacts/. STEPS=regex runs only the steps whose names match.
-# Installs chromium (apt) and playwright-core (npm ci) when missing.
+# Installs chromium (apt), playwright-core and esbuild (npm ci) when missing.
 # Exits non-zero on any failure; always stops the servers it started.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -21,12 +21,12 @@ if [ ! -x "$CHROMIUM" ]; then
   apt-get install -y -qq chromium > /dev/null
 fi
 
-if [ ! -d node_modules/playwright-core ]; then
-  echo "== npm ci (playwright-core; no browser download)"
+if [ ! -d node_modules/playwright-core ] || [ ! -d node_modules/esbuild ]; then
+  echo "== npm ci (playwright-core, no browser download; esbuild, to check the page's bundle)"
   npm ci --no-audit --no-fund
 fi
 
-echo "== the page's modules (node --test)"
+echo "== the page's modules and their bundle (node --test)"
 node --test tests/browser/modules.test.mjs
 
 echo "== cargo build --release"

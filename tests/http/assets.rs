@@ -51,7 +51,7 @@ async fn index_is_the_page() {
     assert_eq!(header(&response, CACHE_CONTROL), "no-cache");
     let text = response.text().await.unwrap();
     assert!(text.contains("<title>gripmap"), "{text}");
-    assert!(text.contains(r#"<script type="module" src="/static/js/main.js">"#));
+    assert!(text.contains(r#"<script type="module" src="/static/dist/app.js">"#));
     // The page asks for Plotly with its version, which makes a year of caching safe:
     // index.html preloads the basic bundle, figures/plotly.js runs both.
     let version = std::fs::read_to_string(static_dir().join("vendor/plotly-version.txt")).unwrap();
@@ -80,6 +80,9 @@ async fn every_static_file_is_served_as_on_disk_with_its_type_and_caching() {
             Some("css") => "text/css",
             Some("html") => "text/html",
             Some("txt") => "text/plain",
+            // The bundle's source map (memory-serve knows no type for it; devtools
+            // read it whatever its type).
+            Some("map") => "text/plain",
             other => panic!("{file}: add the type of .{other:?} files to this test"),
         };
         assert!(content_type.starts_with(expected), "{file}: {content_type}");
@@ -192,7 +195,7 @@ async fn plotly_is_sent_compressed_as_the_client_prefers() {
 async fn unchanged_files_answer_304_to_their_etag() {
     let base = start(Config::default()).await;
     let client = reqwest::Client::new();
-    let url = format!("{base}/static/js/main.js");
+    let url = format!("{base}/static/dist/app.js");
     let first = client.get(&url).send().await.unwrap();
     let tag = header(&first, ETAG);
     assert!(tag.starts_with('"') && tag.len() > 4, "{tag}");
