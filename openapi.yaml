@@ -729,6 +729,83 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
+  /v1/presets/{id}/map:
+    get:
+      tags:
+      - maps
+      summary: |-
+        The MAP of a built-in car on its default grid (`GET /v1/presets/{id}`'s `grid`):
+        the answer of `POST /v1/map` to `{"preset": id}`. Computed at the first request
+        and kept: later ones cost no solve (`X-Gripmap-Cache: hit`) and carry the first
+        computation's `stats.time_ms`. In brotli when the client accepts it;
+        `If-None-Match` with its `ETag` answers 304.
+      operationId: get_preset_map
+      parameters:
+      - name: id
+        in: path
+        description: 'Preset id: formula, gp2, fsae or road'
+        required: true
+        schema:
+          type: string
+      responses:
+        '200':
+          description: The MAP, as `POST /v1/map` answers it
+          headers:
+            ETag:
+              schema:
+                type: string
+              description: A strong tag of the answer's bytes
+            X-Gripmap-Cache:
+              schema:
+                $ref: '#/components/schemas/CacheStatus'
+              description: '`hit` when kept from an earlier request'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/MapResponse'
+        '304':
+          description: The answer is the one tagged by `If-None-Match`
+        '400':
+          description: '`invalid_path`: a path segment could not be decoded'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '403':
+          description: '`host_not_allowed`: the `Host` header is not allowed (`--allowed-host`)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '404':
+          description: '`unknown_preset`: no such preset; the message names the known ones'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '422':
+          description: '`too_many_solves`: the grid asks for more solves than allowed (`GET /v1/limits`), counted before computing'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '500':
+          description: '`internal`: a bug of the service'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
+        '503':
+          description: '`queue_full`: the compute queue is full; retry after `Retry-After` seconds; `deadline_exceeded`: the computation passed the deadline and was stopped; `cancelled`: the computation was stopped before it finished'
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+              description: Seconds after which a retry may succeed (queue_full)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ErrorBody'
   /v1/sensitivity:
     post:
       tags:

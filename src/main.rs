@@ -195,6 +195,7 @@ impl Cli {
             allowed_hosts: self.service.allowed_hosts.clone(),
             // At most 2^20 MiB (1 TiB), so the product fits.
             map_cache_bytes: self.service.map_cache_mib << 20,
+            warm_first_visit: true,
         }
     }
 }

@@ -660,6 +660,13 @@ error_set!(
     PresetErrors = [InvalidPath, HostNotAllowed, UnknownPreset, Internal]
 );
 error_set!(
+    /// Errors of `GET /v1/presets/{id}/map`.
+    PresetMapErrors = [
+        InvalidPath, HostNotAllowed, UnknownPreset, TooManySolves, Internal, QueueFull,
+        DeadlineExceeded, Cancelled,
+    ]
+);
+error_set!(
     /// Errors of `GET /v1/tires/{id}`.
     TyreErrors = [InvalidPath, HostNotAllowed, NotFound, Internal]
 );

@@ -61,7 +61,7 @@ pub fn render_json(request: &MapRequest, map: &Map, wheels: bool) -> serde_json:
     serde_json::to_vec(&map_body(request, map, wheels, None))
 }
 
-fn render(
+pub(super) fn render(
     request: &MapRequest,
     map: &Map,
     wheels: bool,

@@ -2,7 +2,8 @@
 //! tests drive it on a real socket.
 //!
 //! Endpoints: `GET /` (a page listing the endpoints), `GET /healthz`,
-//! `GET /v1/presets`, `GET /v1/presets/{id}`, `POST /v1/map`, `POST /v1/solve`.
+//! `GET /v1/presets`, `GET /v1/presets/{id}`, `GET /v1/presets/{id}/map` (a preset's
+//! MAP, kept), `POST /v1/map`, `POST /v1/solve`.
 //! Every error is JSON, `{"error": {"code", "message", "fields"}}` ([`AppError`]).
 //! The CPU-bound solves run on blocking threads, never on the async workers.
 
@@ -18,6 +19,7 @@ pub mod library;
 pub mod map;
 pub mod openapi;
 pub mod pool;
+pub mod preset_map;
 pub mod presets;
 pub mod saved;
 pub mod sensitivity;
@@ -74,6 +76,11 @@ pub struct Config {
     /// versions, bytes (answers, keys and a fixed overhead per entry); 0 disables it.
     /// See [`cache`].
     pub map_cache_bytes: u64,
+    /// Whether the router, once made, computes the page's first-visit MAP
+    /// ([`preset_map::FIRST_VISIT_PRESET`]'s, kept for `GET /v1/presets/{id}/map`) on
+    /// the pool at once, so the first visitor does not wait for it: the binary's
+    /// `serve` does; off by default (tests make many routers).
+    pub warm_first_visit: bool,
 }
 
 /// The hosts accepted by default on `addr`: on a loopback address `localhost`,
@@ -120,6 +127,7 @@ impl Default for Config {
             max_streams: 32,
             allowed_hosts: Vec::new(),
             map_cache_bytes: 64 * 1024 * 1024,
+            warm_first_visit: false,
         }
     }
 }
@@ -137,6 +145,8 @@ pub struct AppState {
     pub library: Option<Arc<access::LibraryService>>,
     /// Answers naming saved versions, when the budget is not 0.
     pub map_cache: Option<Arc<cache::MapCache>>,
+    /// The presets' MAPs on their default grids, each kept from its first request.
+    pub preset_maps: Arc<preset_map::PresetMaps>,
 }
 
 /// The service's router, with its limits. Fails (`InvalidInput`, naming the option)
@@ -158,11 +168,20 @@ pub fn app_with_library(
     let state = AppState {
         streams: Arc::new(tokio::sync::Semaphore::new(config.max_streams.max(1))),
         map_cache: cache::MapCache::new(config.map_cache_bytes).map(Arc::new),
+        preset_maps: Arc::default(),
         config: Arc::new(config),
         pool,
         library: library.map(Arc::new),
     };
     let state_for_layers = state.clone();
+    if state.config.warm_first_visit
+        && let Ok(runtime) = tokio::runtime::Handle::try_current()
+    {
+        runtime.spawn(preset_map::warm(
+            state.clone(),
+            preset_map::FIRST_VISIT_PRESET,
+        ));
+    }
     let (api, _) = routes().split_for_parts();
     let router = api
         .route("/openapi.yaml", get(openapi_yaml))
@@ -182,6 +201,7 @@ fn routes() -> OpenApiRouter<AppState> {
         .routes(routes!(limits))
         .routes(routes!(presets::list))
         .routes(routes!(presets::get))
+        .routes(routes!(preset_map::get_map))
         .routes(routes!(tyres::list))
         .routes(routes!(tyres::get))
         .routes(routes!(tyres::post_forces))

@@ -139,6 +139,7 @@ mod tests {
             "/healthz",
             "/v1/presets",
             "/v1/presets/{id}",
+            "/v1/presets/{id}/map",
             "/v1/map",
             "/v1/map/stream",
             "/v1/solve",

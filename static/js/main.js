@@ -705,7 +705,6 @@ async function start() {
   let early = null;
   if (firstMap) {
     mapping.adopt(firstMap.controller);
-    firstMap.progress(onProgress);
     // Plotly compiles while the server computes.
     plotly2d().catch(() => {});
     early = { started: firstMap.started, pending: firstMap.pending.catch((err) => (isAbort(err) ? Promise.reject(err) : null)) };

@@ -4,7 +4,7 @@
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
-use crate::util::start;
+use crate::util::{header, start};
 use gripmap::api::Config;
 use reqwest::header::{
     ACCEPT_ENCODING, CACHE_CONTROL, CONTENT_ENCODING, CONTENT_TYPE, ETAG, IF_NONE_MATCH,
@@ -32,14 +32,6 @@ fn static_files() -> Vec<String> {
     walk(&static_dir(), &static_dir(), &mut out);
     out.sort();
     out
-}
-
-fn header(response: &reqwest::Response, name: reqwest::header::HeaderName) -> String {
-    response
-        .headers()
-        .get(name)
-        .map(|v| v.to_str().unwrap().to_owned())
-        .unwrap_or_default()
 }
 
 #[tokio::test]
@@ -141,7 +133,7 @@ async fn fetch_encoded(url: &str, accept: Option<&str>) -> (String, Vec<u8>) {
     }
     let response = request.send().await.unwrap();
     assert_eq!(response.status().as_u16(), 200, "{url} {accept:?}");
-    assert!(header(&response, "vary".parse().unwrap()).contains("accept-encoding"));
+    assert!(header(&response, "vary").contains("accept-encoding"));
     let encoding = header(&response, CONTENT_ENCODING);
     let body = response.bytes().await.unwrap();
     let mut decoded = Vec::new();

@@ -14,6 +14,7 @@ mod errors;
 mod hardening;
 mod library;
 mod patch;
+mod preset_map;
 mod robustness;
 mod saved;
 mod schema_bounds;

@@ -16,6 +16,15 @@ pub async fn start(config: Config) -> String {
     format!("http://{addr}")
 }
 
+/// A response header's value as text, empty when absent.
+pub fn header(response: &reqwest::Response, name: impl reqwest::header::AsHeaderName) -> String {
+    response
+        .headers()
+        .get(name)
+        .map(|v| v.to_str().unwrap().to_owned())
+        .unwrap_or_default()
+}
+
 /// POSTs `body` as `application/json` to `base` + `path`; the status and the JSON
 /// answer.
 pub async fn post_json(base: &str, path: &str, body: &Value) -> (u16, Value) {
