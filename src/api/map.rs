@@ -10,7 +10,7 @@ use super::cache::{CacheStatus, compute_cached};
 use super::error::AppError;
 use super::error::MapErrors;
 use super::openapi::StreamLine;
-use super::{AppState, Solves, saved, stream};
+use super::{AppState, JobContext, Solves, saved, stream};
 use crate::map::{self, Columns, Map, MapRequest};
 use crate::request::map::MapBody;
 use crate::request::map::parse_map;
@@ -61,7 +61,7 @@ pub fn render_json(request: &MapRequest, map: &Map, wheels: bool) -> serde_json:
     serde_json::to_vec(&map_body(request, map, wheels, None))
 }
 
-pub(super) fn render(
+fn render(
     request: &MapRequest,
     map: &Map,
     wheels: bool,
@@ -112,14 +112,22 @@ pub async fn post_map(
     let max_solves = state.config.max_solves;
     let (input, key) = saved::cacheable_input(&state, &credentials, body, "/v1/map").await?;
     compute_cached(&state, key, move |job| {
-        let parsed = read_map(input, max_solves)?;
-        let solves = Solves(parsed.request.grid.solve_count(false));
-        let map = map::compute(&parsed.request, &|_, _| {}, &|| job.cancelled())
-            .map_err(|_| job.stop_reason())?;
-        let bytes = render(&parsed.request, &map, parsed.wheels, parsed.saved.as_ref())?;
-        Ok((solves, bytes))
+        answer(&read_map(input, max_solves)?, job)
     })
     .await
+}
+
+/// The MAP of a validated body, computed in `job` and encoded as `/v1/map` answers it,
+/// with the solves it plans (also `GET /v1/presets/{id}/map`'s).
+pub(super) fn answer(
+    parsed: &crate::request::map::ValidatedMap,
+    job: &JobContext,
+) -> Result<(Solves, Vec<u8>), AppError> {
+    let solves = Solves(parsed.request.grid.solve_count(false));
+    let map = map::compute(&parsed.request, &|_, _| {}, &|| job.cancelled())
+        .map_err(|_| job.stop_reason())?;
+    let bytes = render(&parsed.request, &map, parsed.wheels, parsed.saved.as_ref())?;
+    Ok((solves, bytes))
 }
 
 /// A MAP body read and validated in the job, with the saved versions it names.

@@ -2,9 +2,9 @@
 //! process and then answered from memory.
 //!
 //! It is the answer of `POST /v1/map` to `{"preset": id}` (the same parsing,
-//! computation and encoding; its `stats.time_ms` is the first computation's), as a GET: the page's first visit asks for it
-//! from `index.html`'s head (`<link rel="preload">`, which cannot POST), before any
-//! script has run, and every first visit after the first is answered without a solve.
+//! computation and encoding; its `stats.time_ms` is the first computation's), as a
+//! GET: the page's first visit asks for it as soon as its script runs (`boot.js`), and
+//! `serve` computes that preset's at start, so a first visit costs no solve.
 //! The encoded answer is kept with its brotli encoding, made once at a quality the
 //! per-response compression cannot afford (7.0 MB of JSON to 2.77 MB, against
 //! 3.13 MB at the fastest level), and a strong `ETag` of its bytes (`If-None-Match`
@@ -26,7 +26,6 @@ use tokio::sync::OnceCell;
 use super::cache::{CACHE_STATUS, CacheStatus};
 use super::error::{AppError, ErrorCode, PresetMapErrors};
 use super::{AppState, Solves, compute};
-use crate::map;
 use crate::request::map::parse_map;
 use crate::request::saved::SavedSetUps;
 use crate::setup::{preset, presets};
@@ -88,19 +87,7 @@ pub async fn get_map(
 ) -> Result<Response, AppError> {
     let Path(id) = id.map_err(|e| AppError::new(ErrorCode::InvalidPath, e.body_text()))?;
     let preset = preset(&id).ok_or_else(|| AppError::unknown_preset(&id))?;
-    let cell =
-        state.preset_maps.maps.get(preset.id).ok_or_else(|| {
-            AppError::internal(format!("no place for preset {}'s MAP", preset.id))
-        })?;
-    let mut status = CacheStatus::Hit;
-    let mut solves = Solves(0);
-    let encoded = cell
-        .get_or_try_init(|| {
-            status = CacheStatus::Miss;
-            encode(&state, preset.id, &mut solves)
-        })
-        .await?
-        .clone();
+    let (encoded, status, solves) = kept(&state, preset.id).await?;
     let mut response = if none_match(&headers, &encoded.etag) {
         StatusCode::NOT_MODIFIED.into_response()
     } else if accepts_brotli(&headers) {
@@ -128,16 +115,8 @@ pub async fn get_map(
 /// Computes and keeps preset `id`'s MAP as its first request would; a failure (a full
 /// queue, say) is logged and not kept, so a request tries again.
 pub async fn warm(state: AppState, id: &'static str) {
-    let Some(cell) = state.preset_maps.maps.get(id) else {
-        tracing::warn!(preset = id, "no such preset to compute at start");
-        return;
-    };
-    let mut solves = Solves(0);
-    match cell
-        .get_or_try_init(|| encode(&state, id, &mut solves))
-        .await
-    {
-        Ok(_) => tracing::info!(
+    match kept(&state, id).await {
+        Ok((_, _, solves)) => tracing::info!(
             preset = id,
             solves = solves.0,
             "the first visit's MAP is kept"
@@ -146,6 +125,29 @@ pub async fn warm(state: AppState, id: &'static str) {
             tracing::warn!(preset = id, error = %e, "the first visit's MAP was not computed at start")
         }
     }
+}
+
+/// Preset `id`'s kept MAP, computed first if no request has (`Miss`, with its solves)
+/// or while another computes it (`Hit`: this request waited, it did not compute).
+async fn kept(
+    state: &AppState,
+    id: &'static str,
+) -> Result<(Arc<Encoded>, CacheStatus, Solves), AppError> {
+    let cell = state
+        .preset_maps
+        .maps
+        .get(id)
+        .ok_or_else(|| AppError::internal(format!("no place for preset {id}'s MAP")))?;
+    let mut status = CacheStatus::Hit;
+    let mut solves = Solves(0);
+    let encoded = cell
+        .get_or_try_init(|| {
+            status = CacheStatus::Miss;
+            encode(state, id, &mut solves)
+        })
+        .await?
+        .clone();
+    Ok((encoded, status, solves))
 }
 
 /// Computes, encodes and compresses preset `id`'s MAP on the pool (as `POST /v1/map`
@@ -158,10 +160,7 @@ async fn encode(
     let max_solves = state.config.max_solves;
     let (made, encoded) = compute(state, move |job| {
         let parsed = parse_map(json!({ "preset": id }), max_solves, &SavedSetUps::default())?;
-        let solves = Solves(parsed.request.grid.solve_count(false));
-        let map = map::compute(&parsed.request, &|_, _| {}, &|| job.cancelled())
-            .map_err(|_| job.stop_reason())?;
-        let json = super::map::render(&parsed.request, &map, parsed.wheels, None)?;
+        let (solves, json) = super::map::answer(&parsed, job)?;
         let mut brotli = Vec::with_capacity(json.len() / 3);
         let params = brotli::enc::BrotliEncoderParams {
             quality: BROTLI_QUALITY,
