@@ -735,16 +735,28 @@ paths:
       - maps
       summary: |-
         The MAP of a built-in car on its default grid (`GET /v1/presets/{id}`'s `grid`):
-        the answer of `POST /v1/map` to `{"preset": id}`. Computed at the first request
-        and kept: later ones cost no solve (`X-Gripmap-Cache: hit`) and carry the first
-        computation's `stats.time_ms`. In brotli when the client accepts it;
-        `If-None-Match` with its `ETag` answers 304.
+        the answer of `POST /v1/map` to `{"preset": id}` (with `points`, to
+        `{"preset": id, "points": [...]}`). Computed at the first request and kept: later
+        ones cost no solve (`X-Gripmap-Cache: hit`) and carry the first computation's
+        `stats.time_ms`. In brotli when the client accepts it; `If-None-Match` with its
+        `ETag` answers 304.
       operationId: get_preset_map
       parameters:
       - name: id
         in: path
         description: 'Preset id: formula, gp2, fsae or road'
         required: true
+        schema:
+          type: string
+      - name: points
+        in: query
+        description: |-
+          The point quantities the lines' columns carry, comma-separated (as the MAP
+          body's `points`); default every one. Kept from request to request with every
+          quantity and with the page's figures'
+          (`u,delta_deg,rho,beta_deg,ay,l_over_r,handling_deg,n_d,stable,handling_ay`,
+          in any order), computed at each request for any other choice.
+        required: false
         schema:
           type: string
       responses:
@@ -784,7 +796,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/ErrorBody'
         '422':
-          description: '`too_many_solves`: the grid asks for more solves than allowed (`GET /v1/limits`), counted before computing'
+          description: '`invalid_input`: wrong types, unknown or missing members, values out of range: every failing field by JSON path (at most 20; `more_fields` counts the rest); `too_many_solves`: the grid asks for more solves than allowed (`GET /v1/limits`), counted before computing'
           content:
             application/json:
               schema:
@@ -5161,6 +5173,54 @@ components:
             - $ref: '#/components/schemas/SetUpPatch'
               description: 'With `preset` or `saved` only: a JSON Merge Patch of that set-up.'
             - type: 'null'
+          points:
+            type:
+            - array
+            - 'null'
+            items:
+              type: string
+              enum:
+              - u
+              - delta_deg
+              - steering_wheel_deg
+              - r
+              - v
+              - beta_deg
+              - rho
+              - radius
+              - ay
+              - ax
+              - l_over_r
+              - handling_deg
+              - omega_h
+              - delta_omega
+              - n_x
+              - n_d
+              - n_f
+              - alpha1_deg
+              - alpha2_deg
+              - drive_force
+              - wheel_lift
+              - tire_outside_range
+              - residual
+              - stable
+              - eig1_re
+              - eig1_im
+              - eig2_re
+              - eig2_im
+              - rho_ay
+              - rho_delta_v
+              - beta_ay
+              - beta_delta_v
+              - handling_ay
+              - handling_lrho
+            description: |-
+              The point quantities the lines' columns carry, by name (`u`, `delta_deg`,
+              `rho`, … as in `PointColumns`); default every one. A client that draws a few
+              of the 34 has a fraction of the answer to read; each line's `limit` stays
+              whole.
+            maxItems: 64
+            minItems: 1
           preset:
             type:
             - string

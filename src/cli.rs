@@ -115,6 +115,7 @@ pub fn map_body(car: Car, grid: &GridOptions) -> Result<MapBody, String> {
         ay_levels: option("ay-levels", &grid.ay_levels, list)?,
         ax_pseudo: grid.longitudinal_acceleration,
         wheels: grid.wheels.then_some(true),
+        points: None,
     })
 }
 

@@ -517,8 +517,9 @@ fn map(args: &MapArgs, max_solves: u64) -> Result<(), String> {
     let map = gripmap::map::compute(&parsed.request, &progress, &|| false)
         .map_err(|_| "the computation was cancelled".to_owned())?;
     bar.finish_and_clear();
-    let json = gripmap::api::map::render_json(&parsed.request, &map, parsed.wheels)
-        .map_err(|e| format!("writing the MAP: {e}"))?;
+    let json =
+        gripmap::api::map::render_json(&parsed.request, &map, parsed.wheels, parsed.quantities)
+            .map_err(|e| format!("writing the MAP: {e}"))?;
     write_out(&args.out, &json)
 }
 

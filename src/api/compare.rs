@@ -13,6 +13,7 @@ use super::error::MapErrors;
 use super::map::{MapResponse, map_body};
 use super::openapi::StreamLine;
 use super::{AppState, JobContext, Solves, saved, stream};
+use crate::map::Quantities;
 use crate::map::compare::Entry;
 use crate::map::{self, Difference, Map, Stats, line_count};
 use crate::request::compare::CompareBody;
@@ -99,7 +100,13 @@ fn body<'a>(parsed: &'a ValidatedComparison, maps: &'a [Map]) -> CompareResponse
             .map(|(e, m)| EntryOut {
                 label: &e.label,
                 longitudinal_acceleration: e.request.ax_pseudo,
-                map: map_body(&e.request, m, parsed.wheels, e.saved.as_ref()),
+                map: map_body(
+                    &e.request,
+                    m,
+                    parsed.wheels,
+                    Quantities::ALL,
+                    e.saved.as_ref(),
+                ),
             })
             .collect(),
         stats: Stats::total(maps.iter().map(|m| &m.stats)),

@@ -662,7 +662,7 @@ error_set!(
 error_set!(
     /// Errors of `GET /v1/presets/{id}/map`.
     PresetMapErrors = [
-        InvalidPath, HostNotAllowed, UnknownPreset, TooManySolves, Internal, QueueFull,
+        InvalidPath, HostNotAllowed, UnknownPreset, InvalidInput, TooManySolves, Internal, QueueFull,
         DeadlineExceeded, Cancelled,
     ]
 );

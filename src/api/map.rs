@@ -11,7 +11,7 @@ use super::error::AppError;
 use super::error::MapErrors;
 use super::openapi::StreamLine;
 use super::{AppState, JobContext, Solves, saved, stream};
-use crate::map::{self, Columns, Map, MapRequest};
+use crate::map::{self, Columns, Map, MapRequest, Quantities};
 use crate::request::map::MapBody;
 use crate::request::map::parse_map;
 use crate::request::saved::{SavedRef, SavedSetUps};
@@ -57,29 +57,37 @@ pub(crate) struct Provenance<'a> {
 
 /// The response body of a computed MAP, compact JSON: what `/v1/map` answers and
 /// `gripmap map` writes.
-pub fn render_json(request: &MapRequest, map: &Map, wheels: bool) -> serde_json::Result<Vec<u8>> {
-    serde_json::to_vec(&map_body(request, map, wheels, None))
+pub fn render_json(
+    request: &MapRequest,
+    map: &Map,
+    wheels: bool,
+    quantities: Quantities,
+) -> serde_json::Result<Vec<u8>> {
+    serde_json::to_vec(&map_body(request, map, wheels, quantities, None))
 }
 
 fn render(
     request: &MapRequest,
     map: &Map,
     wheels: bool,
+    quantities: Quantities,
     saved: Option<&SavedRef>,
 ) -> Result<Vec<u8>, AppError> {
-    serde_json::to_vec(&map_body(request, map, wheels, saved))
+    serde_json::to_vec(&map_body(request, map, wheels, quantities, saved))
         .map_err(|e| AppError::internal(format!("serialising the MAP: {e}")))
 }
 
-/// The body of `/v1/map` for a computed MAP (also each entry of `/v1/compare`).
+/// The body of `/v1/map` for a computed MAP (also each entry of `/v1/compare`), its
+/// lines' columns holding `quantities` (and the wheels' when `wheels`).
 pub(crate) fn map_body<'a>(
     request: &'a MapRequest,
     map: &'a Map,
     wheels: bool,
+    quantities: Quantities,
     saved: Option<&'a SavedRef>,
 ) -> MapResponse<'a> {
     MapResponse {
-        lines: map.lines.columns(wheels),
+        lines: map.lines.columns(wheels, quantities),
         handling_surface: &map.handling_surface,
         physical_grip: &map.physical_grip,
         understeer: &map.understeer,
@@ -126,7 +134,13 @@ pub(super) fn answer(
     let solves = Solves(parsed.request.grid.solve_count(false));
     let map = map::compute(&parsed.request, &|_, _| {}, &|| job.cancelled())
         .map_err(|_| job.stop_reason())?;
-    let bytes = render(&parsed.request, &map, parsed.wheels, parsed.saved.as_ref())?;
+    let bytes = render(
+        &parsed.request,
+        &map,
+        parsed.wheels,
+        parsed.quantities,
+        parsed.saved.as_ref(),
+    )?;
     Ok((solves, bytes))
 }
 
@@ -161,7 +175,13 @@ pub async fn post_map_stream(
     stream::respond(&state, prepare, move |parsed, job, progress, out| {
         let map = map::compute(&parsed.request, progress, &|| job.cancelled())
             .map_err(|_| job.stop_reason())?;
-        let body = map_body(&parsed.request, &map, parsed.wheels, parsed.saved.as_ref());
+        let body = map_body(
+            &parsed.request,
+            &map,
+            parsed.wheels,
+            parsed.quantities,
+            parsed.saved.as_ref(),
+        );
         stream::write_json(out, &body)
     })
     .await

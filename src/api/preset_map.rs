@@ -3,8 +3,12 @@
 //!
 //! It is the answer of `POST /v1/map` to `{"preset": id}` (the same parsing,
 //! computation and encoding; its `stats.time_ms` is the first computation's), as a
-//! GET: the page's first visit asks for it as soon as its script runs (`boot.js`), and
-//! `serve` computes that preset's at start, so a first visit costs no solve.
+//! GET; with `?points=` naming the point quantities the lines carry, the answer to
+//! `{"preset": id, "points": [...]}`. Two per preset are kept: every quantity's and
+//! the page's figures' ([`FIGURE_POINTS`]), which the page's first visit asks for as
+//! soon as its script runs (`boot.js`; 2.5 MB of JSON instead of 7.0); `serve`
+//! computes both of that preset's at start, so a first visit costs no solve. Any
+//! other choice is computed at each request (the store stays two answers a preset).
 //! The encoded answer is kept with its brotli encoding, made once at a quality the
 //! per-response compression cannot afford (7.0 MB of JSON to 2.77 MB, against
 //! 3.13 MB at the fastest level), and a strong `ETag` of its bytes (`If-None-Match`
@@ -19,14 +23,18 @@ use axum::extract::rejection::PathRejection;
 use axum::extract::{Path, State};
 use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
+use serde::Deserialize;
 use serde_json::json;
 use sha2::{Digest, Sha256};
 use tokio::sync::OnceCell;
+use utoipa::IntoParams;
 
+use super::body::Query;
 use super::cache::{CACHE_STATUS, CacheStatus};
 use super::error::{AppError, ErrorCode, PresetMapErrors};
 use super::{AppState, Solves, compute};
-use crate::request::map::parse_map;
+use crate::map::Quantities;
+use crate::request::map::{ValidatedMap, parse_map};
 use crate::request::saved::SavedSetUps;
 use crate::setup::{preset, presets};
 
@@ -41,38 +49,84 @@ const BROTLI_QUALITY: i32 = 4;
 /// whose MAP the binary's `serve` computes at start ([`super::Config::warm_first_visit`]).
 pub const FIRST_VISIT_PRESET: &str = "formula";
 
+/// The point quantities the page's MAP figures draw (`static/js/figures/common.js`'
+/// `FIGURE_POINTS`): with `?points=` naming them, a preset's answer is kept as the
+/// whole one is (the page's first visit asks for it: 2.5 MB of JSON instead of 7.0).
+pub const FIGURE_POINTS: &[&str] = &[
+    "u",
+    "delta_deg",
+    "rho",
+    "beta_deg",
+    "ay",
+    "l_over_r",
+    "handling_deg",
+    "n_d",
+    "stable",
+    "handling_ay",
+];
+
+/// The query of `GET /v1/presets/{id}/map`.
+#[derive(Debug, Default, Deserialize, IntoParams)]
+#[serde(deny_unknown_fields)]
+#[into_params(parameter_in = Query)]
+pub struct PresetMapQuery {
+    /// The point quantities the lines' columns carry, comma-separated (as the MAP
+    /// body's `points`); default every one. Kept from request to request with every
+    /// quantity and with the page's figures'
+    /// (`u,delta_deg,rho,beta_deg,ay,l_over_r,handling_deg,n_d,stable,handling_ay`,
+    /// in any order), computed at each request for any other choice.
+    pub points: Option<String>,
+}
+
 /// One preset's MAP, encoded.
 #[derive(Debug)]
 struct Encoded {
     /// The JSON body of `POST /v1/map` for `{"preset": id}`.
     json: Bytes,
-    /// `json` in brotli.
-    brotli: Bytes,
+    /// `json` in brotli, for an answer kept (one answered once is compressed by the
+    /// service's per-response level).
+    brotli: Option<Bytes>,
     /// A strong ETag: the first 16 bytes of the SHA-256 of `json`, in hex and quotes.
     etag: HeaderValue,
 }
 
-/// The presets' MAPs, each computed at its first request.
+/// The presets' MAPs, each computed at its first request: with every point quantity
+/// and with the figures' ([`FIGURE_POINTS`]).
 #[derive(Debug)]
 pub struct PresetMaps {
-    maps: HashMap<&'static str, OnceCell<Arc<Encoded>>>,
+    maps: HashMap<(&'static str, Quantities), OnceCell<Arc<Encoded>>>,
 }
 
 impl Default for PresetMaps {
     fn default() -> Self {
+        let figures = figure_quantities();
         Self {
-            maps: presets().iter().map(|p| (p.id, OnceCell::new())).collect(),
+            maps: presets()
+                .iter()
+                .flat_map(|p| {
+                    [
+                        ((p.id, Quantities::ALL), OnceCell::new()),
+                        ((p.id, figures), OnceCell::new()),
+                    ]
+                })
+                .collect(),
         }
     }
 }
 
+/// [`FIGURE_POINTS`] as quantities.
+pub fn figure_quantities() -> Quantities {
+    Quantities::named(FIGURE_POINTS.iter().copied()).unwrap_or(Quantities::ALL)
+}
+
 /// The MAP of a built-in car on its default grid (`GET /v1/presets/{id}`'s `grid`):
-/// the answer of `POST /v1/map` to `{"preset": id}`. Computed at the first request
-/// and kept: later ones cost no solve (`X-Gripmap-Cache: hit`) and carry the first
-/// computation's `stats.time_ms`. In brotli when the client accepts it;
-/// `If-None-Match` with its `ETag` answers 304.
+/// the answer of `POST /v1/map` to `{"preset": id}` (with `points`, to
+/// `{"preset": id, "points": [...]}`). Computed at the first request and kept: later
+/// ones cost no solve (`X-Gripmap-Cache: hit`) and carry the first computation's
+/// `stats.time_ms`. In brotli when the client accepts it; `If-None-Match` with its
+/// `ETag` answers 304.
 #[utoipa::path(get, path = "/v1/presets/{id}/map", tag = "maps", operation_id = "get_preset_map",
-    params(("id" = String, Path, description = "Preset id: formula, gp2, fsae or road")),
+    params(("id" = String, Path, description = "Preset id: formula, gp2, fsae or road"), PresetMapQuery),
     responses(
         (status = 200, description = "The MAP, as `POST /v1/map` answers it", body = super::map::MapResponse,
             headers(
@@ -83,15 +137,30 @@ impl Default for PresetMaps {
 pub async fn get_map(
     State(state): State<AppState>,
     id: Result<Path<String>, PathRejection>,
+    Query(query): Query<PresetMapQuery>,
     headers: HeaderMap,
 ) -> Result<Response, AppError> {
     let Path(id) = id.map_err(|e| AppError::new(ErrorCode::InvalidPath, e.body_text()))?;
     let preset = preset(&id).ok_or_else(|| AppError::unknown_preset(&id))?;
-    let (encoded, status, solves) = kept(&state, preset.id).await?;
+    let body = match &query.points {
+        None => json!({ "preset": preset.id }),
+        Some(list) => json!({ "preset": preset.id, "points": list.split(',').collect::<Vec<_>>() }),
+    };
+    let max_solves = state.config.max_solves;
+    let parsed = parse_map(body, max_solves, &SavedSetUps::default())?;
+    let (encoded, status, solves) =
+        match state.preset_maps.maps.get(&(preset.id, parsed.quantities)) {
+            Some(cell) => kept(&state, cell, preset.id, parsed).await?,
+            None => {
+                let (solves, encoded) = encode(&state, preset.id, parsed, false).await?;
+                (encoded, CacheStatus::Miss, solves)
+            }
+        };
+    let brotli = encoded.brotli.as_ref().filter(|_| accepts_brotli(&headers));
     let mut response = if none_match(&headers, &encoded.etag) {
         StatusCode::NOT_MODIFIED.into_response()
-    } else if accepts_brotli(&headers) {
-        let mut response = encoded.brotli.clone().into_response();
+    } else if let Some(brotli) = brotli {
+        let mut response = brotli.clone().into_response();
         response
             .headers_mut()
             .insert(header::CONTENT_ENCODING, HeaderValue::from_static("br"));
@@ -112,61 +181,86 @@ pub async fn get_map(
     Ok(response)
 }
 
-/// Computes and keeps preset `id`'s MAP as its first request would; a failure (a full
-/// queue, say) is logged and not kept, so a request tries again.
+/// Computes and keeps preset `id`'s MAP as its first requests would, with the
+/// figures' quantities (what the page's first visit asks for) and with every one (its
+/// downloads), both at once. A failure (a full queue, say) is logged and not kept, so
+/// a request tries again.
 pub async fn warm(state: AppState, id: &'static str) {
-    match kept(&state, id).await {
-        Ok((_, _, solves)) => tracing::info!(
-            preset = id,
-            solves = solves.0,
-            "the first visit's MAP is kept"
-        ),
+    tokio::join!(
+        warm_one(&state, id, Some(FIGURE_POINTS)),
+        warm_one(&state, id, None)
+    );
+}
+
+/// Computes and keeps preset `id`'s MAP with the quantities `points` (every one: `None`).
+async fn warm_one(state: &AppState, id: &'static str, points: Option<&[&str]>) {
+    let made = async {
+        let body = match points {
+            Some(points) => json!({ "preset": id, "points": points }),
+            None => json!({ "preset": id }),
+        };
+        let parsed = parse_map(body, state.config.max_solves, &SavedSetUps::default())?;
+        let cell = state
+            .preset_maps
+            .maps
+            .get(&(id, parsed.quantities))
+            .ok_or_else(|| AppError::internal(format!("no place for preset {id}'s MAP")))?;
+        kept(state, cell, id, parsed).await
+    };
+    let points = points.map_or("every quantity", |_| "the figures' quantities");
+    match made.await {
+        Ok((_, _, solves)) => {
+            tracing::info!(
+                preset = id,
+                points,
+                solves = solves.0,
+                "a first visit's MAP is kept"
+            );
+        }
         Err(e) => {
-            tracing::warn!(preset = id, error = %e, "the first visit's MAP was not computed at start")
+            tracing::warn!(preset = id, points, error = %e, "a first visit's MAP was not computed at start");
         }
     }
 }
 
-/// Preset `id`'s kept MAP, computed first if no request has (`Miss`, with its solves)
-/// or while another computes it (`Hit`: this request waited, it did not compute).
+/// The MAP kept in `cell` (preset `id`'s, as `parsed` asks for it), computed first if
+/// no request has (`Miss`, with its solves) or while another computes it (`Hit`:
+/// this request waited, it did not compute).
 async fn kept(
     state: &AppState,
+    cell: &OnceCell<Arc<Encoded>>,
     id: &'static str,
+    parsed: ValidatedMap,
 ) -> Result<(Arc<Encoded>, CacheStatus, Solves), AppError> {
-    let cell = state
-        .preset_maps
-        .maps
-        .get(id)
-        .ok_or_else(|| AppError::internal(format!("no place for preset {id}'s MAP")))?;
     let mut status = CacheStatus::Hit;
     let mut solves = Solves(0);
     let encoded = cell
         .get_or_try_init(|| {
             status = CacheStatus::Miss;
-            encode(state, id, &mut solves)
+            async {
+                let (made, encoded) = encode(state, id, parsed, true).await?;
+                solves = made;
+                Ok::<_, AppError>(encoded)
+            }
         })
         .await?
         .clone();
     Ok((encoded, status, solves))
 }
 
-/// Computes, encodes and compresses preset `id`'s MAP on the pool (as `POST /v1/map`
-/// would), counting its solves into `solves`.
+/// Computes and encodes preset `id`'s MAP as `parsed` asks for it, on the pool (as
+/// `POST /v1/map` would), with its solves; compressed in brotli when `keep`.
 async fn encode(
     state: &AppState,
     id: &'static str,
-    solves: &mut Solves,
-) -> Result<Arc<Encoded>, AppError> {
-    let max_solves = state.config.max_solves;
+    parsed: ValidatedMap,
+    keep: bool,
+) -> Result<(Solves, Arc<Encoded>), AppError> {
     let (made, encoded) = compute(state, move |job| {
-        let parsed = parse_map(json!({ "preset": id }), max_solves, &SavedSetUps::default())?;
         let (solves, json) = super::map::answer(&parsed, job)?;
-        let mut brotli = Vec::with_capacity(json.len() / 3);
-        let params = brotli::enc::BrotliEncoderParams {
-            quality: BROTLI_QUALITY,
-            ..Default::default()
-        };
-        brotli::BrotliCompress(&mut json.as_slice(), &mut brotli, &params)
+        let brotli = keep
+            .then(|| compress(&json))
+            .transpose()
             .map_err(|e| AppError::internal(format!("compressing preset {id}'s MAP: {e}")))?;
         let digest = Sha256::digest(&json);
         let etag = HeaderValue::from_str(&format!("\"{}\"", hex::encode(&digest[..16])))
@@ -175,14 +269,24 @@ async fn encode(
             solves,
             Encoded {
                 json: Bytes::from(json),
-                brotli: Bytes::from(brotli),
+                brotli: brotli.map(Bytes::from),
                 etag,
             },
         ))
     })
     .await?;
-    *solves = made;
-    Ok(Arc::new(encoded))
+    Ok((made, Arc::new(encoded)))
+}
+
+/// `json` in brotli at [`BROTLI_QUALITY`].
+fn compress(json: &[u8]) -> std::io::Result<Vec<u8>> {
+    let mut brotli = Vec::with_capacity(json.len() / 3);
+    let params = brotli::enc::BrotliEncoderParams {
+        quality: BROTLI_QUALITY,
+        ..Default::default()
+    };
+    brotli::BrotliCompress(&mut &json[..], &mut brotli, &params)?;
+    Ok(brotli)
 }
 
 /// Whether `If-None-Match` names `etag` (or is `*`).

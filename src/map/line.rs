@@ -1,7 +1,7 @@
 //! One constant-speed line and everything read off its branch: grid points, the limit,
 //! the constant-steer and constant-ã_y points at that speed.
 
-use super::point::{Columns, Point, PointColumns};
+use super::point::{Columns, Point, PointColumns, Quantities};
 use crate::model::Vehicle;
 use crate::model::tyre::Tyre;
 use crate::solve::continuation::{self, Branch, BranchPoint, Cancelled, End, PointRole};
@@ -39,15 +39,16 @@ pub struct SpeedLine<P = Vec<Point>> {
 }
 
 impl SpeedLine {
-    /// The line as reported: its points as columns, per-wheel ones when `wheels`.
-    pub fn columns(&self, wheels: bool) -> SpeedLine<Columns<'_>> {
+    /// The line as reported: its points as columns of `quantities`, per-wheel ones
+    /// when `wheels`.
+    pub fn columns(&self, wheels: bool, quantities: Quantities) -> SpeedLine<Columns<'_>> {
         SpeedLine {
             u: self.u,
             end: self.end,
             limit: self.limit.clone(),
             limit_is_bound: self.limit_is_bound,
             stability_loss: self.stability_loss,
-            points: Columns::new(&self.points, wheels),
+            points: Columns::new(&self.points, wheels).only(quantities),
             grid: self.grid.clone(),
         }
     }

@@ -23,7 +23,7 @@ pub mod understeer;
 pub use compare::Difference;
 pub use grip::PhysicalGrip;
 pub use line::SpeedLine;
-pub use point::{Columns, Point, PointColumns};
+pub use point::{Columns, Point, PointColumns, QUANTITIES, Quantities};
 pub use single::{SinglePointError, Target, solve_point};
 pub use surface::HandlingSurface;
 pub use understeer::UndersteerSummary;
@@ -89,21 +89,22 @@ pub struct Lines<P = Vec<Point>> {
 }
 
 impl Lines {
-    /// The lines as reported: points as columns, per-wheel ones when `wheels`. The
-    /// columns borrow the points, so this copies no point but each line's limit.
-    pub fn columns(&self, wheels: bool) -> Lines<Columns<'_>> {
+    /// The lines as reported: points as columns of the quantities `quantities`,
+    /// per-wheel ones when `wheels`. The columns borrow the points, so this copies no
+    /// point but each line's limit (which is whole whatever `quantities`).
+    pub fn columns(&self, wheels: bool, quantities: Quantities) -> Lines<Columns<'_>> {
         Lines {
             constant_speed: self
                 .constant_speed
                 .iter()
-                .map(|line| line.columns(wheels))
+                .map(|line| line.columns(wheels, quantities))
                 .collect(),
             constant_steer: self
                 .constant_steer
                 .iter()
                 .map(|line| SteerLine {
                     delta_deg: line.delta_deg,
-                    points: Columns::new(&line.points, wheels),
+                    points: Columns::new(&line.points, wheels).only(quantities),
                 })
                 .collect(),
             constant_ay: self
@@ -111,7 +112,7 @@ impl Lines {
                 .iter()
                 .map(|line| AyLine {
                     ay: line.ay,
-                    points: Columns::new(&line.points, wheels),
+                    points: Columns::new(&line.points, wheels).only(quantities),
                 })
                 .collect(),
         }

@@ -94,14 +94,27 @@ macro_rules! point_fields {
             }
         }
 
+        /// The names of the point quantities (the fields of [`Point`] but `wheels`
+        /// and `stability`), in the order a line's columns carry them.
+        pub const QUANTITIES: &[&str] = &[$(stringify!($name)),*];
+
         impl Serialize for Columns<'_> {
             fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-                let fields = [$(stringify!($name)),*].len() + usize::from(self.wheels);
+                let fields = self.quantities.count() + usize::from(self.wheels);
                 let mut s = serializer.serialize_struct("PointColumns", fields)?;
-                $(s.serialize_field(
-                    stringify!($name),
-                    &Seq(self.points.iter().map(|p| p.$name.clone())),
-                )?;)*
+                let mut k = 0;
+                $(
+                    if self.quantities.contains(k) {
+                        s.serialize_field(
+                            stringify!($name),
+                            &Seq(self.points.iter().map(|p| p.$name.clone())),
+                        )?;
+                    } else {
+                        s.skip_field(stringify!($name))?;
+                    }
+                    k += 1;
+                )*
+                debug_assert_eq!(k, QUANTITIES.len());
                 if self.wheels {
                     s.serialize_field("wheels", &WheelsView(self.points))?;
                 }
@@ -111,18 +124,88 @@ macro_rules! point_fields {
     };
 }
 
+/// A choice among the point quantities ([`QUANTITIES`]) that a line's columns carry:
+/// all of them, or the few a client draws (a MAP's `points`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Quantities(u64);
+
+const _: () = assert!(
+    QUANTITIES.len() <= 64,
+    "Quantities holds one bit per quantity"
+);
+
+impl Quantities {
+    /// Every quantity.
+    pub const ALL: Self = Self(if QUANTITIES.len() == 64 {
+        u64::MAX
+    } else {
+        (1 << QUANTITIES.len()) - 1
+    });
+
+    /// The quantities named by `names` (in any order, repeats allowed); the first
+    /// name that is not a quantity, with its index in `names`, otherwise.
+    pub fn named<'n>(names: impl IntoIterator<Item = &'n str>) -> Result<Self, (usize, &'n str)> {
+        names
+            .into_iter()
+            .enumerate()
+            .try_fold(Self(0), |set, (k, name)| {
+                QUANTITIES
+                    .iter()
+                    .position(|q| *q == name)
+                    .map(|i| Self(set.0 | 1 << i))
+                    .ok_or((k, name))
+            })
+    }
+
+    /// Whether quantity `k` (its index in [`QUANTITIES`]) is chosen.
+    pub fn contains(self, k: usize) -> bool {
+        k < 64 && self.0 & (1 << k) != 0
+    }
+
+    /// How many quantities are chosen.
+    pub fn count(self) -> usize {
+        self.0.count_ones() as usize
+    }
+
+    /// The names of the quantities chosen, in [`QUANTITIES`]' order.
+    pub fn names(self) -> impl Iterator<Item = &'static str> {
+        QUANTITIES
+            .iter()
+            .enumerate()
+            .filter(move |(k, _)| self.contains(*k))
+            .map(|(_, q)| *q)
+    }
+}
+
+impl Default for Quantities {
+    fn default() -> Self {
+        Self::ALL
+    }
+}
+
 /// The points of a line as columns, written while serialised: the JSON of
-/// [`PointColumns::new`] (whose schema documents it) without building its arrays.
+/// [`PointColumns::new`] (whose schema documents it) without building its arrays,
+/// or only some of its quantities.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Columns<'a> {
     points: &'a [Point],
     wheels: bool,
+    quantities: Quantities,
 }
 
 impl<'a> Columns<'a> {
     /// The columns of `points`, with per-wheel columns when `wheels` is set.
     pub fn new(points: &'a [Point], wheels: bool) -> Self {
-        Self { points, wheels }
+        Self {
+            points,
+            wheels,
+            quantities: Quantities::ALL,
+        }
+    }
+
+    /// These columns with only the quantities `quantities` (per-wheel ones as before).
+    pub fn only(self, quantities: Quantities) -> Self {
+        Self { quantities, ..self }
     }
 }
 
@@ -600,6 +683,41 @@ mod tests {
             }
         }
         assert!(compared > 200, "only {compared} points compared");
+    }
+
+    /// Quantities are named in any order and with repeats, answer their names in the
+    /// columns' order, and refuse the first name that is not one, with its index.
+    #[test]
+    fn quantities_are_chosen_by_name() {
+        assert_eq!(Quantities::ALL.count(), QUANTITIES.len());
+        assert_eq!(Quantities::ALL.names().collect::<Vec<_>>(), QUANTITIES);
+        let chosen = Quantities::named(["rho", "u", "rho", "handling_lrho"]).expect("named");
+        assert_eq!(chosen.count(), 3);
+        assert_eq!(
+            chosen.names().collect::<Vec<_>>(),
+            ["u", "rho", "handling_lrho"]
+        );
+        assert_eq!(
+            Quantities::named(QUANTITIES.iter().copied()),
+            Ok(Quantities::ALL)
+        );
+        assert_eq!(Quantities::named(["u", "wheels", "x"]), Err((1, "wheels")));
+        assert!(!chosen.contains(64) && !chosen.contains(1));
+        // The columns of a choice are the whole columns' members of that name.
+        let points = points();
+        let whole = serde_json::to_value(Columns::new(&points, true)).expect("serialises");
+        let some =
+            serde_json::to_value(Columns::new(&points, true).only(chosen)).expect("serialises");
+        let keys: Vec<_> = some
+            .as_object()
+            .expect("an object")
+            .keys()
+            .cloned()
+            .collect();
+        assert_eq!(keys, ["handling_lrho", "rho", "u", "wheels"]);
+        for key in keys {
+            assert_eq!(some[&key], whole[&key], "{key}");
+        }
     }
 
     /// The borrowed columns write exactly the owned ones, field for field and value

@@ -9,7 +9,7 @@ use super::saved::{SavedRef, SavedSetUps};
 use super::setup_rules::{FieldRule, ListRule, Ruled};
 use super::validate::{AY_LEVEL, Report, STEER_LINE};
 use super::{Range, RequestError, validate_grid};
-use crate::map::MapRequest;
+use crate::map::{MapRequest, QUANTITIES, Quantities};
 use crate::setup::{Grid, SetUp, StepRange};
 
 /// Most speeds a request may list, or a `{"from", "to", "step"}` range expand to.
@@ -52,7 +52,16 @@ pub struct MapBody {
     pub ax_pseudo: Option<f64>,
     /// Include per-wheel loads, slips and forces in the line columns; default false.
     pub wheels: Option<bool>,
+    /// The point quantities the lines' columns carry, by name (`u`, `delta_deg`,
+    /// `rho`, … as in `PointColumns`); default every one. A client that draws a few
+    /// of the 34 has a fraction of the answer to read; each line's `limit` stays
+    /// whole.
+    #[schema(min_items = 1, max_items = 64)]
+    pub points: Option<Vec<String>>,
 }
+
+/// The most names `points` may list (each quantity once, and some repeats).
+pub const MAX_POINT_NAMES: usize = 64;
 
 impl Ruled for MapBody {
     const COMPONENT: &'static str = "MapBody";
@@ -100,6 +109,8 @@ pub struct ValidatedMap {
     pub wheels: bool,
     /// The saved version the set-up is (or was patched from).
     pub saved: Option<SavedRef>,
+    /// The point quantities the answer's lines carry.
+    pub quantities: Quantities,
 }
 
 /// A `/v1/map` body read and validated, the solve count checked against `max_solves`;
@@ -140,6 +151,7 @@ impl MapBody {
             ay_levels: self.ay_levels,
         }
         .resolve(default_grid(car.as_ref()), &mut report);
+        let quantities = point_quantities(self.points.as_deref(), &mut report);
         if let Err(errors) = rules.finish() {
             report.absorb_new(errors);
         }
@@ -160,7 +172,38 @@ impl MapBody {
             },
             wheels,
             saved: car.saved,
+            quantities,
         })
+    }
+}
+
+/// The quantities `points` names (every one without it); its errors go to `report`.
+fn point_quantities(points: Option<&[String]>, report: &mut Report) -> Quantities {
+    let Some(names) = points else {
+        return Quantities::ALL;
+    };
+    if names.is_empty() || names.len() > MAX_POINT_NAMES {
+        report.push(
+            "points",
+            format!(
+                "must name 1 to {MAX_POINT_NAMES} point quantities (got {}); leave it out for all of them",
+                names.len()
+            ),
+        );
+        return Quantities::ALL;
+    }
+    match Quantities::named(names.iter().map(String::as_str)) {
+        Ok(quantities) => quantities,
+        Err((k, name)) => {
+            report.push(
+                format!("points[{k}]"),
+                format!(
+                    "{name:?} is not a point quantity; one of {}",
+                    QUANTITIES.join(", ")
+                ),
+            );
+            Quantities::ALL
+        }
     }
 }
 

@@ -81,6 +81,19 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
         entries.min_items = Some(*compare::ENTRIES.start());
         entries.max_items = Some(*compare::ENTRIES.end());
     }
+    // A MAP's `points` name point quantities (serde takes any string; the rules check it).
+    if let Some(RefOr::T(Schema::Object(body))) = components.schemas.get_mut("MapBody")
+        && let Some(RefOr::T(Schema::Array(points))) = body.properties.get_mut("points")
+        && let utoipa::openapi::schema::ArrayItems::RefOrSchema(items) = &mut points.items
+        && let RefOr::T(Schema::Object(item)) = items.as_mut()
+    {
+        item.enum_values = Some(
+            crate::map::QUANTITIES
+                .iter()
+                .map(|q| serde_json::Value::from(*q))
+                .collect(),
+        );
+    }
     if let Some(RefOr::T(Schema::Object(entry))) = components.schemas.get_mut("CompareEntry")
         && let Some(RefOr::T(Schema::Object(label))) = entry.properties.get_mut("label")
     {

@@ -381,8 +381,8 @@ function bindControls() {
   }
   $('compute').addEventListener('click', () => compute());
   $('cancel').addEventListener('click', () => mapping.abort());
-  $('download-json').addEventListener('click', () => view.result && downloadJSON(view.result.raw));
-  $('download-csv').addEventListener('click', () => view.result && downloadCSV(view.result.entries, view.units));
+  $('download-json').addEventListener('click', () => withWhole((whole) => downloadJSON(whole.raw)));
+  $('download-csv').addEventListener('click', () => withWhole((whole) => downloadCSV(whole.entries, view.units)));
   $('download-report').addEventListener('click', downloadReport);
   $('share-link').addEventListener('click', async () => {
     const link = S.shareLink(store.state);
@@ -472,6 +472,8 @@ async function compute(early = null) {
     // A MAP still computing is aborted (the server then stops it).
     let raw = early ? await early.pending : null;
     if (raw && !sameRequest(raw, body)) raw = null;
+    // The early answer has the figures' point quantities only: the whole one is asked for when a download needs it.
+    const whole = raw ? early.whole : null;
     if (!raw) {
       const pending = streamMap(path, body);
       // The first time: Plotly compiles while the server computes.
@@ -483,6 +485,7 @@ async function compute(early = null) {
     performance.measure('map request', { start: started, end: performance.now() });
     setStatus('Drawing…');
     const result = normalise(raw, entries);
+    result.whole = wholeOf(result, whole, entries);
     store.update((s) => {
       s.shown = snapshot;
       // The saved versions the answer says it computed, by entry (none for a set-up posted as it is).
@@ -545,6 +548,33 @@ function sameRequest(raw, body) {
   const grid = { speeds: body.speeds, steer_deg: body.steer_deg, steer_lines_deg: body.steer_lines_deg, ay_levels: body.ay_levels };
   const norm = (x) => JSON.stringify(x, (k, v) => (typeof v === 'number' ? Number(v) : v));
   return norm(p.setup) === norm(body.setup) && (p.longitudinal_acceleration ?? 0) === (body.longitudinal_acceleration ?? 0) && norm(p.grid) === norm(grid);
+}
+
+/**
+ * `() => promise` of `result` with every point quantity: itself, or (`fetchWhole`:
+ * the answer had the figures' quantities only) the whole answer asked for once.
+ */
+function wholeOf(result, fetchWhole, entries) {
+  if (!fetchWhole) return () => Promise.resolve(result);
+  let pending = null;
+  return () => {
+    pending ??= fetchWhole().then((raw) => normalise(raw, entries)).catch((err) => {
+      pending = null; // asked again at the next click
+      throw err;
+    });
+    return pending;
+  };
+}
+
+/** Calls `download` with the shown result's whole answer (see wholeOf), or says why it cannot. */
+async function withWhole(download) {
+  const result = view.result;
+  if (!result) return;
+  try {
+    download(await result.whole());
+  } catch (err) {
+    setStatus(`Cannot download the result: ${err.message}`, 'error');
+  }
 }
 
 /** Downloads the report sheet of the result shown (every figure drawn first). */
@@ -707,7 +737,7 @@ async function start() {
     mapping.adopt(firstMap.controller);
     // Plotly compiles while the server computes.
     plotly2d().catch(() => {});
-    early = { started: firstMap.started, pending: firstMap.pending.catch((err) => (isAbort(err) ? Promise.reject(err) : null)) };
+    early = { started: firstMap.started, pending: firstMap.pending.catch((err) => (isAbort(err) ? Promise.reject(err) : null)), whole: firstMap.whole };
   }
   // The bounds of the form's inputs: from the OpenAPI document, once it is here (it
   // does not hold up the first MAP; the server checks every value anyway).

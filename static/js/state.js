@@ -185,6 +185,14 @@ export function hasSaved() {
 /** The preset a first visit starts from (defaultState's). */
 export const FIRST_PRESET = 'formula';
 
+/**
+ * The point quantities the MAP figures draw (of a line's columns): the first visit
+ * asks for its MAP with these only (`GET /v1/presets/{id}/map?points=…`, which the
+ * server keeps as it keeps the whole answer: its FIGURE_POINTS), and for the whole
+ * answer when a download needs it.
+ */
+export const FIGURE_POINTS = Object.freeze(['u', 'delta_deg', 'rho', 'beta_deg', 'ay', 'l_over_r', 'handling_deg', 'n_d', 'stable', 'handling_ay']);
+
 /** The state of the URL fragment, else of local storage, else null. */
 export function restore() {
   const fromHash = /(?:^#|&)s=([^&]+)/.exec(location.hash);

@@ -324,6 +324,27 @@ await step('every figure has traces with real data', async () => {
   check(drawn >= nSpeed, `only ${drawn} ρ–δ traces in the SVG`);
 });
 
+await step('first visit: the figures\' columns only, and the downloads have the whole answer', async () => {
+  // The figures' ten point quantities came (state.js' FIGURE_POINTS), asked for by boot.js.
+  const shown = await page.evaluate(() => {
+    const lines = window.gripmap.result.entries[0].map.lines;
+    const asked = performance.getEntriesByType('resource').map((e) => e.name).filter((n) => n.includes('/v1/presets/formula/map'));
+    return { keys: Object.keys(lines.constant_speed[0].points).sort(), steer: Object.keys(lines.constant_steer[0].points).length, rho: lines.constant_speed[3].points.rho, asked };
+  });
+  const figurePoints = ['ay', 'beta_deg', 'delta_deg', 'handling_ay', 'handling_deg', 'l_over_r', 'n_d', 'rho', 'stable', 'u'];
+  check(JSON.stringify(shown.keys) === JSON.stringify(figurePoints) && shown.steer === 10, `the first answer's columns: ${shown.keys}`);
+  check(shown.asked.length === 1 && /\?points=u,delta_deg,/.test(shown.asked[0]), `first visit asked for ${shown.asked}`);
+  const [json] = await Promise.all([page.waitForEvent('download'), page.click('#download-json')]);
+  const whole = JSON.parse(await readFile(await json.path(), 'utf8'));
+  const columns = Object.keys(whole.lines.constant_speed[0].points);
+  check(columns.length === 34 && columns.includes('residual') && columns.includes('eig1_re'), `the downloaded JSON's columns: ${columns}`);
+  check(JSON.stringify(whole.lines.constant_speed[3].points.rho) === JSON.stringify(shown.rho), 'the downloaded answer is not the one drawn');
+  const [csv] = await Promise.all([page.waitForEvent('download'), page.click('#download-csv')]);
+  const header = (await readFile(await csv.path(), 'utf8')).split('\n')[0].split(',');
+  check(header.includes('residual') && header.includes('handling_lrho') && header.includes('alpha2_deg'), `the CSV's header: ${header}`);
+  check(!/Cannot download/.test(await page.textContent('#status')), await page.textContent('#status'));
+});
+
 await step('clicking a MAP point shows that steady state per wheel', async () => {
   // The limit marker of the slowest speed line on the ρ–δ MAP (top of the figure,
   // clear of the other lines), in page pixels.

@@ -9,7 +9,9 @@ use reqwest::StatusCode;
 use reqwest::header::{ACCEPT_ENCODING, CONTENT_ENCODING, ETAG, IF_NONE_MATCH, VARY};
 use serde_json::{Value, json};
 
-use super::util::{header, start};
+use gripmap::api::preset_map::FIGURE_POINTS;
+
+use super::util::{header, post_json, start};
 
 async fn get(
     base: &str,
@@ -175,7 +177,177 @@ async fn a_router_that_warms_keeps_the_first_visits_map_before_it_is_asked() {
     assert_eq!(response.status(), StatusCode::OK);
     // Computed by the router's own job (this request waited for it at most).
     assert_eq!(header(&response, "x-gripmap-cache"), "hit");
+    // With the figures' quantities too (what the page asks for).
+    let lean = get(
+        &base,
+        &format!("{path}?points={}", FIGURE_POINTS.join(",")),
+        &[],
+    )
+    .await;
+    assert_eq!(lean.status(), StatusCode::OK);
+    assert_eq!(header(&lean, "x-gripmap-cache"), "hit");
     // Another preset is computed at its first request.
     let gp2 = get(&base, "/v1/presets/gp2/map", &[]).await;
     assert_eq!(header(&gp2, "x-gripmap-cache"), "miss");
+}
+
+/// The names of each line's point columns in a MAP answer (sorted), per family.
+fn column_names(map: &Value) -> Vec<Vec<String>> {
+    ["constant_speed", "constant_steer", "constant_ay"]
+        .iter()
+        .flat_map(|family| map["lines"][family].as_array().unwrap())
+        .map(|line| {
+            line["points"]
+                .as_object()
+                .unwrap()
+                .keys()
+                .cloned()
+                .collect()
+        })
+        .collect()
+}
+
+#[tokio::test]
+async fn points_choose_the_columns_of_the_posted_answer_and_the_figures_choice_is_kept() {
+    let base = start(Config::default()).await;
+    let names = ["rho", "u", "delta_deg", "stable"];
+    let (status, posted) = post_json(
+        &base,
+        "/v1/map",
+        &json!({"preset": "formula", "points": names}),
+    )
+    .await;
+    assert_eq!(status, 200, "{posted}");
+    let (_, whole) = post_json(&base, "/v1/map", &json!({"preset": "formula"})).await;
+    // Each line carries the columns named, with the whole answer's values; nothing
+    // else of the answer differs.
+    let lines = column_names(&posted);
+    assert_eq!(lines.len(), column_names(&whole).len());
+    for cols in &lines {
+        assert_eq!(cols, &["delta_deg", "rho", "stable", "u"]);
+    }
+    for family in ["constant_speed", "constant_steer", "constant_ay"] {
+        for (a, b) in posted["lines"][family]
+            .as_array()
+            .unwrap()
+            .iter()
+            .zip(whole["lines"][family].as_array().unwrap())
+        {
+            for name in names {
+                assert_eq!(a["points"][name], b["points"][name], "{family} {name}");
+            }
+        }
+    }
+    let strip = |mut map: Value| {
+        map["stats"].as_object_mut().unwrap().remove("time_ms");
+        for family in ["constant_speed", "constant_steer", "constant_ay"] {
+            for line in map["lines"][family].as_array_mut().unwrap() {
+                line.as_object_mut().unwrap().remove("points");
+            }
+        }
+        map
+    };
+    // The limits stay whole (with their wheels and stability).
+    assert!(posted["lines"]["constant_speed"][0]["limit"]["wheels"]["fl"]["fy"].is_number());
+    assert!(
+        strip(posted.clone()) == strip(whole.clone()),
+        "points changed more than the columns"
+    );
+
+    // The GET's answer is the POST's; a choice other than the figures' is computed
+    // each time, the figures' is kept.
+    let query = "/v1/presets/formula/map?points=rho,u,delta_deg,stable";
+    for _ in 0..2 {
+        let response = get(&base, query, &[]).await;
+        assert_eq!(response.status(), StatusCode::OK);
+        assert_eq!(header(&response, "x-gripmap-cache"), "miss");
+        let map: Value = response.json().await.unwrap();
+        assert!(strip(map.clone()) == strip(posted.clone()));
+        assert_eq!(column_names(&map), lines);
+    }
+    let figures = format!("/v1/presets/formula/map?points={}", FIGURE_POINTS.join(","));
+    let first = get(&base, &figures, &[]).await;
+    assert_eq!(header(&first, "x-gripmap-cache"), "miss");
+    let tag = header(&first, ETAG.as_str());
+    let map: Value = first.json().await.unwrap();
+    let mut expected: Vec<String> = gripmap::map::QUANTITIES
+        .iter()
+        .filter(|q| FIGURE_POINTS.contains(q))
+        .map(|q| (*q).to_owned())
+        .collect();
+    expected.sort();
+    assert_eq!(
+        expected.len(),
+        FIGURE_POINTS.len(),
+        "a figure quantity is not a quantity"
+    );
+    for cols in column_names(&map) {
+        assert_eq!(cols, expected);
+    }
+    let again = get(&base, &figures, &[(ACCEPT_ENCODING, "br")]).await;
+    assert_eq!(header(&again, "x-gripmap-cache"), "hit");
+    assert_eq!(header(&again, CONTENT_ENCODING.as_str()), "br");
+    assert_eq!(header(&again, ETAG.as_str()), tag);
+    // A quarter of the whole answer's bytes, or less.
+    let whole_bytes = serde_json::to_vec(&whole).unwrap().len();
+    let lean_bytes = serde_json::to_vec(&map).unwrap().len();
+    assert!(
+        lean_bytes * 100 < whole_bytes * 40,
+        "{lean_bytes} of {whole_bytes} bytes"
+    );
+}
+
+#[tokio::test]
+async fn points_that_are_not_quantities_are_422_at_their_index() {
+    let base = start(Config::default()).await;
+    let (status, body) = post_json(
+        &base,
+        "/v1/map",
+        &json!({"preset": "formula", "points": ["u", "wheels"]}),
+    )
+    .await;
+    assert_eq!(status, 422, "{body}");
+    assert_eq!(body["error"]["fields"][0]["path"], "points[1]", "{body}");
+    let message = body["error"]["fields"][0]["message"].as_str().unwrap();
+    assert!(
+        message.contains("\"wheels\" is not a point quantity") && message.contains("delta_deg"),
+        "{message}"
+    );
+    let (status, body) = post_json(
+        &base,
+        "/v1/map",
+        &json!({"preset": "formula", "points": []}),
+    )
+    .await;
+    assert_eq!(status, 422, "{body}");
+    assert_eq!(body["error"]["fields"][0]["path"], "points", "{body}");
+
+    for (query, path) in [
+        ("points=u,,rho", "points[1]"),
+        ("points=", "points[0]"),
+        ("point=u", "point"),
+    ] {
+        let response = get(&base, &format!("/v1/presets/formula/map?{query}"), &[]).await;
+        assert_eq!(
+            response.status(),
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "{query}"
+        );
+        let body: Value = response.json().await.unwrap();
+        assert_eq!(body["error"]["code"], "invalid_input", "{body}");
+        assert_eq!(body["error"]["fields"][0]["path"], path, "{query}: {body}");
+    }
+}
+
+#[test]
+fn the_figures_quantities_are_the_pages() {
+    // static/js/state.js' FIGURE_POINTS, which boot.js asks for.
+    let page = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/static/js/state.js"))
+        .unwrap();
+    let quoted: Vec<String> = FIGURE_POINTS.iter().map(|q| format!("'{q}'")).collect();
+    let line = format!(
+        "export const FIGURE_POINTS = Object.freeze([{}]);",
+        quoted.join(", ")
+    );
+    assert!(page.contains(&line), "state.js does not say {line}");
 }
