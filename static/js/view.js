@@ -229,7 +229,9 @@ export class View {
         const linear = understeer.summaryWords(e, this.units);
         if (linear) parts.push(linear);
         const s = e.map.stats;
-        if (s) parts.push(`${s.solves} solves${s.failures ? `, ${s.failures} failed` : ''}, ${Math.round(s.time_ms)} ms`);
+        // A kept answer (a first visit's) took its time when the server first computed it.
+        const when = this.result.kept ? ' when the server computed it (kept since)' : '';
+        if (s) parts.push(`${s.solves} solves${s.failures ? `, ${s.failures} failed` : ''}, ${Math.round(s.time_ms)} ms${when}`);
         return `<span>${parts.join(' · ')}</span>`;
       })
       .join('');

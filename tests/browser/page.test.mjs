@@ -343,6 +343,21 @@ await step('first visit: the figures\' columns only, and the downloads have the 
   const header = (await readFile(await csv.path(), 'utf8')).split('\n')[0].split(',');
   check(header.includes('residual') && header.includes('handling_lrho') && header.includes('alpha2_deg'), `the CSV's header: ${header}`);
   check(!/Cannot download/.test(await page.textContent('#status')), await page.textContent('#status'));
+  check(/ ms when the server computed it \(kept since\)/.test(await page.textContent('#summary')), `the kept answer's summary: ${await page.textContent('#summary')}`);
+  // Computing the form streams the figures' columns too; its JSON download is the whole answer (POST /v1/map).
+  const posts = [];
+  const onRequest = (r) => r.method() === 'POST' && /\/v1\/map/.test(r.url()) && posts.push([new URL(r.url()).pathname, JSON.parse(r.postData()).points ?? null]);
+  page.on('request', onRequest);
+  check((await compute()) === 'ready', `Compute: ${await page.textContent('#status')}`);
+  const computed = await page.evaluate(() => Object.keys(window.gripmap.result.entries[0].map.lines.constant_speed[0].points).sort());
+  check(JSON.stringify(computed) === JSON.stringify(figurePoints), `the computed answer's columns: ${computed}`);
+  check(/\d+ solves(, \d+ failed)?, \d+ ms/.test(await page.textContent('#summary')) && !/kept/.test(await page.textContent('#summary')), `the computed answer's summary: ${await page.textContent('#summary')}`);
+  const [again] = await Promise.all([page.waitForEvent('download'), page.click('#download-json')]);
+  const wholeAgain = JSON.parse(await readFile(await again.path(), 'utf8'));
+  page.off('request', onRequest);
+  check(Object.keys(wholeAgain.lines.constant_speed[0].points).length === 34, 'the JSON download of a computed MAP is not the whole answer');
+  check(JSON.stringify(wholeAgain.lines.constant_speed[3].points.rho) === JSON.stringify(shown.rho), 'the computed MAP is not the first visit\'s');
+  check(posts.length === 2 && posts[0][0] === '/v1/map/stream' && posts[0][1]?.length === 10 && posts[1][0] === '/v1/map' && posts[1][1] === null, `requests ${JSON.stringify(posts)}`);
 });
 
 await step('clicking a MAP point shows that steady state per wheel', async () => {
