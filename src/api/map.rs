@@ -12,8 +12,8 @@ use super::error::MapErrors;
 use super::openapi::StreamLine;
 use super::{AppState, JobContext, Solves, saved, stream};
 use crate::map::{self, Columns, Map, MapRequest, Quantities};
-use crate::request::map::MapBody;
 use crate::request::map::parse_map;
+use crate::request::map::{MapBody, ValidatedMap};
 use crate::request::saved::{SavedRef, SavedSetUps};
 use crate::setup::{Grid, SetUp};
 
@@ -66,15 +66,15 @@ pub fn render_json(
     serde_json::to_vec(&map_body(request, map, wheels, quantities, None))
 }
 
-fn render(
-    request: &MapRequest,
-    map: &Map,
-    wheels: bool,
-    quantities: Quantities,
-    saved: Option<&SavedRef>,
-) -> Result<Vec<u8>, AppError> {
-    serde_json::to_vec(&map_body(request, map, wheels, quantities, saved))
-        .map_err(|e| AppError::internal(format!("serialising the MAP: {e}")))
+/// The body of `/v1/map` for `map`, computed as `parsed` asks.
+fn body_of<'a>(parsed: &'a ValidatedMap, map: &'a Map) -> MapResponse<'a> {
+    map_body(
+        &parsed.request,
+        map,
+        parsed.wheels,
+        parsed.quantities,
+        parsed.saved.as_ref(),
+    )
 }
 
 /// The body of `/v1/map` for a computed MAP (also each entry of `/v1/compare`), its
@@ -128,19 +128,14 @@ pub async fn post_map(
 /// The MAP of a validated body, computed in `job` and encoded as `/v1/map` answers it,
 /// with the solves it plans (also `GET /v1/presets/{id}/map`'s).
 pub(super) fn answer(
-    parsed: &crate::request::map::ValidatedMap,
+    parsed: &ValidatedMap,
     job: &JobContext,
 ) -> Result<(Solves, Vec<u8>), AppError> {
     let solves = Solves(parsed.request.grid.solve_count(false));
     let map = map::compute(&parsed.request, &|_, _| {}, &|| job.cancelled())
         .map_err(|_| job.stop_reason())?;
-    let bytes = render(
-        &parsed.request,
-        &map,
-        parsed.wheels,
-        parsed.quantities,
-        parsed.saved.as_ref(),
-    )?;
+    let bytes = serde_json::to_vec(&body_of(parsed, &map))
+        .map_err(|e| AppError::internal(format!("serialising the MAP: {e}")))?;
     Ok((solves, bytes))
 }
 
@@ -175,14 +170,7 @@ pub async fn post_map_stream(
     stream::respond(&state, prepare, move |parsed, job, progress, out| {
         let map = map::compute(&parsed.request, progress, &|| job.cancelled())
             .map_err(|_| job.stop_reason())?;
-        let body = map_body(
-            &parsed.request,
-            &map,
-            parsed.wheels,
-            parsed.quantities,
-            parsed.saved.as_ref(),
-        );
-        stream::write_json(out, &body)
+        stream::write_json(out, &body_of(&parsed, &map))
     })
     .await
 }
