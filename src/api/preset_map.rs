@@ -49,9 +49,10 @@ const BROTLI_QUALITY: i32 = 4;
 /// whose MAP the binary's `serve` computes at start ([`super::Config::warm_first_visit`]).
 pub const FIRST_VISIT_PRESET: &str = "formula";
 
-/// The point quantities the page's MAP figures draw (`static/js/figures/common.js`'
-/// `FIGURE_POINTS`): with `?points=` naming them, a preset's answer is kept as the
-/// whole one is (the page's first visit asks for it: 2.5 MB of JSON instead of 7.0).
+/// The point quantities the page's MAP figures draw (`static/js/state.js`'
+/// `FIGURE_POINTS`, which a test holds equal): with `?points=` naming them, a preset's
+/// answer is kept as the whole one is (the page's first visit asks for it: 2.5 MB of
+/// JSON instead of 7.0).
 pub const FIGURE_POINTS: &[&str] = &[
     "u",
     "delta_deg",
@@ -81,7 +82,7 @@ pub struct PresetMapQuery {
 /// One preset's MAP, encoded.
 #[derive(Debug)]
 struct Encoded {
-    /// The JSON body of `POST /v1/map` for `{"preset": id}`.
+    /// The JSON body of `POST /v1/map` for `{"preset": id}` (with its `points`).
     json: Bytes,
     /// `json` in brotli, for an answer kept (one answered once is compressed by the
     /// service's per-response level).
