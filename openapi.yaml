@@ -759,6 +759,7 @@ paths:
         required: false
         schema:
           type: string
+          pattern: ^(?:u|delta_deg|steering_wheel_deg|r|v|beta_deg|rho|radius|ay|ax|l_over_r|handling_deg|omega_h|delta_omega|n_x|n_d|n_f|alpha1_deg|alpha2_deg|drive_force|wheel_lift|tire_outside_range|residual|stable|eig1_re|eig1_im|eig2_re|eig2_im|rho_ay|rho_delta_v|beta_ay|beta_delta_v|handling_ay|handling_lrho)(?:,(?:u|delta_deg|steering_wheel_deg|r|v|beta_deg|rho|radius|ay|ax|l_over_r|handling_deg|omega_h|delta_omega|n_x|n_d|n_f|alpha1_deg|alpha2_deg|drive_force|wheel_lift|tire_outside_range|residual|stable|eig1_re|eig1_im|eig2_re|eig2_im|rho_ay|rho_delta_v|beta_ay|beta_delta_v|handling_ay|handling_lrho))*$
       responses:
         '200':
           description: The MAP, as `POST /v1/map` answers it
@@ -5683,42 +5684,7 @@ components:
           description: Per-wheel loads, slips and forces.
     PointColumns:
       type: object
-      description: Points of a line, one equal-length array per field of [`Point`].
-      required:
-      - u
-      - delta_deg
-      - steering_wheel_deg
-      - r
-      - v
-      - beta_deg
-      - rho
-      - radius
-      - ay
-      - ax
-      - l_over_r
-      - handling_deg
-      - omega_h
-      - delta_omega
-      - n_x
-      - n_d
-      - n_f
-      - alpha1_deg
-      - alpha2_deg
-      - drive_force
-      - wheel_lift
-      - tire_outside_range
-      - residual
-      - stable
-      - eig1_re
-      - eig1_im
-      - eig2_re
-      - eig2_im
-      - rho_ay
-      - rho_delta_v
-      - beta_ay
-      - beta_delta_v
-      - handling_ay
-      - handling_lrho
+      description: 'Points of a line, one equal-length array per quantity of a point: every one, or those the request''s `points` names.'
       properties:
         alpha1_deg:
           type: array

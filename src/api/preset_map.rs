@@ -145,7 +145,16 @@ pub async fn get_map(
     let preset = preset(&id).ok_or_else(|| AppError::unknown_preset(&id))?;
     let body = match &query.points {
         None => json!({ "preset": preset.id }),
-        Some(list) => json!({ "preset": preset.id, "points": list.split(',').collect::<Vec<_>>() }),
+        // Each name once (repeats mean nothing, and the body takes at most 64 names).
+        Some(list) => {
+            let mut names: Vec<&str> = Vec::new();
+            for name in list.split(',') {
+                if !names.contains(&name) {
+                    names.push(name);
+                }
+            }
+            json!({ "preset": preset.id, "points": names })
+        }
     };
     let max_solves = state.config.max_solves;
     let parsed = parse_map(body, max_solves, &SavedSetUps::default())?;

@@ -138,6 +138,7 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
         false,
     );
     preset_path_ids(doc, &presets);
+    point_choices(doc);
     query_bounds(doc);
     // After the car choices: it writes into PutSetupBody's allOf.
     library::apply_bounds(doc);
@@ -186,6 +187,41 @@ fn preset_path_ids(doc: &mut utoipa::openapi::OpenApi, presets: &[serde_json::Va
         {
             id.enum_values = Some(presets.to_vec());
         }
+    }
+}
+
+/// What a MAP's `points` choice means in the schema: `?points=` of
+/// `GET /v1/presets/{id}/map` is a comma-separated list of quantity names (a
+/// pattern), and a line's columns are each present unless `points` leaves it out (no
+/// column of `PointColumns` is required).
+fn point_choices(doc: &mut utoipa::openapi::OpenApi) {
+    use utoipa::openapi::RefOr;
+    use utoipa::openapi::schema::Schema;
+    let name = format!("(?:{})", crate::map::QUANTITIES.join("|"));
+    if let Some(get) = doc
+        .paths
+        .paths
+        .get_mut("/v1/presets/{id}/map")
+        .and_then(|item| item.get.as_mut())
+    {
+        for parameter in get.parameters.iter_mut().flatten() {
+            if let RefOr::T(parameter) = parameter
+                && parameter.name == "points"
+                && let Some(RefOr::T(Schema::Object(points))) = parameter.schema.as_mut()
+            {
+                points.pattern = Some(format!("^{name}(?:,{name})*$"));
+            }
+        }
+    }
+    if let Some(components) = doc.components.as_mut()
+        && let Some(RefOr::T(Schema::Object(columns))) = components.schemas.get_mut("PointColumns")
+    {
+        columns.required.clear();
+        columns.description = Some(
+            "Points of a line, one equal-length array per quantity of a point: every one, \
+             or those the request's `points` names."
+                .to_owned(),
+        );
     }
 }
 
