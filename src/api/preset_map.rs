@@ -143,29 +143,11 @@ pub async fn get_map(
 ) -> Result<Response, AppError> {
     let Path(id) = id.map_err(|e| AppError::new(ErrorCode::InvalidPath, e.body_text()))?;
     let preset = preset(&id).ok_or_else(|| AppError::unknown_preset(&id))?;
-    let body = match &query.points {
-        None => json!({ "preset": preset.id }),
-        // Each name once (repeats mean nothing, and the body takes at most 64 names).
-        Some(list) => {
-            let mut names: Vec<&str> = Vec::new();
-            for name in list.split(',') {
-                if !names.contains(&name) {
-                    names.push(name);
-                }
-            }
-            json!({ "preset": preset.id, "points": names })
-        }
-    };
-    let max_solves = state.config.max_solves;
-    let parsed = parse_map(body, max_solves, &SavedSetUps::default())?;
-    let (encoded, status, solves) =
-        match state.preset_maps.maps.get(&(preset.id, parsed.quantities)) {
-            Some(cell) => kept(&state, cell, preset.id, parsed).await?,
-            None => {
-                let (solves, encoded) = encode(&state, preset.id, parsed, false).await?;
-                (encoded, CacheStatus::Miss, solves)
-            }
-        };
+    let names: Option<Vec<&str>> = query
+        .points
+        .as_deref()
+        .map(|list| list.split(',').collect());
+    let (encoded, status, solves) = answer(&state, preset.id, names.as_deref()).await?;
     let brotli = encoded.brotli.as_ref().filter(|_| accepts_brotli(&headers));
     let mut response = if none_match(&headers, &encoded.etag) {
         StatusCode::NOT_MODIFIED.into_response()
@@ -204,21 +186,9 @@ pub async fn warm(state: AppState, id: &'static str) {
 
 /// Computes and keeps preset `id`'s MAP with the quantities `points` (every one: `None`).
 async fn warm_one(state: &AppState, id: &'static str, points: Option<&[&str]>) {
-    let made = async {
-        let body = match points {
-            Some(points) => json!({ "preset": id, "points": points }),
-            None => json!({ "preset": id }),
-        };
-        let parsed = parse_map(body, state.config.max_solves, &SavedSetUps::default())?;
-        let cell = state
-            .preset_maps
-            .maps
-            .get(&(id, parsed.quantities))
-            .ok_or_else(|| AppError::internal(format!("no place for preset {id}'s MAP")))?;
-        kept(state, cell, id, parsed).await
-    };
+    let made = answer(state, id, points).await;
     let points = points.map_or("every quantity", |_| "the figures' quantities");
-    match made.await {
+    match made {
         Ok((_, _, solves)) => {
             tracing::info!(
                 preset = id,
@@ -229,6 +199,37 @@ async fn warm_one(state: &AppState, id: &'static str, points: Option<&[&str]>) {
         }
         Err(e) => {
             tracing::warn!(preset = id, points, error = %e, "a first visit's MAP was not computed at start");
+        }
+    }
+}
+
+/// Preset `id`'s MAP with the quantities `points` (every one: `None`), as
+/// `GET /v1/presets/{id}/map` answers it: kept ([`kept`]) for every quantity and the
+/// figures', computed for this request (`Miss`) for any other choice.
+async fn answer(
+    state: &AppState,
+    id: &'static str,
+    points: Option<&[&str]>,
+) -> Result<(Arc<Encoded>, CacheStatus, Solves), AppError> {
+    let body = match points {
+        None => json!({ "preset": id }),
+        // Each name once (repeats mean nothing, and the body takes at most 64 names).
+        Some(list) => {
+            let mut names: Vec<&str> = Vec::new();
+            for name in list {
+                if !names.contains(name) {
+                    names.push(name);
+                }
+            }
+            json!({ "preset": id, "points": names })
+        }
+    };
+    let parsed = parse_map(body, state.config.max_solves, &SavedSetUps::default())?;
+    match state.preset_maps.maps.get(&(id, parsed.quantities)) {
+        Some(cell) => kept(state, cell, id, parsed).await,
+        None => {
+            let (solves, encoded) = encode(state, id, parsed, false).await?;
+            Ok((encoded, CacheStatus::Miss, solves))
         }
     }
 }

@@ -177,12 +177,6 @@ impl Quantities {
     }
 }
 
-impl Default for Quantities {
-    fn default() -> Self {
-        Self::ALL
-    }
-}
-
 /// The points of a line as columns, written while serialised: the JSON of
 /// [`PointColumns::new`] (whose schema documents it) without building its arrays,
 /// or only some of its quantities.

@@ -72,6 +72,8 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
     apply::<simulate::FrequencyRange>(doc);
     apply::<crate::simulate::Manoeuvre>(doc);
     simulate::close_manoeuvre_variants(doc);
+    // Before the car choices, which move MapBody's members into its allOf.
+    point_choices(doc);
     let Some(components) = doc.components.as_mut() else {
         return;
     };
@@ -80,19 +82,6 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
     {
         entries.min_items = Some(*compare::ENTRIES.start());
         entries.max_items = Some(*compare::ENTRIES.end());
-    }
-    // A MAP's `points` name point quantities (serde takes any string; the rules check it).
-    if let Some(RefOr::T(Schema::Object(body))) = components.schemas.get_mut("MapBody")
-        && let Some(RefOr::T(Schema::Array(points))) = body.properties.get_mut("points")
-        && let utoipa::openapi::schema::ArrayItems::RefOrSchema(items) = &mut points.items
-        && let RefOr::T(Schema::Object(item)) = items.as_mut()
-    {
-        item.enum_values = Some(
-            crate::map::QUANTITIES
-                .iter()
-                .map(|q| serde_json::Value::from(*q))
-                .collect(),
-        );
     }
     if let Some(RefOr::T(Schema::Object(entry))) = components.schemas.get_mut("CompareEntry")
         && let Some(RefOr::T(Schema::Object(label))) = entry.properties.get_mut("label")
@@ -138,7 +127,6 @@ pub fn apply_bounds(doc: &mut utoipa::openapi::OpenApi) {
         false,
     );
     preset_path_ids(doc, &presets);
-    point_choices(doc);
     query_bounds(doc);
     // After the car choices: it writes into PutSetupBody's allOf.
     library::apply_bounds(doc);
@@ -190,10 +178,11 @@ fn preset_path_ids(doc: &mut utoipa::openapi::OpenApi, presets: &[serde_json::Va
     }
 }
 
-/// What a MAP's `points` choice means in the schema: `?points=` of
-/// `GET /v1/presets/{id}/map` is a comma-separated list of quantity names (a
-/// pattern), and a line's columns are each present unless `points` leaves it out (no
-/// column of `PointColumns` is required).
+/// What a MAP's `points` choice means in the schema: the body's names are point
+/// quantities (serde takes any string; the rules check it), `?points=` of
+/// `GET /v1/presets/{id}/map` is a comma-separated list of them (a pattern), and a
+/// line's columns are each present unless `points` leaves it out (no column of
+/// `PointColumns` is required).
 fn point_choices(doc: &mut utoipa::openapi::OpenApi) {
     use utoipa::openapi::RefOr;
     use utoipa::openapi::schema::Schema;
@@ -213,9 +202,22 @@ fn point_choices(doc: &mut utoipa::openapi::OpenApi) {
             }
         }
     }
-    if let Some(components) = doc.components.as_mut()
-        && let Some(RefOr::T(Schema::Object(columns))) = components.schemas.get_mut("PointColumns")
+    let Some(components) = doc.components.as_mut() else {
+        return;
+    };
+    if let Some(RefOr::T(Schema::Object(body))) = components.schemas.get_mut("MapBody")
+        && let Some(RefOr::T(Schema::Array(points))) = body.properties.get_mut("points")
+        && let utoipa::openapi::schema::ArrayItems::RefOrSchema(items) = &mut points.items
+        && let RefOr::T(Schema::Object(item)) = items.as_mut()
     {
+        item.enum_values = Some(
+            crate::map::QUANTITIES
+                .iter()
+                .map(|q| serde_json::Value::from(*q))
+                .collect(),
+        );
+    }
+    if let Some(RefOr::T(Schema::Object(columns))) = components.schemas.get_mut("PointColumns") {
         columns.required.clear();
         columns.description = Some(
             "Points of a line, one equal-length array per quantity of a point: every one, \

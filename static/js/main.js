@@ -472,11 +472,11 @@ async function compute(early = null) {
     // A MAP still computing is aborted (the server then stops it).
     let raw = early ? await early.pending : null;
     if (raw && !sameRequest(raw, body)) raw = null;
-    const earlyRaw = raw;
+    const kept = raw != null; // the server's kept answer (GET /v1/presets/{id}/map)
     // The answer has the figures' point quantities only (a third of the bytes to read):
     // the whole one is asked for when a download needs it. A comparison's has them all.
-    let whole = raw ? early.whole : null;
-    if (!raw) {
+    let whole = kept ? early.whole : null;
+    if (!kept) {
       const single = path === '/v1/map/stream';
       const pending = streamMap(path, single ? { ...body, points: S.FIGURE_POINTS } : body);
       if (single) whole = () => postJSON('/v1/map', body);
@@ -490,7 +490,7 @@ async function compute(early = null) {
     setStatus('Drawing…');
     const result = normalise(raw, entries);
     result.whole = wholeOf(result, whole, entries);
-    result.kept = raw === earlyRaw; // the server's kept answer (GET /v1/presets/{id}/map)
+    result.kept = kept;
     store.update((s) => {
       s.shown = snapshot;
       // The saved versions the answer says it computed, by entry (none for a set-up posted as it is).
